@@ -1,0 +1,31 @@
+# Build-wide options and compiler settings.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo MinSizeRel)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(BUILD_SHARED_LIBS "Build libompl_infeas as a shared library" ON)
+option(OMPL_INFEAS_BUILD_TESTS "Build the test suite" ON)
+option(OMPL_INFEAS_BUILD_BENCHMARKS "Build the benchmarks (need FCL)" ON)
+option(OMPL_INFEAS_WERROR "Treat compiler warnings as errors" OFF)
+
+set(OMPL_INFEAS_CUDA AUTO CACHE STRING "CUDA backend: AUTO (when nvcc is found), ON (required) or OFF")
+set_property(CACHE OMPL_INFEAS_CUDA PROPERTY STRINGS AUTO ON OFF)
+string(TOUPPER "${OMPL_INFEAS_CUDA}" OMPL_INFEAS_CUDA)
+if(NOT OMPL_INFEAS_CUDA MATCHES "^(AUTO|ON|OFF)$")
+  message(FATAL_ERROR "OMPL_INFEAS_CUDA is '${OMPL_INFEAS_CUDA}'; expected AUTO, ON or OFF")
+endif()
+
+# Warnings for our own targets only (dependencies' headers come in as SYSTEM).
+add_library(ompl_infeas_warnings INTERFACE)
+target_compile_options(ompl_infeas_warnings INTERFACE
+  $<$<COMPILE_LANGUAGE:CXX>:-Wall -Wextra -Wpedantic>
+  $<$<AND:$<COMPILE_LANGUAGE:CXX>,$<BOOL:${OMPL_INFEAS_WERROR}>>:-Werror>
+  $<$<COMPILE_LANGUAGE:CUDA>:-Xcompiler=-Wall,-Wextra>)

@@ -1,0 +1,31 @@
+# libompl_infeas: the planner library. Its public headers live under ompl_infeas/ and are
+# included as <ompl_infeas/...>; the generated config.h sits in the build tree beside them.
+
+if(OMPL_INFEAS_HAVE_CUDA)
+  set(OMPL_INFEAS_WITH_CUDA_VALUE 1)
+  string(REPLACE ";" "," OMPL_INFEAS_CUDA_ARCHITECTURES_STRING "${CMAKE_CUDA_ARCHITECTURES}")
+else()
+  set(OMPL_INFEAS_WITH_CUDA_VALUE 0)
+  set(OMPL_INFEAS_CUDA_ARCHITECTURES_STRING "")
+endif()
+configure_file(core/config.h.in "${PROJECT_BINARY_DIR}/include/ompl_infeas/core/config.h" @ONLY)
+
+# Include paths shared by the library, the CUDA kernels and the tests.
+add_library(ompl_infeas_headers INTERFACE)
+target_include_directories(ompl_infeas_headers INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+  $<BUILD_INTERFACE:${PROJECT_BINARY_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_features(ompl_infeas_headers INTERFACE cxx_std_17)
+
+add_library(ompl_infeas
+  core/version.cpp)
+add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
+if(NOT OMPL_INFEAS_HAVE_CUDA)
+  target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp)
+endif()
+set_target_properties(ompl_infeas PROPERTIES
+  VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
+target_link_libraries(ompl_infeas
+  PUBLIC ompl_infeas_headers ompl::ompl Eigen3::Eigen Boost::boost Threads::Threads
+  PRIVATE ompl_infeas_warnings NLopt::nlopt_cxx libsvm::libsvm yaml-cpp urdfdom::urdfdom_model)

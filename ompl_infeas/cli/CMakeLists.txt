@@ -1,0 +1,5 @@
+add_executable(ompl_infeas_cli main.cpp)
+set_target_properties(ompl_infeas_cli PROPERTIES
+  OUTPUT_NAME ompl_infeas
+  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/bin")
+target_link_libraries(ompl_infeas_cli PRIVATE ompl_infeas ompl_infeas_warnings)

@@ -1,0 +1,27 @@
+# The test suite. Catch2 v3 tests are registered one ctest test per TEST_CASE; those tagged
+# [cuda] SKIP (Catch2 exit code 4, reported by ctest as skipped) when no GPU is usable.
+include(Catch)
+
+# ompl_infeas_add_catch_test(NAME SOURCES... [LIBS ...])
+function(ompl_infeas_add_catch_test name)
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${arg_SOURCES})
+  target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ompl_infeas ompl_infeas_warnings ${arg_LIBS})
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_MODE PRE_TEST)
+endfunction()
+
+ompl_infeas_add_catch_test(unit_tests SOURCES
+  unit/test_key_hash.cpp
+  unit/test_version.cpp)
+
+# GPU tests compile in every build; without the backend or a device they report SKIPPED.
+if(OMPL_INFEAS_HAVE_CUDA)
+  ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp LIBS ompl_infeas_kernels)
+  target_include_directories(cuda_tests PRIVATE "${PROJECT_SOURCE_DIR}/kernels")
+else()
+  ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp)
+endif()
+
+add_subdirectory(cli)
+add_subdirectory(downstream)
