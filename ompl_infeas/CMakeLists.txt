@@ -19,7 +19,10 @@ target_include_directories(ompl_infeas_headers INTERFACE
 target_compile_features(ompl_infeas_headers INTERFACE cxx_std_17)
 
 add_library(ompl_infeas
-  core/version.cpp)
+  core/version.cpp
+  coxeter/coxeter_triangulation.cpp
+  manifold/implicit_function.cpp
+  tracing/manifold_tracer.cpp)
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp)

@@ -15,6 +15,17 @@ ompl_infeas_add_catch_test(unit_tests SOURCES
   unit/test_key_hash.cpp
   unit/test_version.cpp)
 
+# The Coxeter triangulation against GUDHI, the oracle.
+ompl_infeas_add_catch_test(coxeter_tests SOURCES
+  unit/test_coxeter_simplex.cpp
+  unit/test_coxeter_triangulation.cpp
+  unit/test_edge_key.cpp
+  LIBS GUDHI::GUDHI)
+
+ompl_infeas_add_catch_test(tracing_tests SOURCES
+  unit/test_manifold_tracer.cpp
+  LIBS GUDHI::GUDHI)
+
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp LIBS ompl_infeas_kernels)
@@ -25,3 +36,10 @@ endif()
 
 add_subdirectory(cli)
 add_subdirectory(downstream)
+
+# The set-up scripts' OMPL cache check (skipped when OMPL was not built by scripts/build-ompl).
+if(ompl_DIR MATCHES "^(.*)/share/ompl/cmake$")
+  add_test(NAME "setup: OMPL cache check rejects partial caches"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/setup/check_ompl_cache.sh" "${PROJECT_SOURCE_DIR}" "${CMAKE_MATCH_1}")
+  set_tests_properties("setup: OMPL cache check rejects partial caches" PROPERTIES LABELS setup SKIP_RETURN_CODE 4)
+endif()

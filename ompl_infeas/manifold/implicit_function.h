@@ -1,0 +1,87 @@
+#ifndef OMPL_INFEAS_MANIFOLD_IMPLICIT_FUNCTION_H
+#define OMPL_INFEAS_MANIFOLD_IMPLICIT_FUNCTION_H
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ompl_infeas/manifold/function_views.h"
+
+namespace ompl_infeas::manifold
+{
+    /// \brief An implicit hypersurface M(q) = 0 of R^n, evaluated in batches.
+    ///
+    /// Batches are row-major: point k is points[k * dimension() .. (k + 1) * dimension()).
+    /// Implementations must be safe to call from several threads at once.
+    class ImplicitFunction
+    {
+    public:
+        virtual ~ImplicitFunction() = default;
+
+        /// \brief The ambient dimension n.
+        virtual int dimension() const = 0;
+
+        /// \brief values[k] = M(point k), for \e count points.
+        virtual void values(const double *points, std::size_t count, double *values) const = 0;
+
+        /// \brief values[k] = M(point k) and gradients[k * n + i] = dM/dq_i at point k.
+        virtual void valuesAndGradients(const double *points, std::size_t count, double *values,
+                                        double *gradients) const = 0;
+
+        /// \brief M at one point.
+        double value(const Eigen::VectorXd &q) const;
+    };
+
+    /// \brief |q - c|^2 - r^2 (for tests and examples): negative inside.
+    class SphereFunction : public ImplicitFunction
+    {
+    public:
+        /// \brief Throws std::invalid_argument for a bad dimension or a radius that is not positive.
+        SphereFunction(const Eigen::VectorXd &centre, double radius);
+
+        int dimension() const override;
+        void values(const double *points, std::size_t count, double *values) const override;
+        void valuesAndGradients(const double *points, std::size_t count, double *values,
+                                double *gradients) const override;
+
+        /// \brief A view for shared host/device code; valid while this object lives.
+        SphereView view() const;
+
+    private:
+        std::vector<double> centre_;
+        double radius_;
+    };
+
+    /// \brief sum_i a_i exp(-gamma |q - x_i|^2) + b, the decision function of an RBF-kernel SVM.
+    class RbfFunction : public ImplicitFunction
+    {
+    public:
+        /// \brief \e supportVectors has one row per support vector; \e coefficients one entry per
+        /// row. Throws std::invalid_argument naming the mismatched field.
+        RbfFunction(const Eigen::MatrixXd &supportVectors, const Eigen::VectorXd &coefficients, double gamma,
+                    double bias);
+
+        int dimension() const override;
+        void values(const double *points, std::size_t count, double *values) const override;
+        void valuesAndGradients(const double *points, std::size_t count, double *values,
+                                double *gradients) const override;
+
+        /// \brief The number of support vectors.
+        int supportVectorCount() const;
+        double gamma() const;
+        double bias() const;
+
+        /// \brief A view for shared host/device code; valid while this object lives.
+        RbfView view() const;
+
+    private:
+        int dimension_;
+        std::vector<double> supportVectors_;  // row-major
+        std::vector<double> coefficients_;
+        double gamma_;
+        double bias_;
+    };
+}  // namespace ompl_infeas::manifold
+
+#endif

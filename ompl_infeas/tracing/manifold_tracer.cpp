@@ -1,0 +1,343 @@
+#include "ompl_infeas/tracing/manifold_tracer.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <string>
+
+#include "ompl_infeas/core/parallel_for.h"
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/coxeter/edge_key_check.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/tracing/key_table.h"
+
+namespace ompl_infeas::tracing
+{
+    namespace
+    {
+        using coxeter::Edge;
+        using coxeter::EdgeKey;
+        using coxeter::Simplex;
+        using coxeter::Vertex;
+
+        template <int N>
+        EdgeKey vertexKey(const Vertex<N> &v)
+        {
+            return coxeter::packEdgeKeyOrThrow<N>(Edge<N>{v, 0});
+        }
+
+        void sortUnique(std::vector<EdgeKey> &keys)
+        {
+            std::sort(keys.begin(), keys.end());
+            keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+        }
+
+        template <class T>
+        std::vector<T> concatenate(std::vector<std::vector<T>> &parts)
+        {
+            std::size_t total = 0;
+            for (const auto &p : parts)
+                total += p.size();
+            std::vector<T> out;
+            out.reserve(total);
+            for (auto &p : parts)
+                out.insert(out.end(), p.begin(), p.end());
+            return out;
+        }
+
+        /// One intersecting edge found while testing a level.
+        template <int N>
+        struct Crossing
+        {
+            std::size_t candidate;
+            double point[N];
+            bool outsideBox;     // an endpoint outside the bounds
+            bool beyondMargin;   // both endpoints more than one simplex outside
+        };
+
+        template <int N>
+        class Tracer
+        {
+        public:
+            Tracer(const manifold::ImplicitFunction &function, const coxeter::CoxeterTriangulation &triangulation,
+                   const BoundsBox &bounds, const TracingOptions &options)
+              : function_(function)
+              , map_(triangulation.latticeMap<N>())
+              , options_(options)
+              , threads_(resolveThreadCount(options.threads))
+            {
+                // One simplex, per axis: the largest extent of a lattice edge (v, v + 1_mask).
+                for (int i = 0; i < N; ++i)
+                {
+                    double margin = 0.0;
+                    for (unsigned mask = 1; mask < (1u << N); ++mask)
+                    {
+                        double extent = 0.0;
+                        for (int j = 0; j < N; ++j)
+                            if ((mask >> j) & 1u)
+                                extent += map_.matrix[i * N + j];
+                        margin = std::max(margin, std::abs(extent));
+                    }
+                    lower_[i] = bounds.lower(i);
+                    upper_[i] = bounds.upper(i);
+                    outerLower_[i] = lower_[i] - margin;
+                    outerUpper_[i] = upper_[i] + margin;
+                }
+            }
+
+            TracedManifold run(const Eigen::MatrixXd &seeds)
+            {
+                const auto start = std::chrono::steady_clock::now();
+                result_.dimension = N;
+                result_.statistics.seeds = static_cast<std::size_t>(seeds.rows());
+                std::vector<EdgeKey> candidates;
+                for (Eigen::Index r = 0; r < seeds.rows(); ++r)
+                {
+                    double p[N];
+                    for (int i = 0; i < N; ++i)
+                        p[i] = seeds(r, i);
+                    Simplex<N> s{};
+                    if (!coxeter::locate<N>(map_, p, s))
+                        continue;
+                    ++result_.statistics.seedsLocated;
+                    coxeter::forEachEdge<N>(s, [&](const Edge<N> &e) {
+                        const EdgeKey k = coxeter::packEdgeKeyOrThrow<N>(e);
+                        if (tested_.find(k) == nullptr)
+                            candidates.push_back(k);
+                    });
+                }
+                std::vector<EdgeKey> frontier = test(candidates);
+                while (!frontier.empty() && !result_.truncated)
+                {
+                    ++result_.statistics.levels;
+                    std::vector<EdgeKey> next = expand(frontier);
+                    frontier = test(next);
+                }
+                finish();
+                result_.statistics.seconds =
+                    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+                return std::move(result_);
+            }
+
+        private:
+            bool outside(const double *x, const double *lo, const double *hi) const
+            {
+                for (int i = 0; i < N; ++i)
+                    if (x[i] < lo[i] || x[i] > hi[i])
+                        return true;
+                return false;
+            }
+
+            // The untested edges of the 2-simplex cofaces of the frontier, possibly repeated.
+            std::vector<EdgeKey> expand(const std::vector<EdgeKey> &frontier) const
+            {
+                std::vector<std::vector<EdgeKey>> found(threads_);
+                parallelFor(frontier.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                    std::vector<EdgeKey> &out = found[slice];
+                    for (std::size_t f = begin; f < end; ++f)
+                    {
+                        const Edge<N> e = coxeter::unpackEdgeKey<N>(frontier[f]);
+                        coxeter::forEachTriangleCoface<N>(e, [&](const Simplex<N> &t) {
+                            coxeter::forEachEdge<N>(t, [&](const Edge<N> &side) {
+                                if (side == e)
+                                    return;
+                                const EdgeKey k = coxeter::packEdgeKeyOrThrow<N>(side);
+                                if (tested_.find(k) == nullptr)
+                                    out.push_back(k);
+                            });
+                        });
+                    }
+                });
+                return concatenate(found);
+            }
+
+            // Evaluates M once at each vertex of the candidates that has no cached value.
+            void evaluateVertices(const std::vector<EdgeKey> &candidates)
+            {
+                std::vector<std::vector<EdgeKey>> missing(threads_);
+                parallelFor(candidates.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                    for (std::size_t c = begin; c < end; ++c)
+                    {
+                        const Edge<N> e = coxeter::unpackEdgeKey<N>(candidates[c]);
+                        for (const Vertex<N> &v : {e.base, coxeter::edgeEnd<N>(e)})
+                        {
+                            const EdgeKey k = vertexKey<N>(v);
+                            if (vertexValues_.find(k) == nullptr)
+                                missing[slice].push_back(k);
+                        }
+                    }
+                });
+                std::vector<EdgeKey> vertices = concatenate(missing);
+                sortUnique(vertices);
+                std::vector<double> values(vertices.size());
+                parallelFor(vertices.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t) {
+                    std::vector<double> coordinates((end - begin) * N);
+                    for (std::size_t k = begin; k < end; ++k)
+                        coxeter::cartesian<N>(map_, coxeter::unpackEdgeKey<N>(vertices[k]).base,
+                                              coordinates.data() + (k - begin) * N);
+                    function_.values(coordinates.data(), end - begin, values.data() + begin);
+                });
+                vertexValues_.reserve(vertexValues_.size() + vertices.size());
+                for (std::size_t k = 0; k < vertices.size(); ++k)
+                    vertexValues_.insert(vertices[k], values[k]);
+                result_.statistics.functionEvaluations += vertices.size();
+            }
+
+            void refine(const double *x0, double f0, const double *x1, double f1, double *point) const
+            {
+                // Regula falsi on t in [0, 1] with the Illinois halving against stagnation.
+                double a = 0.0, b = 1.0, fa = f0, fb = f1;
+                int side = 0;
+                for (int it = 0; it < options_.refineIterations; ++it)
+                {
+                    const double t = fa == fb ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa);
+                    for (int i = 0; i < N; ++i)
+                        point[i] = x0[i] + t * (x1[i] - x0[i]);
+                    double ft = 0.0;
+                    function_.values(point, 1, &ft);
+                    if (std::abs(ft) <= options_.refineTolerance)
+                        return;
+                    if ((ft < 0.0) == (fa < 0.0))
+                    {
+                        a = t;
+                        fa = ft;
+                        if (side == -1)
+                            fb *= 0.5;
+                        side = -1;
+                    }
+                    else
+                    {
+                        b = t;
+                        fb = ft;
+                        if (side == 1)
+                            fa *= 0.5;
+                        side = 1;
+                    }
+                }
+            }
+
+            // Tests the candidates, records the crossings, returns the edges to expand next.
+            std::vector<EdgeKey> test(std::vector<EdgeKey> &candidates)
+            {
+                sortUnique(candidates);
+                evaluateVertices(candidates);
+                std::vector<std::vector<Crossing<N>>> crossings(threads_);
+                parallelFor(candidates.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                    for (std::size_t c = begin; c < end; ++c)
+                    {
+                        const Edge<N> e = coxeter::unpackEdgeKey<N>(candidates[c]);
+                        const Vertex<N> w = coxeter::edgeEnd<N>(e);
+                        const double f0 = *vertexValues_.find(vertexKey<N>(e.base));
+                        const double f1 = *vertexValues_.find(vertexKey<N>(w));
+                        if (!((f0 <= 0.0 && f1 >= 0.0) || (f0 >= 0.0 && f1 <= 0.0)))
+                            continue;
+                        Crossing<N> x{};
+                        x.candidate = c;
+                        double x0[N], x1[N];
+                        coxeter::cartesian<N>(map_, e.base, x0);
+                        coxeter::cartesian<N>(map_, w, x1);
+                        const double t = f0 == f1 ? 0.5 : f0 / (f0 - f1);
+                        for (int i = 0; i < N; ++i)
+                            x.point[i] = x0[i] + t * (x1[i] - x0[i]);
+                        if (options_.refinePoints && f0 != f1)
+                            refine(x0, f0, x1, f1, x.point);
+                        x.outsideBox = outside(x0, lower_, upper_) || outside(x1, lower_, upper_);
+                        x.beyondMargin =
+                            outside(x0, outerLower_, outerUpper_) && outside(x1, outerLower_, outerUpper_);
+                        crossings[slice].push_back(x);
+                    }
+                });
+                tested_.reserve(tested_.size() + candidates.size());
+                for (const EdgeKey &k : candidates)
+                    tested_.insert(k, 1);
+                result_.statistics.edgesTested += candidates.size();
+
+                std::vector<EdgeKey> frontier;
+                for (const auto &slice : crossings)
+                    for (const Crossing<N> &x : slice)
+                    {
+                        if (result_.edges.size() >= options_.maxEdges)
+                        {
+                            result_.truncated = true;
+                            return {};
+                        }
+                        result_.edges.push_back(candidates[x.candidate]);
+                        result_.points.insert(result_.points.end(), x.point, x.point + N);
+                        result_.leavesBounds = result_.leavesBounds || x.outsideBox;
+                        if (x.beyondMargin)
+                            ++result_.statistics.edgesBeyondBounds;
+                        else
+                            frontier.push_back(candidates[x.candidate]);
+                    }
+                return frontier;
+            }
+
+            // Sorts the edges (and their points) by key.
+            void finish()
+            {
+                std::vector<std::size_t> order(result_.edges.size());
+                std::iota(order.begin(), order.end(), std::size_t{0});
+                std::sort(order.begin(), order.end(),
+                          [&](std::size_t a, std::size_t b) { return result_.edges[a] < result_.edges[b]; });
+                std::vector<EdgeKey> edges(order.size());
+                std::vector<double> points(order.size() * N);
+                for (std::size_t k = 0; k < order.size(); ++k)
+                {
+                    edges[k] = result_.edges[order[k]];
+                    std::copy_n(result_.points.begin() + static_cast<std::ptrdiff_t>(order[k] * N), N,
+                                points.begin() + static_cast<std::ptrdiff_t>(k * N));
+                }
+                result_.edges.swap(edges);
+                result_.points.swap(points);
+            }
+
+            const manifold::ImplicitFunction &function_;
+            coxeter::LatticeMap<N> map_;
+            TracingOptions options_;
+            unsigned threads_;
+            double lower_[N], upper_[N], outerLower_[N], outerUpper_[N];
+            KeyTable<double> vertexValues_;
+            KeyTable<std::uint8_t> tested_;
+            TracedManifold result_;
+        };
+
+        void checkInputs(const manifold::ImplicitFunction &function, const coxeter::CoxeterTriangulation &triangulation,
+                         const Eigen::MatrixXd &seeds, const BoundsBox &bounds)
+        {
+            const int n = triangulation.dimension();
+            auto mismatch = [n](const std::string &what, long got) {
+                return std::invalid_argument("traceManifold: " + what + " has dimension " + std::to_string(got) +
+                                             "; the triangulation has " + std::to_string(n));
+            };
+            if (function.dimension() != n)
+                throw mismatch("the function", function.dimension());
+            if (seeds.cols() != n)
+                throw mismatch("seeds (columns)", seeds.cols());
+            if (bounds.lower.size() != n)
+                throw mismatch("bounds.lower", bounds.lower.size());
+            if (bounds.upper.size() != n)
+                throw mismatch("bounds.upper", bounds.upper.size());
+            for (int i = 0; i < n; ++i)
+                if (!(bounds.lower(i) <= bounds.upper(i)) || !std::isfinite(bounds.lower(i)) ||
+                    !std::isfinite(bounds.upper(i)))
+                    throw std::invalid_argument("traceManifold: bounds on axis " + std::to_string(i) + " are [" +
+                                                std::to_string(bounds.lower(i)) + ", " +
+                                                std::to_string(bounds.upper(i)) +
+                                                "]; expected finite lower <= upper");
+        }
+    }  // namespace
+
+    TracedManifold traceManifold(const manifold::ImplicitFunction &function,
+                                 const coxeter::CoxeterTriangulation &triangulation, const Eigen::MatrixXd &seeds,
+                                 const BoundsBox &bounds, const TracingOptions &options)
+    {
+        checkInputs(function, triangulation, seeds, bounds);
+        return coxeter::dispatchDimension(triangulation.dimension(), [&](auto n) {
+            constexpr int N = decltype(n)::value;
+            return Tracer<N>(function, triangulation, bounds, options).run(seeds);
+        });
+    }
+}  // namespace ompl_infeas::tracing
