@@ -1,4 +1,13 @@
 # Benchmarks: performance targets are ratios measured side by side in one run (never in tests).
-# FCL (a baseline for collision checking) and GUDHI (a baseline for tracing) are found by
-# cmake/Dependencies.cmake when OMPL_INFEAS_BUILD_BENCHMARKS is ON; the benchmark programs arrive
-# with the modules they measure, and their results go to benchmarks/RESULTS.md.
+# Each program has a --quick mode that ctest runs as a smoke test (label "bench"), so that the
+# benchmarks keep building and running; their full results go to benchmarks/RESULTS.md.
+
+add_executable(tracer_bench tracer_bench.cpp)
+target_link_libraries(tracer_bench PRIVATE ompl_infeas ompl_infeas_warnings GUDHI::GUDHI)
+target_include_directories(tracer_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+set_target_properties(tracer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/benchmarks")
+
+if(OMPL_INFEAS_BUILD_TESTS)
+  add_test(NAME "bench: tracer_bench --quick" COMMAND tracer_bench --quick)
+  set_tests_properties("bench: tracer_bench --quick" PROPERTIES LABELS bench)
+endif()

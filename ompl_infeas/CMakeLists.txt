@@ -22,7 +22,10 @@ add_library(ompl_infeas
   core/version.cpp
   coxeter/coxeter_triangulation.cpp
   manifold/implicit_function.cpp
-  tracing/manifold_tracer.cpp)
+  tracing/manifold_tracer.cpp
+  tracing/sort_by_key.cpp
+  tracing/subdivision_template.cpp
+  tracing/batch_triangulation.cpp)
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp)

@@ -7,6 +7,7 @@ function(ompl_infeas_add_catch_test name)
   cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ompl_infeas ompl_infeas_warnings ${arg_LIBS})
+  target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
   catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_MODE PRE_TEST)
 endfunction()
@@ -24,6 +25,7 @@ ompl_infeas_add_catch_test(coxeter_tests SOURCES
 
 ompl_infeas_add_catch_test(tracing_tests SOURCES
   unit/test_manifold_tracer.cpp
+  unit/test_batch_triangulation.cpp
   LIBS GUDHI::GUDHI)
 
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.

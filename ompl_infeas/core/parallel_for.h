@@ -17,14 +17,16 @@ namespace ompl_infeas
         return std::max(1u, std::thread::hardware_concurrency());
     }
 
-    /// \brief Splits [0, count) into one contiguous slice per thread and runs
+    /// \brief Splits [0, count) into contiguous slices, at most one per thread and each of at least
+    /// \e grain items (starting threads costs more than small slices save), and runs
     /// body(begin, end, slice) on each, the calling thread taking slice 0. Slices depend only on
-    /// count and threads, so per-slice outputs concatenated in slice order are deterministic.
-    /// The first exception thrown by a slice is rethrown after all have finished.
+    /// count, threads and grain, so per-slice outputs concatenated in slice order are
+    /// deterministic. The first exception thrown by a slice is rethrown after all have finished.
     template <class Body>
-    void parallelFor(std::size_t count, unsigned threads, Body &&body)
+    void parallelFor(std::size_t count, unsigned threads, Body &&body, std::size_t grain = 256)
     {
-        const std::size_t slices = std::max<std::size_t>(1, std::min<std::size_t>(threads, count));
+        const std::size_t bySize = std::max<std::size_t>(1, count / std::max<std::size_t>(1, grain));
+        const std::size_t slices = std::max<std::size_t>(1, std::min<std::size_t>({threads, count, bySize}));
         if (slices == 1)
         {
             body(std::size_t{0}, count, std::size_t{0});

@@ -34,6 +34,25 @@ namespace ompl_infeas::coxeter
         }
     }
 
+    /// \brief Per axis i, the largest |x_i| extent of a lattice edge (v, v + 1_mask): how far one
+    /// simplex reaches along that axis (the tracers' margin around the bounds).
+    template <int N>
+    OMPL_INFEAS_HD inline void simplexExtent(const LatticeMap<N> &map, double *extent)
+    {
+        for (int i = 0; i < N; ++i)
+        {
+            extent[i] = 0.0;
+            for (unsigned mask = 1; mask < (1u << N); ++mask)
+            {
+                double sum = 0.0;
+                for (int j = 0; j < N; ++j)
+                    if ((mask >> j) & 1u)
+                        sum += map.matrix[i * N + j];
+                extent[i] = fabs(sum) > extent[i] ? fabs(sum) : extent[i];
+            }
+        }
+    }
+
     /// \brief Fractional parts closer than this are treated as equal when locating, which puts the
     /// point on a face: the smallest simplex that holds it is returned (GUDHI's rule).
     constexpr double kLocateTolerance = 1e-9;

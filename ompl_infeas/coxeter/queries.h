@@ -145,29 +145,43 @@ namespace ompl_infeas::coxeter
         return detail::factorial(p1) * detail::factorial(N + 1 - p1);
     }
 
-    /// \brief Calls visit(Simplex) for every N-simplex coface of an edge: the partition refines
-    /// (p1, p2) into singletons in every order, then is brought to canonical form.
+    /// \brief Calls visit(Simplex) for every N-simplex coface of a canonical simplex: each part
+    /// is refined into singletons in every order (an odometer over the parts' permutations),
+    /// then the result is brought to canonical form. An N-simplex is its own only coface.
+    template <int N, class Visit>
+    OMPL_INFEAS_HD inline void forEachFullCoface(const Simplex<N> &face, Visit &&visit)
+    {
+        std::uint8_t elements[N + 1];
+        int start[N + 2];
+        int filled = 0;
+        for (int p = 0; p <= face.dim; ++p)
+        {
+            start[p] = filled;
+            filled += detail::maskElements(face.parts[p], elements + filled);
+        }
+        start[face.dim + 1] = filled;
+        for (;;)
+        {
+            Simplex<N> s{};
+            s.base = face.base;
+            s.dim = N;
+            for (int i = 0; i <= N; ++i)
+                s.parts[i] = static_cast<PartMask>(1u << elements[i]);
+            canonicalize<N>(s);
+            visit(s);
+            int p = face.dim;
+            while (p >= 0 && !detail::nextPermutation(elements + start[p], start[p + 1] - start[p]))
+                --p;
+            if (p < 0)
+                return;
+        }
+    }
+
+    /// \brief Calls visit(Simplex) for every N-simplex coface of an edge (|p1|! |p2|! of them).
     template <int N, class Visit>
     OMPL_INFEAS_HD inline void forEachFullCoface(const Edge<N> &e, Visit &&visit)
     {
-        std::uint8_t a[N + 1], b[N + 1];
-        const int na = detail::maskElements(e.mask, a);
-        const int nb = detail::maskElements(static_cast<PartMask>(fullMask<N>() ^ e.mask), b);
-        do
-        {
-            do
-            {
-                Simplex<N> s{};
-                s.base = e.base;
-                s.dim = N;
-                for (int i = 0; i < na; ++i)
-                    s.parts[i] = static_cast<PartMask>(1u << a[i]);
-                for (int i = 0; i < nb; ++i)
-                    s.parts[na + i] = static_cast<PartMask>(1u << b[i]);
-                canonicalize<N>(s);
-                visit(s);
-            } while (detail::nextPermutation(b, nb));
-        } while (detail::nextPermutation(a, na));
+        forEachFullCoface<N>(toSimplex<N>(e), visit);
     }
 }  // namespace ompl_infeas::coxeter
 

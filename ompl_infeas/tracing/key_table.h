@@ -9,11 +9,20 @@
 
 namespace ompl_infeas::tracing
 {
-    /// \brief Open-addressing hash map from packed lattice keys to small values (linear probing,
-    /// power-of-two capacity, at most half full). The CPU counterpart of the device hash set:
-    /// one flat allocation, no per-entry nodes. find() is safe from several threads while no
-    /// thread inserts.
-    template <class Value>
+    /// \brief Hash of packed edge or vertex keys.
+    struct EdgeKeyHash
+    {
+        std::uint64_t operator()(const coxeter::EdgeKey &k) const
+        {
+            return coxeter::hashEdgeKey(k);
+        }
+    };
+
+    /// \brief Open-addressing hash map from plain keys (compared with ==, hashed by Hash) to
+    /// small values (linear probing, power-of-two capacity, at most half full). The CPU
+    /// counterpart of the device hash set: one flat allocation, no per-entry nodes. find() is safe
+    /// from several threads while no thread inserts.
+    template <class Value, class Key = coxeter::EdgeKey, class Hash = EdgeKeyHash>
     class KeyTable
     {
     public:
@@ -27,7 +36,7 @@ namespace ompl_infeas::tracing
             return size_;
         }
 
-        const Value *find(const coxeter::EdgeKey &key) const
+        const Value *find(const Key &key) const
         {
             for (std::size_t i = slot(key);; i = (i + 1) & mask_)
             {
@@ -39,7 +48,7 @@ namespace ompl_infeas::tracing
         }
 
         /// \brief Inserts key -> value unless the key is present; returns true if inserted.
-        bool insert(const coxeter::EdgeKey &key, const Value &value)
+        bool insert(const Key &key, const Value &value)
         {
             if (2 * (size_ + 1) > keys_.size())
                 rehash(keys_.size() * 2);
@@ -75,14 +84,14 @@ namespace ompl_infeas::tracing
             return c;
         }
 
-        std::size_t slot(const coxeter::EdgeKey &key) const
+        std::size_t slot(const Key &key) const
         {
-            return static_cast<std::size_t>(coxeter::hashEdgeKey(key)) & mask_;
+            return static_cast<std::size_t>(Hash{}(key)) & mask_;
         }
 
         void rehash(std::size_t capacity)
         {
-            std::vector<coxeter::EdgeKey> keys(capacity);
+            std::vector<Key> keys(capacity);
             std::vector<Value> values(capacity);
             std::vector<std::uint8_t> used(capacity, 0);
             keys.swap(keys_);
@@ -95,7 +104,7 @@ namespace ompl_infeas::tracing
                     insert(keys[i], values[i]);
         }
 
-        std::vector<coxeter::EdgeKey> keys_;
+        std::vector<Key> keys_;
         std::vector<Value> values_;
         std::vector<std::uint8_t> used_;
         std::size_t mask_{0};

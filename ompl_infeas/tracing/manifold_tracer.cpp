@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <numeric>
 #include <stdexcept>
 #include <string>
 
@@ -12,7 +11,9 @@
 #include "ompl_infeas/coxeter/edge_key_check.h"
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
+#include "ompl_infeas/tracing/sort_by_key.h"
 
 namespace ompl_infeas::tracing
 {
@@ -69,22 +70,14 @@ namespace ompl_infeas::tracing
               , options_(options)
               , threads_(resolveThreadCount(options.threads))
             {
-                // One simplex, per axis: the largest extent of a lattice edge (v, v + 1_mask).
+                double margin[N];
+                coxeter::simplexExtent<N>(map_, margin);
                 for (int i = 0; i < N; ++i)
                 {
-                    double margin = 0.0;
-                    for (unsigned mask = 1; mask < (1u << N); ++mask)
-                    {
-                        double extent = 0.0;
-                        for (int j = 0; j < N; ++j)
-                            if ((mask >> j) & 1u)
-                                extent += map_.matrix[i * N + j];
-                        margin = std::max(margin, std::abs(extent));
-                    }
                     lower_[i] = bounds.lower(i);
                     upper_[i] = bounds.upper(i);
-                    outerLower_[i] = lower_[i] - margin;
-                    outerUpper_[i] = upper_[i] + margin;
+                    outerLower_[i] = lower_[i] - margin[i];
+                    outerUpper_[i] = upper_[i] + margin[i];
                 }
             }
 
@@ -116,7 +109,7 @@ namespace ompl_infeas::tracing
                     std::vector<EdgeKey> next = expand(frontier);
                     frontier = test(next);
                 }
-                finish();
+                sortByKey(result_.edges, result_.points, N);
                 result_.statistics.seconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 return std::move(result_);
@@ -232,16 +225,14 @@ namespace ompl_infeas::tracing
                         const Vertex<N> w = coxeter::edgeEnd<N>(e);
                         const double f0 = *vertexValues_.find(vertexKey<N>(e.base));
                         const double f1 = *vertexValues_.find(vertexKey<N>(w));
-                        if (!((f0 <= 0.0 && f1 >= 0.0) || (f0 >= 0.0 && f1 <= 0.0)))
+                        if (!crosses(f0, f1))
                             continue;
                         Crossing<N> x{};
                         x.candidate = c;
                         double x0[N], x1[N];
                         coxeter::cartesian<N>(map_, e.base, x0);
                         coxeter::cartesian<N>(map_, w, x1);
-                        const double t = f0 == f1 ? 0.5 : f0 / (f0 - f1);
-                        for (int i = 0; i < N; ++i)
-                            x.point[i] = x0[i] + t * (x1[i] - x0[i]);
+                        crossingPoint<N>(x0, x1, f0, f1, x.point);
                         if (options_.refinePoints && f0 != f1)
                             refine(x0, f0, x1, f1, x.point);
                         x.outsideBox = outside(x0, lower_, upper_) || outside(x1, lower_, upper_);
@@ -273,25 +264,6 @@ namespace ompl_infeas::tracing
                             frontier.push_back(candidates[x.candidate]);
                     }
                 return frontier;
-            }
-
-            // Sorts the edges (and their points) by key.
-            void finish()
-            {
-                std::vector<std::size_t> order(result_.edges.size());
-                std::iota(order.begin(), order.end(), std::size_t{0});
-                std::sort(order.begin(), order.end(),
-                          [&](std::size_t a, std::size_t b) { return result_.edges[a] < result_.edges[b]; });
-                std::vector<EdgeKey> edges(order.size());
-                std::vector<double> points(order.size() * N);
-                for (std::size_t k = 0; k < order.size(); ++k)
-                {
-                    edges[k] = result_.edges[order[k]];
-                    std::copy_n(result_.points.begin() + static_cast<std::ptrdiff_t>(order[k] * N), N,
-                                points.begin() + static_cast<std::ptrdiff_t>(k * N));
-                }
-                result_.edges.swap(edges);
-                result_.points.swap(points);
             }
 
             const manifold::ImplicitFunction &function_;

@@ -6,6 +6,7 @@
 #include <catch2/catch_test_macros.hpp>
 
 #include "coxeter_test_support.h"
+#include "ompl_infeas/coxeter/locate_exact.h"
 #include "ompl_infeas/coxeter/queries.h"
 
 using namespace coxeter_test;
@@ -132,6 +133,41 @@ TEMPLATE_TEST_CASE("N-simplex cofaces of edges equal GUDHI's, with the count |p1
         REQUIRE(ours.size() == static_cast<std::size_t>(visits));
         REQUIRE(ours == gudhiCofaces<N>(toSimplex<N>(e), N));
     }
+}
+
+TEMPLATE_TEST_CASE("N-simplex cofaces of any simplex equal GUDHI's", "[coxeter][gudhi]", OMPL_INFEAS_GUDHI_DIMENSIONS)
+{
+    constexpr int N = TestType::value;
+    std::mt19937 rng(4500 + N);
+    for (int trial = 0; trial < 60; ++trial)
+    {
+        const Simplex<N> face = randomSimplex<N>(rng, 2 + trial % (N - 1));
+        std::set<Flat> ours;
+        int visits = 0;
+        forEachFullCoface<N>(face, [&](const Simplex<N> &s) {
+            ++visits;
+            ours.insert(flat<N>(s));
+        });
+        REQUIRE(ours.size() == static_cast<std::size_t>(visits));
+        REQUIRE(ours == gudhiCofaces<N>(face, N));
+    }
+}
+
+TEST_CASE("exact location puts rational points on the right face", "[coxeter]")
+{
+    Simplex<3> s{};
+    const std::int64_t onEdge[3] = {7, 1, 6};  // (7, 1, 6) / 6 = (1 + 1/6, 1/6, 1): an edge
+    locateExact<3>(onEdge, 6, s);
+    CHECK(s.dim == 1);
+    CHECK(s.base == Vertex<3>{{1, 0, 1}});
+    CHECK(s.parts[0] == 0b0011);
+    const std::int64_t negative[3] = {-1, -5, -3};  // (-1/6, -5/6, -1/2)
+    locateExact<3>(negative, 6, s);
+    CHECK(s.dim == 3);
+    CHECK(s.base == Vertex<3>{{-1, -1, -1}});
+    CHECK(s.parts[0] == 0b0001);  // fractional parts 5/6, 1/6, 1/2
+    CHECK(s.parts[1] == 0b0100);
+    CHECK(s.parts[2] == 0b0010);
 }
 
 TEST_CASE("canonicalize rotates the part holding N to the end without changing the simplex", "[coxeter]")

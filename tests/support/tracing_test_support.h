@@ -12,6 +12,7 @@
 #include <gudhi/Manifold_tracing.h>
 
 #include "coxeter_test_support.h"
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/manifold/implicit_function.h"
 #include "ompl_infeas/tracing/manifold_tracer.h"
 

@@ -1,0 +1,328 @@
+#include "ompl_infeas/tracing/batch_triangulation.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cstring>
+#include <stdexcept>
+#include <string>
+
+#include "ompl_infeas/core/key_hash.h"
+#include "ompl_infeas/core/parallel_for.h"
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/coxeter/edge_key_check.h"
+#include "ompl_infeas/coxeter/locate_exact.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/tracing/crossing.h"
+#include "ompl_infeas/tracing/key_table.h"
+#include "ompl_infeas/tracing/sort_by_key.h"
+#include "ompl_infeas/tracing/subdivision_template.h"
+
+namespace ompl_infeas::tracing
+{
+    namespace
+    {
+        using coxeter::EdgeKey;
+
+        /// A coarse N-simplex: base vertex and the order of its singleton parts (N last).
+        template <int N>
+        struct CoarseSimplex
+        {
+            coxeter::Vertex<N> base;
+            std::uint8_t order[N];
+
+            bool operator<(const CoarseSimplex &o) const
+            {
+                for (int i = 0; i < N; ++i)
+                    if (base.c[i] != o.base.c[i])
+                        return base.c[i] < o.base.c[i];
+                return std::memcmp(order, o.order, N) < 0;
+            }
+            bool operator==(const CoarseSimplex &o) const
+            {
+                return base == o.base && std::memcmp(order, o.order, N) == 0;
+            }
+        };
+
+        template <int N>
+        struct CoarseSimplexHash
+        {
+            std::uint64_t operator()(const CoarseSimplex<N> &c) const
+            {
+                std::uint64_t h = 0x2545f4914f6cdd1dULL;
+                for (int i = 0; i < N; ++i)
+                    h = mixKey(h ^ static_cast<std::uint32_t>(c.base.c[i]));
+                std::uint64_t order = 0;
+                for (int i = 0; i < N; ++i)
+                    order = order << 4 | c.order[i];
+                return mixKey(h ^ order);
+            }
+        };
+
+        template <int N>
+        CoarseSimplex<N> fromSimplex(const coxeter::Simplex<N> &s)
+        {
+            CoarseSimplex<N> c{};
+            c.base = s.base;
+            for (int j = 0; j < N; ++j)
+            {
+                int bit = 0;
+                while (((s.parts[j] >> bit) & 1u) == 0)
+                    ++bit;
+                c.order[j] = static_cast<std::uint8_t>(bit);
+            }
+            return c;
+        }
+
+        template <class T>
+        void sortUnique(std::vector<T> &v)
+        {
+            std::sort(v.begin(), v.end());
+            v.erase(std::unique(v.begin(), v.end()), v.end());
+        }
+
+        // The distinct N-simplex cofaces of the coarse edges, sorted.
+        template <int N>
+        std::vector<CoarseSimplex<N>> coarseSimplices(const std::vector<EdgeKey> &edges, unsigned threads)
+        {
+            std::vector<std::vector<CoarseSimplex<N>>> parts(threads);
+            parallelFor(edges.size(), threads, [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                auto &out = parts[slice];
+                for (std::size_t e = begin; e < end; ++e)
+                    coxeter::forEachFullCoface<N>(coxeter::unpackEdgeKey<N>(edges[e]), [&](const coxeter::Simplex<N> &s) {
+                        out.push_back(fromSimplex<N>(s));
+                    });
+                sortUnique(out);
+            });
+            std::vector<CoarseSimplex<N>> all;
+            for (auto &p : parts)
+                all.insert(all.end(), p.begin(), p.end());
+            sortUnique(all);
+            return all;
+        }
+
+        template <int N>
+        struct FineCrossing
+        {
+            EdgeKey key;
+            double point[N];
+            bool outsideBox;    // an endpoint outside the bounds
+            bool beyondMargin;  // both endpoints more than one coarse simplex outside
+        };
+
+        template <int N>
+        class BatchRun
+        {
+        public:
+            BatchRun(const manifold::ImplicitFunction &function, const coxeter::CoxeterTriangulation &fine,
+                     const BoundsBox &bounds, const BatchOptions &options)
+              : function_(function)
+              , options_(options)
+              , threads_(resolveThreadCount(options.threads))
+              , local_(makeSubdivisionTemplate<N>(options.k))
+              , map_(fine.latticeMap<N>())
+            {
+                coxeter::LatticeMap<N> coarse = map_;
+                for (double &m : coarse.matrix)
+                    m *= options.k;
+                double margin[N];
+                coxeter::simplexExtent<N>(coarse, margin);
+                for (int i = 0; i < N; ++i)
+                {
+                    lower_[i] = bounds.lower(i);
+                    upper_[i] = bounds.upper(i);
+                    outerLower_[i] = lower_[i] - margin[i];
+                    outerUpper_[i] = upper_[i] + margin[i];
+                }
+            }
+
+            void run(const TracedManifold &coarse, BatchTriangulation &out)
+            {
+                std::vector<CoarseSimplex<N>> round = coarseSimplices<N>(coarse.edges, threads_);
+                out.statistics.coarseEdges = coarse.edges.size();
+                out.statistics.templateEdges = local_.edges.size();
+                out.fine.dimension = N;
+                for (;;)
+                {
+                    for (const CoarseSimplex<N> &c : round)
+                        processed_.insert(c, 1);
+                    const std::size_t firstNew = out.fine.edges.size();
+                    subdivide(round, out);
+                    if (!options_.closeSurface)
+                        break;
+                    round = uncovered(out.fine.edges, firstNew);
+                    if (round.empty())
+                        break;
+                    ++out.statistics.closureRounds;
+                    out.statistics.closureSimplices += round.size();
+                }
+                out.statistics.coarseSimplices = processed_.size();
+                out.fine.statistics.functionEvaluations = processed_.size() * local_.points.size();
+                sortByKey(out.fine.edges, out.fine.points, N);
+            }
+
+        private:
+            bool outside(const double *x, const double *lo, const double *hi) const
+            {
+                for (int i = 0; i < N; ++i)
+                    if (x[i] < lo[i] || x[i] > hi[i])
+                        return true;
+                return false;
+            }
+
+            // Subdivides the simplices batch by batch; appends the new fine crossings to out.
+            void subdivide(const std::vector<CoarseSimplex<N>> &simplices, BatchTriangulation &out)
+            {
+                const std::size_t batchSize = std::max<std::size_t>(1, options_.batchSize);
+                for (std::size_t first = 0; first < simplices.size(); first += batchSize)
+                {
+                    const std::size_t last = std::min(simplices.size(), first + batchSize);
+                    ++out.statistics.batches;
+                    std::vector<std::vector<FineCrossing<N>>> found(threads_);
+                    // A coarse simplex is a lot of work (every template point evaluated): small grain.
+                    parallelFor(
+                        last - first, threads_,
+                        [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                            subdivideSlice(simplices, first + begin, first + end, found[slice]);
+                        },
+                        4);
+                    out.statistics.fineEdgesTested += (last - first) * local_.edges.size();
+                    // Edges on faces shared by two coarse simplices come twice, with equal points.
+                    for (const auto &slice : found)
+                        for (const FineCrossing<N> &x : slice)
+                            if (kept_.insert(x.key, x.beyondMargin ? 2 : 1))
+                            {
+                                out.fine.edges.push_back(x.key);
+                                out.fine.points.insert(out.fine.points.end(), x.point, x.point + N);
+                                out.fine.leavesBounds = out.fine.leavesBounds || x.outsideBox;
+                                if (x.beyondMargin)
+                                    ++out.fine.statistics.edgesBeyondBounds;
+                            }
+                }
+                out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
+            }
+
+            void subdivideSlice(const std::vector<CoarseSimplex<N>> &simplices, std::size_t begin, std::size_t end,
+                                std::vector<FineCrossing<N>> &found) const
+            {
+                const std::size_t points = local_.points.size();
+                std::vector<double> coordinates(points * N);
+                std::vector<double> values(points);
+                std::vector<coxeter::Vertex<N>> vertices(points);
+                for (std::size_t s = begin; s < end; ++s)
+                {
+                    const CoarseSimplex<N> &c = simplices[s];
+                    for (std::size_t p = 0; p < points; ++p)
+                    {
+                        vertices[p] = toFine<N>(local_.points[p], c.base, c.order, local_.k);
+                        coxeter::cartesian<N>(map_, vertices[p], coordinates.data() + p * N);
+                    }
+                    function_.values(coordinates.data(), points, values.data());
+                    for (const auto &e : local_.edges)
+                    {
+                        const double f0 = values[e.from], f1 = values[e.to];
+                        if (!crosses(f0, f1))
+                            continue;
+                        FineCrossing<N> x{};
+                        x.key = coxeter::packEdgeKeyOrThrow<N>(
+                            coxeter::Edge<N>{vertices[e.from], toFineMask<N>(e.mask, c.order)});
+                        const double *x0 = coordinates.data() + e.from * N;
+                        const double *x1 = coordinates.data() + e.to * N;
+                        crossingPoint<N>(x0, x1, f0, f1, x.point);
+                        x.outsideBox = outside(x0, lower_, upper_) || outside(x1, lower_, upper_);
+                        x.beyondMargin = outside(x0, outerLower_, outerUpper_) && outside(x1, outerLower_, outerUpper_);
+                        found.push_back(x);
+                    }
+                }
+            }
+
+            // The coarse simplices, not yet subdivided, that hold a fine 2-simplex coface of one
+            // of the fine edges from index firstNew on (sorted, distinct).
+            std::vector<CoarseSimplex<N>> uncovered(const std::vector<EdgeKey> &edges, std::size_t firstNew) const
+            {
+                const std::int64_t d = 3 * static_cast<std::int64_t>(local_.k);
+                std::vector<std::vector<CoarseSimplex<N>>> found(threads_);
+                parallelFor(edges.size() - firstNew, threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                    for (std::size_t i = firstNew + begin; i < firstNew + end; ++i)
+                    {
+                        if (*kept_.find(edges[i]) == 2)  // beyond the bounds margin: not followed
+                            continue;
+                        const coxeter::Edge<N> e = coxeter::unpackEdgeKey<N>(edges[i]);
+                        coxeter::forEachTriangleCoface<N>(e, [&](const coxeter::Simplex<N> &t) {
+                            std::int64_t sum[N];
+                            for (int j = 0; j < N; ++j)
+                                sum[j] = 0;
+                            for (int v = 0; v < 3; ++v)
+                            {
+                                const coxeter::Vertex<N> u = coxeter::vertexOf<N>(t, v);
+                                for (int j = 0; j < N; ++j)
+                                    sum[j] += u.c[j];
+                            }
+                            coxeter::Simplex<N> face{};
+                            coxeter::locateExact<N>(sum, d, face);
+                            bool covered = false;
+                            CoarseSimplex<N> first{};
+                            bool haveFirst = false;
+                            coxeter::forEachFullCoface<N>(face, [&](const coxeter::Simplex<N> &c) {
+                                const CoarseSimplex<N> candidate = fromSimplex<N>(c);
+                                covered = covered || processed_.find(candidate) != nullptr;
+                                if (!haveFirst || candidate < first)
+                                    first = candidate;
+                                haveFirst = true;
+                            });
+                            if (!covered)
+                                found[slice].push_back(first);
+                        });
+                    }
+                });
+                std::vector<CoarseSimplex<N>> all;
+                for (auto &f : found)
+                    all.insert(all.end(), f.begin(), f.end());
+                sortUnique(all);
+                return all;
+            }
+
+            const manifold::ImplicitFunction &function_;
+            BatchOptions options_;
+            unsigned threads_;
+            SubdivisionTemplate<N> local_;
+            coxeter::LatticeMap<N> map_;
+            double lower_[N], upper_[N], outerLower_[N], outerUpper_[N];
+            KeyTable<std::uint8_t, CoarseSimplex<N>, CoarseSimplexHash<N>> processed_;
+            KeyTable<std::uint8_t> kept_;  // fine edges found: 1, or 2 when beyond the margin
+        };
+
+        template <int N>
+        BatchTriangulation run(const manifold::ImplicitFunction &function, const coxeter::CoxeterTriangulation &fine,
+                               const Eigen::MatrixXd &seeds, const BoundsBox &bounds, const TracingOptions &tracing,
+                               const BatchOptions &options)
+        {
+            const auto start = std::chrono::steady_clock::now();
+            BatchRun<N> batch(function, fine, bounds, options);
+            const coxeter::CoxeterTriangulation coarseTriangulation(fine.matrix() * static_cast<double>(options.k),
+                                                                    fine.offset());
+            BatchTriangulation out;
+            out.coarse = traceManifold(function, coarseTriangulation, seeds, bounds, tracing);
+            out.fine.statistics.seeds = out.coarse.statistics.seeds;
+            out.fine.statistics.seedsLocated = out.coarse.statistics.seedsLocated;
+            out.fine.truncated = out.coarse.truncated;
+            batch.run(out.coarse, out);
+            out.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+            out.fine.statistics.seconds = out.statistics.seconds;
+            return out;
+        }
+    }  // namespace
+
+    BatchTriangulation batchTriangulate(const manifold::ImplicitFunction &function,
+                                        const coxeter::CoxeterTriangulation &fineTriangulation,
+                                        const Eigen::MatrixXd &seeds, const BoundsBox &bounds,
+                                        const TracingOptions &tracing, const BatchOptions &batch)
+    {
+        if (batch.k < 1)
+            throw std::invalid_argument("batchTriangulate: k is " + std::to_string(batch.k) +
+                                        "; expected a positive subdivision factor");
+        return coxeter::dispatchDimension(fineTriangulation.dimension(), [&](auto n) {
+            constexpr int N = decltype(n)::value;
+            return run<N>(function, fineTriangulation, seeds, bounds, tracing, batch);
+        });
+    }
+}  // namespace ompl_infeas::tracing

@@ -1,0 +1,65 @@
+#ifndef OMPL_INFEAS_TRACING_BATCH_TRIANGULATION_H
+#define OMPL_INFEAS_TRACING_BATCH_TRIANGULATION_H
+
+#include <cstddef>
+
+#include "ompl_infeas/tracing/manifold_tracer.h"
+
+namespace ompl_infeas::tracing
+{
+    /// \brief Settings of batch triangulation.
+    struct BatchOptions
+    {
+        /// \brief Subdivision factor: trace at lambda * k, subdivide each coarse simplex k times.
+        int k{4};
+        /// \brief Coarse N-simplices per batch; the result does not depend on it (memory does).
+        std::size_t batchSize{4096};
+        /// \brief Worker threads (0 = all); the result does not depend on it.
+        unsigned threads{0};
+        /// \brief Close the fine surface: where a fine 2-simplex at a found fine edge lies in a
+        /// coarse simplex not yet subdivided (the surface crosses it without any coarse edge
+        /// changing sign), subdivide that simplex too, and repeat until none is left (except
+        /// more than one coarse simplex outside the bounds). Then every found fine edge has all
+        /// its fine 2-simplex cofaces inside subdivided coarse simplices.
+        bool closeSurface{true};
+    };
+
+    /// \brief Counts of what batch triangulation did.
+    struct BatchStatistics
+    {
+        std::size_t coarseEdges{0};
+        /// \brief Distinct N-simplex cofaces of the coarse intersecting edges.
+        std::size_t coarseSimplices{0};
+        std::size_t batches{0};
+        /// \brief Fine edges of the template per coarse simplex, and tested in all.
+        std::size_t templateEdges{0};
+        std::size_t fineEdgesTested{0};
+        /// \brief Closure rounds run, and the coarse simplices they added.
+        std::size_t closureRounds{0};
+        std::size_t closureSimplices{0};
+        double seconds{0.0};
+    };
+
+    /// \brief The fine surface, and the coarse trace it was refined from.
+    struct BatchTriangulation
+    {
+        /// \brief Intersecting fine edges (keys of the fine triangulation), sorted, with points.
+        TracedManifold fine;
+        /// \brief The coarse trace at scale lambda * k.
+        TracedManifold coarse;
+        BatchStatistics statistics;
+    };
+
+    /// \brief Traces M = 0 on \e fineTriangulation.coarsened(k), takes the N-simplex cofaces of
+    /// the intersecting coarse edges, deduplicates them, and subdivides them, batch by batch,
+    /// into \e fineTriangulation through the local template; keeps the fine edges that cross
+    /// M = 0 (same sign rule and interpolation as traceManifold). A fine surface piece inside a
+    /// coarse simplex none of whose coarse edges crosses is found by the closure rounds
+    /// (BatchOptions::closeSurface), not by the coarse trace (facts.md).
+    BatchTriangulation batchTriangulate(const manifold::ImplicitFunction &function,
+                                        const coxeter::CoxeterTriangulation &fineTriangulation,
+                                        const Eigen::MatrixXd &seeds, const BoundsBox &bounds,
+                                        const TracingOptions &tracing = {}, const BatchOptions &batch = {});
+}  // namespace ompl_infeas::tracing
+
+#endif
