@@ -201,3 +201,35 @@ TEST_CASE("tracing rejects inputs of the wrong shape with a clear error", "[trac
     CHECK(traced.statistics.seedsLocated == 0);
     CHECK(traced.edges.empty());
 }
+
+TEMPLATE_TEST_CASE("tracing works up to N = 8 (beyond GUDHI's tested range)", "[tracing]",
+                   (std::integral_constant<int, 7>), (std::integral_constant<int, 8>))
+{
+    constexpr int N = TestType::value;
+    const manifold::SphereFunction sphere(Eigen::VectorXd::Constant(N, 0.01), 1.0);
+    const Eigen::MatrixXd seeds = raySeeds(sphere, 2, 3.0, 70 + N);
+    const auto tri = CoxeterTriangulation::coxeter(N, N == 7 ? 1.1 : 0.8, randomOffset(N, 71));
+    const auto traced = tracing::traceManifold(sphere, tri, seeds, box(N, 100.0));
+    REQUIRE(traced.edges.size() > 100);
+    CHECK_FALSE(traced.leavesBounds);
+    // Every point lies on its edge, between two vertices of opposite sign, near the sphere.
+    const coxeter::LatticeMap<N> map = tri.latticeMap<N>();
+    for (std::size_t k = 0; k < traced.edges.size(); ++k)
+    {
+        const coxeter::Edge<N> e = coxeter::unpackEdgeKey<N>(traced.edges[k]);
+        double x0[N], x1[N], f0 = 0.0, f1 = 0.0;
+        coxeter::cartesian<N>(map, e.base, x0);
+        coxeter::cartesian<N>(map, coxeter::edgeEnd<N>(e), x1);
+        sphere.values(x0, 1, &f0);
+        sphere.values(x1, 1, &f1);
+        REQUIRE(((f0 <= 0.0 && f1 >= 0.0) || (f0 >= 0.0 && f1 <= 0.0)));
+        // The point is on the segment, so within one edge length of the sphere it crosses.
+        double r2 = 0.0, length2 = 0.0;
+        for (int i = 0; i < N; ++i)
+        {
+            r2 += (traced.points[k * N + i] - 0.01) * (traced.points[k * N + i] - 0.01);
+            length2 += (x1[i] - x0[i]) * (x1[i] - x0[i]);
+        }
+        REQUIRE(std::abs(std::sqrt(r2) - 1.0) <= std::sqrt(length2) + 1e-12);
+    }
+}
