@@ -82,26 +82,7 @@ namespace ompl_infeas::coxeter
             z[i] = y - f;
         }
         z[N] = 0.0;
-        // Insertion sort of the indices by decreasing z (N <= 8: no heap, no recursion).
-        std::uint8_t order[N + 1];
-        for (int i = 0; i <= N; ++i)
-        {
-            int k = i;
-            while (k > 0 && z[order[k - 1]] < z[i])
-            {
-                order[k] = order[k - 1];
-                --k;
-            }
-            order[k] = static_cast<std::uint8_t>(i);
-        }
-        out.dim = 0;
-        out.parts[0] = static_cast<PartMask>(1u << order[0]);
-        for (int i = 1; i <= N; ++i)
-        {
-            if (z[order[i - 1]] > z[order[i]] + kLocateTolerance)
-                out.parts[++out.dim] = 0;
-            out.parts[out.dim] = static_cast<PartMask>(out.parts[out.dim] | (1u << order[i]));
-        }
+        partitionByFraction<N, double>(z, kLocateTolerance, out);
         // z_N = 0 is the smallest fractional part, so N's part is already last: canonical.
         return true;
     }

@@ -30,25 +30,7 @@ namespace ompl_infeas::coxeter
             r[i] = rem;
         }
         r[N] = 0;
-        std::uint8_t order[N + 1];
-        for (int i = 0; i <= N; ++i)
-        {
-            int k = i;
-            while (k > 0 && r[order[k - 1]] < r[i])
-            {
-                order[k] = order[k - 1];
-                --k;
-            }
-            order[k] = static_cast<std::uint8_t>(i);
-        }
-        out.dim = 0;
-        out.parts[0] = static_cast<PartMask>(1u << order[0]);
-        for (int i = 1; i <= N; ++i)
-        {
-            if (r[order[i - 1]] > r[order[i]])
-                out.parts[++out.dim] = 0;
-            out.parts[out.dim] = static_cast<PartMask>(out.parts[out.dim] | (1u << order[i]));
-        }
+        partitionByFraction<N, std::int64_t>(r, 0, out);
     }
 }  // namespace ompl_infeas::coxeter
 

@@ -152,6 +152,35 @@ namespace ompl_infeas::coxeter
         for (int p = 0; p <= s.dim; ++p)
             s.parts[p] = rotated[p];
     }
+    /// \brief The ordered partition of a point with fractional parts z[0..N] (z[N] = 0, the
+    /// smallest): indices by decreasing z, a new part wherever z drops by more than
+    /// \e tolerance. Shared by the float and the exact locate, which differ only in the number
+    /// type of z. Leaves the base alone; the part holding N comes out last (canonical).
+    template <int N, class T>
+    OMPL_INFEAS_HD inline void partitionByFraction(const T *z, T tolerance, Simplex<N> &out)
+    {
+        // Insertion sort of the indices (N <= 8: no heap, no recursion); stable, so N, inserted
+        // last, ends after every index tied with it.
+        std::uint8_t order[N + 1];
+        for (int i = 0; i <= N; ++i)
+        {
+            int k = i;
+            while (k > 0 && z[order[k - 1]] < z[i])
+            {
+                order[k] = order[k - 1];
+                --k;
+            }
+            order[k] = static_cast<std::uint8_t>(i);
+        }
+        out.dim = 0;
+        out.parts[0] = static_cast<PartMask>(1u << order[0]);
+        for (int i = 1; i <= N; ++i)
+        {
+            if (z[order[i - 1]] > z[order[i]] + tolerance)
+                out.parts[++out.dim] = 0;
+            out.parts[out.dim] = static_cast<PartMask>(out.parts[out.dim] | (1u << order[i]));
+        }
+    }
 }  // namespace ompl_infeas::coxeter
 
 #endif

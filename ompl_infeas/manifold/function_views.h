@@ -32,15 +32,21 @@ namespace ompl_infeas::manifold
         double bias;
     };
 
-    OMPL_INFEAS_HD inline double evaluate(const SphereView &f, const double *q)
+    /// \brief |q - x|^2 over n coordinates.
+    OMPL_INFEAS_HD inline double squaredDistance(const double *q, const double *x, int n)
     {
         double d2 = 0.0;
-        for (int i = 0; i < f.dimension; ++i)
+        for (int i = 0; i < n; ++i)
         {
-            const double d = q[i] - f.centre[i];
+            const double d = q[i] - x[i];
             d2 += d * d;
         }
-        return d2 - f.radiusSquared;
+        return d2;
+    }
+
+    OMPL_INFEAS_HD inline double evaluate(const SphereView &f, const double *q)
+    {
+        return squaredDistance(q, f.centre, f.dimension) - f.radiusSquared;
     }
 
     /// \brief Value and gradient (2 (q - c)) of the sphere function.
@@ -57,13 +63,7 @@ namespace ompl_infeas::manifold
         for (int s = 0; s < f.count; ++s)
         {
             const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
-            double d2 = 0.0;
-            for (int i = 0; i < f.dimension; ++i)
-            {
-                const double d = q[i] - x[i];
-                d2 += d * d;
-            }
-            sum += f.coefficients[s] * exp(-f.gamma * d2);
+            sum += f.coefficients[s] * exp(-f.gamma * squaredDistance(q, x, f.dimension));
         }
         return sum;
     }
@@ -77,13 +77,7 @@ namespace ompl_infeas::manifold
         for (int s = 0; s < f.count; ++s)
         {
             const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
-            double d2 = 0.0;
-            for (int i = 0; i < f.dimension; ++i)
-            {
-                const double d = q[i] - x[i];
-                d2 += d * d;
-            }
-            const double term = f.coefficients[s] * exp(-f.gamma * d2);
+            const double term = f.coefficients[s] * exp(-f.gamma * squaredDistance(q, x, f.dimension));
             sum += term;
             for (int i = 0; i < f.dimension; ++i)
                 gradient[i] += -2.0 * f.gamma * term * (q[i] - x[i]);

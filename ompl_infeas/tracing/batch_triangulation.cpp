@@ -12,6 +12,7 @@
 #include "ompl_infeas/coxeter/edge_key_check.h"
 #include "ompl_infeas/coxeter/locate_exact.h"
 #include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/tracing/bounds_test.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
 #include "ompl_infeas/tracing/sort_by_key.h"
@@ -120,19 +121,8 @@ namespace ompl_infeas::tracing
               , threads_(resolveThreadCount(options.threads))
               , local_(makeSubdivisionTemplate<N>(options.k))
               , map_(fine.latticeMap<N>())
+              , bounds_(bounds, coarseMap(map_, options.k))
             {
-                coxeter::LatticeMap<N> coarse = map_;
-                for (double &m : coarse.matrix)
-                    m *= options.k;
-                double margin[N];
-                coxeter::simplexExtent<N>(coarse, margin);
-                for (int i = 0; i < N; ++i)
-                {
-                    lower_[i] = bounds.lower(i);
-                    upper_[i] = bounds.upper(i);
-                    outerLower_[i] = lower_[i] - margin[i];
-                    outerUpper_[i] = upper_[i] + margin[i];
-                }
             }
 
             void run(const TracedManifold &coarse, BatchTriangulation &out)
@@ -161,12 +151,12 @@ namespace ompl_infeas::tracing
             }
 
         private:
-            bool outside(const double *x, const double *lo, const double *hi) const
+            // Tracing's margin is one coarse simplex.
+            static coxeter::LatticeMap<N> coarseMap(coxeter::LatticeMap<N> fine, int k)
             {
-                for (int i = 0; i < N; ++i)
-                    if (x[i] < lo[i] || x[i] > hi[i])
-                        return true;
-                return false;
+                for (double &m : fine.matrix)
+                    m *= k;
+                return fine;
             }
 
             // Subdivides the simplices batch by batch; appends the new fine crossings to out.
@@ -228,8 +218,8 @@ namespace ompl_infeas::tracing
                         const double *x0 = coordinates.data() + e.from * N;
                         const double *x1 = coordinates.data() + e.to * N;
                         crossingPoint<N>(x0, x1, f0, f1, x.point);
-                        x.outsideBox = outside(x0, lower_, upper_) || outside(x1, lower_, upper_);
-                        x.beyondMargin = outside(x0, outerLower_, outerUpper_) && outside(x1, outerLower_, outerUpper_);
+                        x.outsideBox = bounds_.reachesOutside(x0, x1);
+                        x.beyondMargin = bounds_.beyondMargin(x0, x1);
                         found.push_back(x);
                     }
                 }
@@ -286,7 +276,7 @@ namespace ompl_infeas::tracing
             unsigned threads_;
             SubdivisionTemplate<N> local_;
             coxeter::LatticeMap<N> map_;
-            double lower_[N], upper_[N], outerLower_[N], outerUpper_[N];
+            BoundsTest<N> bounds_;
             KeyTable<std::uint8_t, CoarseSimplex<N>, CoarseSimplexHash<N>> processed_;
             KeyTable<std::uint8_t> kept_;  // fine edges found: 1, or 2 when beyond the margin
         };

@@ -11,6 +11,7 @@
 #include "ompl_infeas/coxeter/edge_key_check.h"
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/tracing/bounds_test.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
 #include "ompl_infeas/tracing/sort_by_key.h"
@@ -69,16 +70,8 @@ namespace ompl_infeas::tracing
               , map_(triangulation.latticeMap<N>())
               , options_(options)
               , threads_(resolveThreadCount(options.threads))
+              , bounds_(bounds, map_)
             {
-                double margin[N];
-                coxeter::simplexExtent<N>(map_, margin);
-                for (int i = 0; i < N; ++i)
-                {
-                    lower_[i] = bounds.lower(i);
-                    upper_[i] = bounds.upper(i);
-                    outerLower_[i] = lower_[i] - margin[i];
-                    outerUpper_[i] = upper_[i] + margin[i];
-                }
             }
 
             TracedManifold run(const Eigen::MatrixXd &seeds)
@@ -116,14 +109,6 @@ namespace ompl_infeas::tracing
             }
 
         private:
-            bool outside(const double *x, const double *lo, const double *hi) const
-            {
-                for (int i = 0; i < N; ++i)
-                    if (x[i] < lo[i] || x[i] > hi[i])
-                        return true;
-                return false;
-            }
-
             // The untested edges of the 2-simplex cofaces of the frontier, possibly repeated.
             std::vector<EdgeKey> expand(const std::vector<EdgeKey> &frontier) const
             {
@@ -235,9 +220,8 @@ namespace ompl_infeas::tracing
                         crossingPoint<N>(x0, x1, f0, f1, x.point);
                         if (options_.refinePoints && f0 != f1)
                             refine(x0, f0, x1, f1, x.point);
-                        x.outsideBox = outside(x0, lower_, upper_) || outside(x1, lower_, upper_);
-                        x.beyondMargin =
-                            outside(x0, outerLower_, outerUpper_) && outside(x1, outerLower_, outerUpper_);
+                        x.outsideBox = bounds_.reachesOutside(x0, x1);
+                        x.beyondMargin = bounds_.beyondMargin(x0, x1);
                         crossings[slice].push_back(x);
                     }
                 });
@@ -270,7 +254,7 @@ namespace ompl_infeas::tracing
             coxeter::LatticeMap<N> map_;
             TracingOptions options_;
             unsigned threads_;
-            double lower_[N], upper_[N], outerLower_[N], outerUpper_[N];
+            BoundsTest<N> bounds_;
             KeyTable<double> vertexValues_;
             KeyTable<std::uint8_t> tested_;
             TracedManifold result_;
