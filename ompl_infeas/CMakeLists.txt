@@ -25,7 +25,11 @@ add_library(ompl_infeas
   tracing/manifold_tracer.cpp
   tracing/sort_by_key.cpp
   tracing/subdivision_template.cpp
-  tracing/batch_triangulation.cpp)
+  tracing/batch_triangulation.cpp
+  scene/robot_loader.cpp
+  scene/scene_loader.cpp
+  scene/scene_checker.cpp
+  scene/ompl_setup.cpp)
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp)

@@ -28,6 +28,17 @@ ompl_infeas_add_catch_test(tracing_tests SOURCES
   unit/test_batch_triangulation.cpp
   LIBS GUDHI::GUDHI)
 
+# Robots, scenes and collision checking (FCL is the oracle for the primitive tests).
+ompl_infeas_add_catch_test(scene_tests SOURCES
+  scene/test_primitives_fcl.cpp
+  scene/test_scene_loader.cpp
+  scene/test_kinematics.cpp
+  scene/test_shipped_scenes.cpp
+  LIBS fcl)
+target_compile_definitions(scene_tests PRIVATE
+  OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  OMPL_INFEAS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
+
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp LIBS ompl_infeas_kernels)

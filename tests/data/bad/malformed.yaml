@@ -1,0 +1,3 @@
+name: malformed
+robot: {urdf: ../../../scenes/robots/point2d/point2d.urdf
+start: [0, 0]

@@ -1,0 +1,5 @@
+robot:
+  urdf: ../../../scenes/robots/point2d/point2d.urdf
+  active_joints: [x, elbow]
+start: [0, 0]
+goal: [0.5, 0.5]

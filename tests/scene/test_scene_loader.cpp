@@ -1,0 +1,79 @@
+// Scene files: the shipped ones load; bad ones fail with the file, field, line and expectation.
+#include <string>
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include "ompl_infeas/scene/scene.h"
+
+using namespace ompl_infeas::scene;
+using Catch::Matchers::ContainsSubstring;
+
+namespace
+{
+    const std::string sceneDir = OMPL_INFEAS_SCENE_DIR;
+    const std::string badDir = OMPL_INFEAS_TEST_DATA_DIR "/bad/";
+
+    std::string errorOf(const std::string &file)
+    {
+        try
+        {
+            loadScene(badDir + file);
+        }
+        catch (const SceneError &e)
+        {
+            return e.what();
+        }
+        return "(no error)";
+    }
+}  // namespace
+
+TEST_CASE("the point robot scene loads with its joints, sphere, walls and limits", "[scene]")
+{
+    const Scene s = loadScene(sceneDir + "/point2d_enclosed_goal.yaml");
+    CHECK(s.name == "point2d_enclosed_goal");
+    CHECK(s.expect == Expectation::Infeasible);
+    REQUIRE(s.dimension() == 2);
+    CHECK(s.robot.jointNames == std::vector<std::string>{"x", "y"});
+    CHECK(s.robot.lower == std::vector<double>{-1, -1});
+    CHECK(s.robot.upper == std::vector<double>{1, 1});
+    REQUIRE(s.robot.spheres.size() == 1);
+    CHECK(s.robot.spheres[0].radius == 0.05);
+    REQUIRE(s.obstacles.size() == 4);
+    CHECK(s.obstacleNames[0] == "wall_south");
+    CHECK(s.obstacles[0].type == kBox);
+    CHECK(s.obstacles[0].size[0] == 0.25);  // half of the 0.5 edge
+    CHECK(s.obstacles[0].pose.t[1] == 0.175);
+    CHECK(s.start == std::vector<double>{-0.6, -0.6});
+    CHECK_FALSE(s.description.empty());
+}
+
+TEST_CASE("bad scene files give errors naming file, field, line and expectation", "[scene][errors]")
+{
+    CHECK_THAT(errorOf("malformed.yaml"), ContainsSubstring("malformed.yaml:") && ContainsSubstring("not valid YAML"));
+    CHECK_THAT(errorOf("unknown_obstacle.yaml"),
+               ContainsSubstring("unknown_obstacle.yaml:5:") && ContainsSubstring("obstacles[1].type") &&
+                   ContainsSubstring("expected box, cylinder or sphere, got 'cone'"));
+    CHECK_THAT(errorOf("missing_urdf.yaml"),
+               ContainsSubstring("missing_urdf.yaml:2:") && ContainsSubstring("robot.urdf") &&
+                   ContainsSubstring("not found"));
+    CHECK_THAT(errorOf("mesh_only.yaml"), ContainsSubstring("mesh_only.yaml") && ContainsSubstring("robot.spheres") &&
+                                              ContainsSubstring("no collision spheres"));
+    CHECK_THAT(errorOf("wrong_length.yaml"), ContainsSubstring("wrong_length.yaml:3:") &&
+                                                 ContainsSubstring("'start'") &&
+                                                 ContainsSubstring("expected 2 numbers, got 3"));
+    CHECK_THAT(errorOf("start_outside_limits.yaml"),
+               ContainsSubstring("start_outside_limits.yaml:3:") && ContainsSubstring("start[1]") &&
+                   ContainsSubstring("outside its limits"));
+    CHECK_THAT(errorOf("unknown_joint.yaml"), ContainsSubstring("unknown_joint.yaml:3:") &&
+                                                  ContainsSubstring("robot.active_joints[1]") &&
+                                                  ContainsSubstring("no joint named 'elbow'"));
+    CHECK_THAT(errorOf("not_a_number.yaml"),
+               ContainsSubstring("not_a_number.yaml:3:") && ContainsSubstring("start[1]") &&
+                   ContainsSubstring("expected a number, got 'zero'"));
+    CHECK_THAT(errorOf("unlisted_joint.yaml"),
+               ContainsSubstring("joint 'joint3' is movable but neither in active_joints nor in fixed_joints"));
+    CHECK_THAT(errorOf("misspelt_field.yaml"), ContainsSubstring("misspelt_field.yaml:3:") &&
+                                                   ContainsSubstring("field 'obstacle': unknown field"));
+    CHECK_THAT(errorOf("no_such_scene.yaml"), ContainsSubstring("no_such_scene.yaml: scene file not found"));
+}
