@@ -11,6 +11,12 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
+# Installed binaries find libompl_infeas beside them and OMPL where it was found (our cached
+# build lives outside the system's library paths).
+include(GNUInstallDirs)
+set(CMAKE_INSTALL_RPATH "$ORIGIN/../${CMAKE_INSTALL_LIBDIR}")
+set(CMAKE_INSTALL_RPATH_USE_LINK_PATH ON)
+
 option(BUILD_SHARED_LIBS "Build libompl_infeas as a shared library" ON)
 option(OMPL_INFEAS_BUILD_TESTS "Build the test suite" ON)
 option(OMPL_INFEAS_BUILD_BENCHMARKS "Build the benchmarks (need FCL)" ON)

@@ -28,3 +28,8 @@ if(NOT run_output MATCHES "ompl_infeas ${EXPECT_VERSION} with OMPL 1\\.")
   message(FATAL_ERROR "downstream program printed:\n${run_output}")
 endif()
 message(STATUS "${run_output}")
+# The installed tool must run from the install tree (it finds its library and OMPL itself).
+run("${prefix}/bin/ompl_infeas" --version)
+if(NOT run_output MATCHES "^ompl_infeas ${EXPECT_VERSION}\n")
+  message(FATAL_ERROR "installed ompl_infeas --version printed:\n${run_output}")
+endif()
