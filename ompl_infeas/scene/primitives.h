@@ -22,15 +22,28 @@ namespace ompl_infeas::scene
     };
 
     /// \brief An obstacle: its pose (obstacle frame to world, the frame centred on the shape,
-    /// cylinder axis along z) and its size: box half extents; cylinder radius and half length;
-    /// sphere radius.
+    /// cylinder axis along z), its size (box half extents; cylinder radius and half length;
+    /// sphere radius) and the radius of a ball about its centre that holds it (boundingRadius),
+    /// which lets most far-away spheres be rejected with one distance test.
     template <class Real>
     struct Obstacle
     {
         int type;
         RigidTransform<Real> pose;
         Real size[3];
+        Real bound;
     };
+
+    /// \brief The radius of the smallest ball about the obstacle's centre that holds it.
+    template <class Real>
+    OMPL_INFEAS_HD inline Real boundingRadius(int type, const Real *size)
+    {
+        if (type == kBox)
+            return sqrt(size[0] * size[0] + size[1] * size[1] + size[2] * size[2]);
+        if (type == kCylinder)
+            return sqrt(size[0] * size[0] + size[1] * size[1]);
+        return size[0];
+    }
 
     /// \brief The sphere centre in the obstacle frame, folded into the first octant.
     template <class Real>
@@ -46,6 +59,11 @@ namespace ompl_infeas::scene
     template <class Real>
     OMPL_INFEAS_HD inline bool sphereCollides(const Obstacle<Real> &o, const Real *centre, Real radius)
     {
+        // Beyond the bounding ball grown by the radius: certainly apart (the ball holds the shape).
+        const Real dx = centre[0] - o.pose.t[0], dy = centre[1] - o.pose.t[1], dz = centre[2] - o.pose.t[2];
+        const Real reachBound = radius + o.bound;
+        if (dx * dx + dy * dy + dz * dz > reachBound * reachBound)
+            return false;
         Real p[3];
         foldedCentre(o, centre, p);
         if (o.type == kBox)

@@ -115,6 +115,7 @@ namespace ompl_infeas::scene
                 else
                     f.fail(o["type"], field + ".type", "expected box, cylinder or sphere, got '" + type + "'");
                 shape.pose = readPose(o, field, f);
+                shape.bound = boundingRadius(shape.type, shape.size);
                 scene.obstacleNames.push_back(o["name"] ? f.text(o["name"], field + ".name") : field);
                 scene.obstacles.push_back(shape);
             }

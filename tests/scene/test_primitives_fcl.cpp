@@ -44,6 +44,7 @@ namespace
         p.obstacle.pose = randomPose(rng);
         for (double &s : p.obstacle.size)
             s = 0.05 + u(rng);
+        p.obstacle.bound = boundingRadius(type, p.obstacle.size);
         p.radius = 0.02 + 0.5 * u(rng);
         double local[3];
         for (int i = 0; i < 3; ++i)
@@ -142,7 +143,7 @@ TEST_CASE("sphere vs sphere agrees with FCL on 1e5 random pairs", "[scene][fcl]"
 
 TEST_CASE("touching counts as collision, and margins are exact in each box region", "[scene]")
 {
-    Obstacle<double> box{kBox, identityTransform<double>(), {1.0, 2.0, 3.0}};
+    Obstacle<double> box{kBox, identityTransform<double>(), {1.0, 2.0, 3.0}, std::sqrt(14.0)};
     const double face[3] = {1.5, 0.0, 0.0}, edge[3] = {1.3, 2.4, 0.0}, vertex[3] = {2.0, 3.0, 4.0};
     CHECK(sphereCollides(box, face, 0.5));          // exactly touching the face
     CHECK_FALSE(sphereCollides(box, face, 0.4999));
@@ -152,7 +153,7 @@ TEST_CASE("touching counts as collision, and margins are exact in each box regio
     CHECK(std::abs(sphereMargin(box, vertex, 1.0) - (std::sqrt(3.0) - 1.0)) < 1e-15);
     const double inside[3] = {0.8, 0.0, 0.0};
     CHECK(std::abs(sphereMargin(box, inside, 0.1) - (-0.2 - 0.1)) < 1e-15);  // depth 0.2 below the face
-    Obstacle<double> cylinder{kCylinder, identityTransform<double>(), {1.0, 1.0, 0.0}};
+    Obstacle<double> cylinder{kCylinder, identityTransform<double>(), {1.0, 1.0, 0.0}, std::sqrt(2.0)};
     const double ring[3] = {1.3, 0.0, 1.4};  // 0.3 beyond the side, 0.4 above the cap
     CHECK(std::abs(sphereMargin(cylinder, ring, 0.5)) < 1e-15);
     CHECK(sphereCollides(cylinder, ring, 0.5));
