@@ -48,6 +48,22 @@ TEST_CASE("the point robot scene loads with its joints, sphere, walls and limits
     CHECK_FALSE(s.description.empty());
 }
 
+TEST_CASE("the example scene of the scene-format issue loads as written", "[scene]")
+{
+    const Scene s = loadScene(OMPL_INFEAS_TEST_DATA_DIR "/issue_example.yaml");
+    CHECK(s.name == "ur5_6dof_bottle");
+    REQUIRE(s.dimension() == 5);
+    CHECK(s.robot.lower[0] == -3.1416);              // overridden
+    CHECK(s.robot.upper[1] == 6.283185307179586);    // from the URDF
+    REQUIRE(s.obstacles.size() == 3);
+    CHECK(s.obstacles[1].type == kCylinder);
+    CHECK(s.obstacles[1].size[0] == 0.04);
+    CHECK(s.obstacles[1].size[1] == 0.3);
+    CHECK(s.obstacles[2].type == kSphere);
+    CHECK(s.obstacles[1].pose.r[0] == 1.0);  // quat (0, 0, 0, 1): identity
+    CHECK(s.goal == std::vector<double>{1.2, -0.8, 1.1, -0.3, 0.6});
+}
+
 TEST_CASE("bad scene files give errors naming file, field, line and expectation", "[scene][errors]")
 {
     CHECK_THAT(errorOf("malformed.yaml"), ContainsSubstring("malformed.yaml:") && ContainsSubstring("not valid YAML"));

@@ -1,0 +1,68 @@
+#include <cmath>
+#include <random>
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+
+#include "ompl_infeas/manifold/implicit_function.h"
+
+using namespace ompl_infeas::manifold;
+using Catch::Matchers::ContainsSubstring;
+
+namespace
+{
+    // Analytic gradients against central differences at random points.
+    void checkGradients(const ImplicitFunction &f, unsigned seed)
+    {
+        const int n = f.dimension();
+        std::mt19937 rng(seed);
+        std::normal_distribution<double> normal(0.0, 0.7);
+        const std::size_t count = 50;
+        std::vector<double> points(count * n), values(count), gradients(count * n), plain(count);
+        for (double &p : points)
+            p = normal(rng);
+        f.valuesAndGradients(points.data(), count, values.data(), gradients.data());
+        f.values(points.data(), count, plain.data());
+        CHECK(values == plain);
+        const double h = 1e-6;
+        for (std::size_t k = 0; k < count; ++k)
+            for (int i = 0; i < n; ++i)
+            {
+                std::vector<double> a(points.begin() + k * n, points.begin() + (k + 1) * n), b = a;
+                a[i] += h;
+                b[i] -= h;
+                double fa = 0.0, fb = 0.0;
+                f.values(a.data(), 1, &fa);
+                f.values(b.data(), 1, &fb);
+                CHECK(std::abs((fa - fb) / (2 * h) - gradients[k * n + i]) < 1e-6 * (1 + std::abs(gradients[k * n + i])));
+            }
+    }
+}  // namespace
+
+TEST_CASE("sphere and RBF values and gradients", "[manifold]")
+{
+    const SphereFunction sphere(Eigen::Vector3d(0.1, -0.2, 0.3), 0.5);
+    CHECK(sphere.value(Eigen::Vector3d(0.1, -0.2, 0.8)) == 0.0);
+    CHECK(sphere.value(Eigen::Vector3d(0.1, -0.2, 0.3)) == -0.25);
+    checkGradients(sphere, 1);
+
+    Eigen::MatrixXd x(3, 4);
+    x << 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 1, 0;
+    const RbfFunction rbf(x, Eigen::Vector3d(1.0, -0.5, 0.25), 2.0, -0.1);
+    CHECK(rbf.supportVectorCount() == 3);
+    // At x_0: 1 + (-0.5) e^{-2} + 0.25 e^{-4} - 0.1.
+    CHECK(std::abs(rbf.value(Eigen::Vector4d::Zero()) - (1.0 - 0.5 * std::exp(-2.0) + 0.25 * std::exp(-4.0) - 0.1)) <
+          1e-15);
+    checkGradients(rbf, 2);
+}
+
+TEST_CASE("implicit functions reject malformed parameters", "[manifold]")
+{
+    CHECK_THROWS_WITH(SphereFunction(Eigen::Vector2d(0, 0), -1.0), ContainsSubstring("radius"));
+    CHECK_THROWS_WITH(RbfFunction(Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(2), 1.0, 0.0),
+                      ContainsSubstring("coefficients has 2 entries; expected one per support vector (3)"));
+    CHECK_THROWS_WITH(RbfFunction(Eigen::MatrixXd::Zero(3, 2), Eigen::VectorXd::Zero(3), 0.0, 0.0),
+                      ContainsSubstring("gamma"));
+    const SphereFunction sphere(Eigen::Vector2d(0, 0), 1.0);
+    CHECK_THROWS_WITH(sphere.value(Eigen::Vector3d(0, 0, 0)), ContainsSubstring("expected 2"));
+}
