@@ -14,6 +14,7 @@
 
 #include <fcl/narrowphase/collision.h>
 
+#include "fcl_conversions.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas::scene;
@@ -36,34 +37,14 @@ namespace
         return t[t.size() / 2];
     }
 
-    fcl::Transform3d fclPose(const RigidTransform<double> &t)
-    {
-        fcl::Transform3d x = fcl::Transform3d::Identity();
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-                x.linear()(i, j) = t.r[3 * i + j];
-            x.translation()(i) = t.t[i];
-        }
-        return x;
-    }
-
     class FclChecker
     {
     public:
         explicit FclChecker(const Scene &scene) : view_(scene.view())
         {
             for (const Obstacle<double> &o : scene.obstacles)
-            {
-                std::shared_ptr<fcl::CollisionGeometryd> g;
-                if (o.type == kBox)
-                    g = std::make_shared<fcl::Boxd>(2 * o.size[0], 2 * o.size[1], 2 * o.size[2]);
-                else if (o.type == kCylinder)
-                    g = std::make_shared<fcl::Cylinderd>(o.size[0], 2 * o.size[1]);
-                else
-                    g = std::make_shared<fcl::Sphered>(o.size[0]);
-                obstacles_.push_back(std::make_unique<fcl::CollisionObjectd>(g, fclPose(o.pose)));
-            }
+                obstacles_.push_back(std::make_unique<fcl::CollisionObjectd>(fcl_conversions::fclShape(o),
+                                                                             fcl_conversions::fclPose(o.pose)));
             for (const RobotSphere<double> &s : scene.robot.spheres)
                 spheres_.push_back(std::make_unique<fcl::CollisionObjectd>(std::make_shared<fcl::Sphered>(s.radius)));
         }

@@ -6,9 +6,12 @@
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/distance.h>
 
+#include "fcl_conversions.h"
 #include "ompl_infeas/scene/primitives.h"
 
 using namespace ompl_infeas::scene;
+using fcl_conversions::fclPose;
+using fcl_conversions::fclShape;
 
 namespace
 {
@@ -60,27 +63,6 @@ namespace
         if (touch && distance > 0.0)
             p.radius = distance;
         return p;
-    }
-
-    std::shared_ptr<fcl::CollisionGeometryd> fclShape(const Obstacle<double> &o)
-    {
-        if (o.type == kBox)
-            return std::make_shared<fcl::Boxd>(2 * o.size[0], 2 * o.size[1], 2 * o.size[2]);
-        if (o.type == kCylinder)
-            return std::make_shared<fcl::Cylinderd>(o.size[0], 2 * o.size[1]);
-        return std::make_shared<fcl::Sphered>(o.size[0]);
-    }
-
-    fcl::Transform3d fclPose(const RigidTransform<double> &t)
-    {
-        fcl::Transform3d x = fcl::Transform3d::Identity();
-        for (int i = 0; i < 3; ++i)
-        {
-            for (int j = 0; j < 3; ++j)
-                x.linear()(i, j) = t.r[3 * i + j];
-            x.translation()(i) = t.t[i];
-        }
-        return x;
     }
 
     void compareWithFcl(int type, const char *name)
