@@ -29,7 +29,9 @@ add_library(ompl_infeas
   scene/robot_loader.cpp
   scene/scene_loader.cpp
   scene/scene_checker.cpp
-  scene/ompl_setup.cpp)
+  scene/ompl_setup.cpp
+  learning/manifold_learner.cpp
+  learning/seed_sampler.cpp)
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp)

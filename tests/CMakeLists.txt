@@ -41,6 +41,9 @@ target_compile_definitions(scene_tests PRIVATE
   OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
   OMPL_INFEAS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
+ompl_infeas_add_catch_test(learning_tests SOURCES learning/test_learning.cpp)
+target_compile_definitions(learning_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp LIBS ompl_infeas_kernels)
