@@ -26,12 +26,16 @@ add_library(ompl_infeas
   tracing/sort_by_key.cpp
   tracing/subdivision_template.cpp
   tracing/batch_triangulation.cpp
+  tracing/separation.cpp
   scene/robot_loader.cpp
   scene/scene_loader.cpp
   scene/scene_checker.cpp
   scene/ompl_setup.cpp
   learning/manifold_learner.cpp
-  learning/seed_sampler.cpp)
+  learning/seed_sampler.cpp
+  proof/verify_proof.cpp
+  proof/proof_file.cpp
+  planner/infeasibility_prm.cpp)
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp)

@@ -44,6 +44,9 @@ target_compile_definitions(scene_tests PRIVATE
 ompl_infeas_add_catch_test(learning_tests SOURCES learning/test_learning.cpp)
 target_compile_definitions(learning_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
+ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp)
+target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp LIBS ompl_infeas_kernels)

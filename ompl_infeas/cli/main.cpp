@@ -1,33 +1,49 @@
-// ompl_infeas: the command-line tool. Subcommands arrive with the modules they drive (the planner
-// brings `prove`, the scene loader `check`); today it reports its build and the GPU it sees.
+// ompl_infeas: the command-line tool. prove finds a path or proves none exists; verify re-checks
+// a saved proof; info describes a scene; --version reports the build and the GPU it sees.
 #include <cstring>
 #include <iostream>
+#include <string>
+#include <vector>
 
+#include "commands.h"
 #include "ompl_infeas/core/version.h"
 
 namespace
 {
     void printUsage(std::ostream &out)
     {
-        out << "usage: ompl_infeas --version   this build, its libraries and the CUDA devices it sees\n"
-               "       ompl_infeas --help      this text\n";
+        out << "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N] [--quiet]\n"
+               "       ompl_infeas verify SCENE PROOF\n"
+               "       ompl_infeas info SCENE\n"
+               "       ompl_infeas --version   this build, its libraries and the CUDA devices it sees\n"
+               "       ompl_infeas --help      this text\n"
+               "prove exits 0 (path found), 10 (proven infeasible), 20 (time limit), 2 (bad input);\n"
+               "verify exits 0 (valid), 1 (invalid), 2 (bad input).\n";
     }
 }  // namespace
 
 int main(int argc, char **argv)
 {
-    if (argc == 2 && (std::strcmp(argv[1], "--version") == 0 || std::strcmp(argv[1], "-V") == 0))
+    const std::vector<std::string> rest(argv + (argc > 1 ? 2 : 1), argv + argc);
+    const std::string command = argc > 1 ? argv[1] : "";
+    if (command == "--version" || command == "-V")
     {
         std::cout << ompl_infeas::buildReport();
         return 0;
     }
-    if (argc == 2 && (std::strcmp(argv[1], "--help") == 0 || std::strcmp(argv[1], "-h") == 0))
+    if (command == "--help" || command == "-h")
     {
         printUsage(std::cout);
         return 0;
     }
-    if (argc >= 2)
-        std::cerr << "ompl_infeas: unknown command '" << argv[1] << "'\n";
+    if (command == "prove")
+        return ompl_infeas::cli::prove(rest);
+    if (command == "verify")
+        return ompl_infeas::cli::verify(rest);
+    if (command == "info")
+        return ompl_infeas::cli::info(rest);
+    if (!command.empty())
+        std::cerr << "ompl_infeas: unknown command '" << command << "'\n";
     printUsage(std::cerr);
     return 2;
 }

@@ -115,8 +115,9 @@ namespace ompl_infeas::tracing
         {
         public:
             BatchRun(const manifold::ImplicitFunction &function, const coxeter::CoxeterTriangulation &fine,
-                     const BoundsBox &bounds, const BatchOptions &options)
+                     const BoundsBox &bounds, const BatchOptions &options, std::function<bool()> shouldStop)
               : function_(function)
+              , shouldStop_(std::move(shouldStop))
               , options_(options)
               , threads_(resolveThreadCount(options.threads))
               , local_(makeSubdivisionTemplate<N>(options.k))
@@ -133,6 +134,8 @@ namespace ompl_infeas::tracing
                 out.fine.dimension = N;
                 for (;;)
                 {
+                    if (stopped(out))
+                        break;
                     for (const CoarseSimplex<N> &c : round)
                         processed_.insert(c, 1);
                     const std::size_t firstNew = out.fine.edges.size();
@@ -151,6 +154,13 @@ namespace ompl_infeas::tracing
             }
 
         private:
+            bool stopped(BatchTriangulation &out) const
+            {
+                if (shouldStop_ && shouldStop_())
+                    out.fine.truncated = true;
+                return out.fine.truncated;
+            }
+
             // Tracing's margin is one coarse simplex.
             static coxeter::LatticeMap<N> coarseMap(coxeter::LatticeMap<N> fine, int k)
             {
@@ -165,6 +175,8 @@ namespace ompl_infeas::tracing
                 const std::size_t batchSize = std::max<std::size_t>(1, options_.batchSize);
                 for (std::size_t first = 0; first < simplices.size(); first += batchSize)
                 {
+                    if (stopped(out))
+                        return;
                     const std::size_t last = std::min(simplices.size(), first + batchSize);
                     ++out.statistics.batches;
                     std::vector<std::vector<FineCrossing<N>>> found(threads_);
@@ -272,6 +284,7 @@ namespace ompl_infeas::tracing
             }
 
             const manifold::ImplicitFunction &function_;
+            std::function<bool()> shouldStop_;
             BatchOptions options_;
             unsigned threads_;
             SubdivisionTemplate<N> local_;
@@ -287,7 +300,7 @@ namespace ompl_infeas::tracing
                                const BatchOptions &options)
         {
             const auto start = std::chrono::steady_clock::now();
-            BatchRun<N> batch(function, fine, bounds, options);
+            BatchRun<N> batch(function, fine, bounds, options, tracing.shouldStop);
             const coxeter::CoxeterTriangulation coarseTriangulation(fine.matrix() * static_cast<double>(options.k),
                                                                     fine.offset());
             BatchTriangulation out;

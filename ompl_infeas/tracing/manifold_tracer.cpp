@@ -98,6 +98,11 @@ namespace ompl_infeas::tracing
                 std::vector<EdgeKey> frontier = test(candidates);
                 while (!frontier.empty() && !result_.truncated)
                 {
+                    if (options_.shouldStop && options_.shouldStop())
+                    {
+                        result_.truncated = true;
+                        break;
+                    }
                     ++result_.statistics.levels;
                     std::vector<EdgeKey> next = expand(frontier);
                     frontier = test(next);

@@ -2,6 +2,7 @@
 #define OMPL_INFEAS_TRACING_MANIFOLD_TRACER_H
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 #include <Eigen/Core>
@@ -31,6 +32,9 @@ namespace ompl_infeas::tracing
         int refineIterations{60};
         /// \brief Stop (and set TracedManifold::truncated) after this many intersecting edges.
         std::size_t maxEdges{50'000'000};
+        /// \brief Polled between BFS levels (and batches); true stops the trace, which is then
+        /// marked truncated. Lets a planner's termination condition cut a trace short.
+        std::function<bool()> shouldStop;
     };
 
     /// \brief What tracing did, for benchmarks and the proof's record.

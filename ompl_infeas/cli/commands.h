@@ -1,0 +1,21 @@
+// The subcommands of the ompl_infeas tool. Each returns the process exit code.
+#ifndef OMPL_INFEAS_CLI_COMMANDS_H
+#define OMPL_INFEAS_CLI_COMMANDS_H
+
+#include <string>
+#include <vector>
+
+namespace ompl_infeas::cli
+{
+    /// Exit codes of `prove` (documented in the usage text and README).
+    constexpr int kPathFound = 0;
+    constexpr int kBadInput = 2;
+    constexpr int kInfeasible = 10;
+    constexpr int kTimeLimit = 20;
+
+    int prove(const std::vector<std::string> &args);
+    int verify(const std::vector<std::string> &args);
+    int info(const std::vector<std::string> &args);
+}  // namespace ompl_infeas::cli
+
+#endif

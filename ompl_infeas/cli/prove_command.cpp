@@ -1,0 +1,161 @@
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <string>
+
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "commands.h"
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+
+namespace ompl_infeas::cli
+{
+    namespace
+    {
+        const char *kUsage =
+            "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
+            "                            [--lambda L] [--subdivision K] [--quiet]\n"
+            "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
+
+        int bad(const std::string &message)
+        {
+            std::cerr << "ompl_infeas prove: " << message << "\n" << kUsage;
+            return kBadInput;
+        }
+
+        bool number(const std::string &text, double &out)
+        {
+            try
+            {
+                std::size_t used = 0;
+                out = std::stod(text, &used);
+                return used == text.size();
+            }
+            catch (const std::exception &)
+            {
+                return false;
+            }
+        }
+    }  // namespace
+
+    int prove(const std::vector<std::string> &args)
+    {
+        std::string sceneFile, proofFile, backend = "auto";
+        double seconds = 60.0, seed = -1, lambda = -1, subdivision = -1;
+        bool quiet = false;
+        for (std::size_t i = 0; i < args.size(); ++i)
+        {
+            const std::string &a = args[i];
+            auto value = [&](double &out) {
+                return i + 1 < args.size() && number(args[++i], out);
+            };
+            if (a == "--time")
+            {
+                if (!value(seconds) || !(seconds > 0))
+                    return bad("--time expects a positive number of seconds");
+            }
+            else if (a == "--seed")
+            {
+                if (!value(seed) || seed < 0)
+                    return bad("--seed expects a non-negative integer");
+            }
+            else if (a == "--lambda")
+            {
+                if (!value(lambda) || !(lambda > 0))
+                    return bad("--lambda expects a positive simplex size (unit cube of the joint limits)");
+            }
+            else if (a == "--subdivision")
+            {
+                if (!value(subdivision) || subdivision < 1)
+                    return bad("--subdivision expects an integer >= 1");
+            }
+            else if (a == "--backend")
+            {
+                if (i + 1 >= args.size())
+                    return bad("--backend expects auto, cpu or cuda");
+                backend = args[++i];
+            }
+            else if (a == "--proof")
+            {
+                if (i + 1 >= args.size())
+                    return bad("--proof expects a file name");
+                proofFile = args[++i];
+            }
+            else if (a == "--quiet")
+                quiet = true;
+            else if (!a.empty() && a[0] == '-')
+                return bad("unknown option '" + a + "'");
+            else if (sceneFile.empty())
+                sceneFile = a;
+            else
+                return bad("more than one scene file given");
+        }
+        if (sceneFile.empty())
+            return bad("no scene file given");
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        if (seed >= 0)
+            ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
+        try
+        {
+            auto setup = scene::makeSimpleSetup(sceneFile);
+            auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+            planner->setBackend(backend);
+            if (lambda > 0)
+                planner->setLambda(lambda);
+            if (subdivision >= 1)
+                planner->setSubdivision(static_cast<int>(subdivision));
+            if (!quiet)
+                planner->setCycleCallback([](const CycleReport &r) {
+                    std::printf("cycle %3d: %6zu samples (%zu colliding), %5zu support vectors, %7zu edges, %6zu free "
+                                "points | roadmap %.2fs learn %.2fs seeds %.2fs triangulate %.2fs check %.2fs | %s\n",
+                                r.cycle, r.milestones, r.invalidSamples, r.supportVectors, r.tracedEdges, r.freePoints,
+                                r.roadmap, r.learn, r.seeds, r.triangulate, r.check, r.outcome.c_str());
+                    std::fflush(stdout);
+                });
+            setup->setPlanner(planner);
+            const ompl::base::PlannerStatus status = setup->solve(seconds);
+            const double elapsed = setup->getLastPlanComputationTime();
+            if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
+            {
+                std::printf("path found: %zu states, length %.4f, %.2f s\n",
+                            setup->getSolutionPath().getStateCount(), setup->getSolutionPath().length(), elapsed);
+                return kPathFound;
+            }
+            if (status == ompl::base::PlannerStatus::INFEASIBLE)
+            {
+                const auto proof = planner->getProof();
+                std::printf("proven infeasible in %.2f s: %zu intersection points, all in collision; closed surface; "
+                            "start and goal separated (%d crossings); level 'vertices'\n",
+                            elapsed, proof->edges.size(), proof->crossings);
+                if (!proofFile.empty())
+                {
+                    proof::saveProof(*proof, proofFile);
+                    std::printf("proof written to %s\n", proofFile.c_str());
+                }
+                return kInfeasible;
+            }
+            if (status == ompl::base::PlannerStatus::INVALID_START || status == ompl::base::PlannerStatus::INVALID_GOAL)
+                return bad(sceneFile + ": the " +
+                           std::string(status == ompl::base::PlannerStatus::INVALID_START ? "start" : "goal") +
+                           " configuration is in collision");
+            std::printf("time limit reached after %.2f s: no path and no proof\n", elapsed);
+            return kTimeLimit;
+        }
+        catch (const scene::SceneError &e)
+        {
+            return bad(e.what());
+        }
+        catch (const ompl::Exception &e)
+        {
+            return bad(e.what());
+        }
+        catch (const proof::ProofFileError &e)
+        {
+            return bad(e.what());
+        }
+    }
+}  // namespace ompl_infeas::cli

@@ -1,0 +1,473 @@
+#include "ompl_infeas/planner/infeasibility_prm.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/PathGeometric.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_infeas/core/parallel_for.h"
+#include "ompl_infeas/learning/manifold_learner.h"
+#include "ompl_infeas/learning/seed_sampler.h"
+#include "ompl_infeas/planner/roadmap_access.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
+#include "ompl_infeas/tracing/separation.h"
+
+namespace ompl_infeas
+{
+    namespace ob = ompl::base;
+    using Clock = std::chrono::steady_clock;
+
+    namespace
+    {
+        double since(Clock::time_point t)
+        {
+            return std::chrono::duration<double>(Clock::now() - t).count();
+        }
+
+        // Every stride-th row, so that large classes are thinned evenly (deterministically).
+        Eigen::MatrixXd thinned(const std::vector<std::vector<double>> &rows, std::size_t cap,
+                                const Eigen::VectorXd &lower, const Eigen::VectorXd &width)
+        {
+            const std::size_t stride = std::max<std::size_t>(1, (rows.size() + cap - 1) / std::max<std::size_t>(cap, 1));
+            const auto n = lower.size();
+            Eigen::MatrixXd out((rows.size() + stride - 1) / stride, n);
+            Eigen::Index r = 0;
+            for (std::size_t k = 0; k < rows.size(); k += stride, ++r)
+                for (Eigen::Index i = 0; i < n; ++i)
+                    out(r, i) = (rows[k][static_cast<std::size_t>(i)] - lower(i)) / width(i);
+            return out;
+        }
+    }  // namespace
+
+    struct InfeasibilityPRM::Cycle
+    {
+        Clock::time_point solveStart;
+        Eigen::VectorXd lower, width, start, goal;  // configuration coordinates
+    };
+
+    InfeasibilityPRM::InfeasibilityPRM(const ob::SpaceInformationPtr &si) : ob::Planner(si, "InfeasibilityPRM")
+    {
+        specs_.approximateSolutions = false;
+        specs_.multithreaded = true;
+        specs_.provingSolutionNonExistence = true;
+        declareParam<double>("lambda", this, &InfeasibilityPRM::setLambda, &InfeasibilityPRM::getLambda,
+                             "0.001:0.001:0.5");
+        declareParam<int>("subdivision", this, &InfeasibilityPRM::setSubdivision, &InfeasibilityPRM::getSubdivision,
+                          "1:1:32");
+        declareParam<double>("svm_gamma", this, &InfeasibilityPRM::setSvmGamma, &InfeasibilityPRM::getSvmGamma,
+                             "0.:1.:10000.");
+        declareParam<double>("svm_c", this, &InfeasibilityPRM::setSvmC, &InfeasibilityPRM::getSvmC, "0.01:1.:1e9");
+        declareParam<int>("seeds_per_cycle", this, &InfeasibilityPRM::setSeedsPerCycle,
+                          &InfeasibilityPRM::getSeedsPerCycle, "1:1:10000");
+        declareParam<double>("roadmap_slice", this, &InfeasibilityPRM::setRoadmapSlice,
+                             &InfeasibilityPRM::getRoadmapSlice, "0.01:0.05:60.");
+        declareParam<std::string>("backend", this, &InfeasibilityPRM::setBackend, &InfeasibilityPRM::getBackend);
+        declareParam<double>("memory_cap_mb", this, &InfeasibilityPRM::setMemoryCap, &InfeasibilityPRM::getMemoryCap,
+                             "0.:64.:1000000.");
+        declareParam<double>("refine_tolerance", this, &InfeasibilityPRM::setRefineTolerance,
+                             &InfeasibilityPRM::getRefineTolerance, "0.:1e-9:1.");
+        declareParam<int>("threads", this, &InfeasibilityPRM::setThreads, &InfeasibilityPRM::getThreads, "0:1:1024");
+    }
+
+    InfeasibilityPRM::~InfeasibilityPRM() = default;
+
+    void InfeasibilityPRM::setup()
+    {
+        ob::Planner::setup();
+        const auto *space = dynamic_cast<const ob::RealVectorStateSpace *>(si_->getStateSpace().get());
+        if (space == nullptr)
+            throw ompl::Exception(getName(), "needs a RealVectorStateSpace (the joint-limit box); got " +
+                                                 si_->getStateSpace()->getName());
+        space->getBounds().check();
+        if (backend_ == "cuda")
+            throw ompl::Exception(getName(), "backend 'cuda': GPU tracing is not built yet; use 'cpu' or 'auto'");
+        if (prm_)
+            return;
+        recordingSi_ = std::make_shared<ob::SpaceInformation>(si_->getStateSpace());
+        recorder_ = std::make_shared<detail::RecordingValidityChecker>(recordingSi_, si_->getStateValidityChecker(),
+                                                                       si_->getStateDimension());
+        recordingSi_->setStateValidityChecker(recorder_);
+        recordingSi_->setStateValidityCheckingResolution(si_->getStateValidityCheckingResolution());
+        recordingSi_->setup();
+        prm_ = std::make_shared<detail::RoadmapPRM>(recordingSi_);
+        const unsigned n = si_->getStateDimension();
+        offset_.resize(n);
+        ompl::RNG rng;
+        for (unsigned i = 0; i < n; ++i)
+            offset_(i) = rng.uniformReal(0.0, lambda_ * subdivision_);
+    }
+
+    void InfeasibilityPRM::clear()
+    {
+        ob::Planner::clear();
+        if (prm_)
+            prm_->clear();
+        prm_.reset();
+        recorder_.reset();
+        recordingSi_.reset();
+        manifoldCollisions_.clear();
+        proof_.reset();
+        cycles_ = 0;
+        supportVectors_ = tracedEdges_ = freePoints_ = 0;
+        timeRoadmap_ = timeLearn_ = timeSeeds_ = timeTriangulate_ = timeCheck_ = timeToProof_ = 0;
+    }
+
+    std::shared_ptr<const proof::InfeasibilityProof> InfeasibilityPRM::getProof() const
+    {
+        return proof_;
+    }
+
+    ob::PlannerStatus InfeasibilityPRM::solve(const ob::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        Cycle cycle;
+        cycle.solveStart = Clock::now();
+        proof_.reset();
+        const unsigned n = si_->getStateDimension();
+        const auto &bounds = si_->getStateSpace()->as<ob::RealVectorStateSpace>()->getBounds();
+        cycle.lower = Eigen::Map<const Eigen::VectorXd>(bounds.low.data(), n);
+        cycle.width = Eigen::Map<const Eigen::VectorXd>(bounds.high.data(), n) - cycle.lower;
+        if (pdef_->getStartStateCount() == 0)
+            return ob::PlannerStatus::INVALID_START;
+        const ob::State *start = pdef_->getStartState(0);
+        if (!si_->satisfiesBounds(start) || !si_->isValid(start))
+            return ob::PlannerStatus::INVALID_START;
+        const auto *goalState = dynamic_cast<const ob::GoalState *>(pdef_->getGoal().get());
+        if (goalState != nullptr && (!si_->satisfiesBounds(goalState->getState()) || !si_->isValid(goalState->getState())))
+            return ob::PlannerStatus::INVALID_GOAL;
+        cycle.start = Eigen::Map<const Eigen::VectorXd>(start->as<ob::RealVectorStateSpace::StateType>()->values, n);
+        if (goalState != nullptr)
+            cycle.goal = Eigen::Map<const Eigen::VectorXd>(
+                goalState->getState()->as<ob::RealVectorStateSpace::StateType>()->values, n);
+
+        if (!prm_->getProblemDefinition())
+        {
+            auto internal = std::make_shared<ob::ProblemDefinition>(recordingSi_);
+            for (unsigned s = 0; s < pdef_->getStartStateCount(); ++s)
+                internal->addStartState(pdef_->getStartState(s));
+            internal->setGoal(pdef_->getGoal());
+            prm_->setProblemDefinition(internal);
+            prm_->setup();
+        }
+        while (!ptc())
+        {
+            ++cycles_;
+            const auto t = Clock::now();
+            const ob::PlannerStatus status = prm_->solve(
+                ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(roadmapSlice_)));
+            timeRoadmap_ += since(t);
+            if (status == ob::PlannerStatus::EXACT_SOLUTION)
+            {
+                auto *found = prm_->getProblemDefinition()->getSolutionPath()->as<ompl::geometric::PathGeometric>();
+                auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+                for (const ob::State *s : found->getStates())
+                    path->append(s);
+                pdef_->addSolutionPath(path, false, 0.0, getName());
+                return ob::PlannerStatus::EXACT_SOLUTION;
+            }
+            // PRM leaves approximate paths in its own problem definition; none reach the user's.
+            prm_->getProblemDefinition()->clearSolutionPaths();
+            if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL)
+                return status;
+            if (goalState == nullptr || ptc())
+                continue;
+            const bool proven = runCycle(ptc, cycle);
+            report();
+            if (proven)
+            {
+                pdef_->clearSolutionPaths();
+                timeToProof_ = since(cycle.solveStart);
+                return ob::PlannerStatus::INFEASIBLE;
+            }
+        }
+        return ob::PlannerStatus::TIMEOUT;
+    }
+
+    bool InfeasibilityPRM::runCycle(const ob::PlannerTerminationCondition &ptc, Cycle &cycle)
+    {
+        const int n = static_cast<int>(si_->getStateDimension());
+        std::vector<std::vector<double>> startSide, goalSide, rest;
+        prm_->components(startSide, goalSide, rest);
+        const bool innerIsStart = startSide.size() <= goalSide.size();
+        std::vector<std::vector<double>> &inner = innerIsStart ? startSide : goalSide;
+        std::vector<std::vector<double>> &outer = rest;
+        const auto &other = innerIsStart ? goalSide : startSide;
+        outer.insert(outer.end(), other.begin(), other.end());
+        const auto invalid = recorder_->invalidStates();
+        outer.insert(outer.end(), invalid.begin(), invalid.end());
+        outer.insert(outer.end(), manifoldCollisions_.begin(), manifoldCollisions_.end());
+        outcome_ = "no classes yet";
+        if (inner.empty() || outer.empty())
+            return false;
+
+        auto t = Clock::now();
+        const Eigen::MatrixXd innerUnit = thinned(inner, 3000, cycle.lower, cycle.width);
+        const Eigen::MatrixXd outerUnit = thinned(outer, 8000, cycle.lower, cycle.width);
+        learning::SvmOptions svm;
+        svm.gamma = svmGamma_;
+        svm.C = svmC_;
+        const learning::LearnedManifold learned = learning::learnManifold(innerUnit, outerUnit, svm);
+        timeLearn_ += since(t);
+        supportVectors_ = static_cast<std::size_t>(learned.function.supportVectorCount());
+        const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
+        const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
+        const double mStart = learned.function.value(startUnit), mGoal = learned.function.value(goalUnit);
+        outcome_ = "start and goal on one side";
+        if (!(mStart * mGoal < 0.0) || ptc())
+            return false;
+
+        t = Clock::now();
+        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
+        // Seeds start from samples of both classes, so they land on every side of the surface.
+        const auto perClass = static_cast<std::size_t>(seedsPerCycle_ / 2 + 1);
+        const Eigen::MatrixXd fromInner = thinned(inner, perClass, cycle.lower, cycle.width);
+        const Eigen::MatrixXd fromOuter = thinned(outer, perClass, cycle.lower, cycle.width);
+        Eigen::MatrixXd starts(fromInner.rows() + fromOuter.rows(), n);
+        starts << fromInner, fromOuter;
+        const Eigen::MatrixXd seeds = learning::sampleSeeds(learned.function, starts, unit);
+        timeSeeds_ += since(t);
+        outcome_ = "no seeds";
+        if (seeds.rows() == 0 || ptc())
+            return false;
+
+        t = Clock::now();
+        const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambda_, offset_);
+        tracing::TracingOptions tracingOptions;
+        tracingOptions.threads = static_cast<unsigned>(threads_);
+        tracingOptions.refinePoints = refineTolerance_ > 0.0;
+        if (refineTolerance_ > 0.0)
+            tracingOptions.refineTolerance = refineTolerance_;
+        tracingOptions.shouldStop = [&ptc] { return ptc(); };
+        tracing::BatchOptions batch;
+        batch.k = subdivision_;
+        batch.threads = static_cast<unsigned>(threads_);
+        const tracing::BatchTriangulation traced =
+            tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
+        timeTriangulate_ += since(t);
+        tracedEdges_ = traced.fine.edges.size();
+        outcome_ = traced.fine.truncated ? "trace cut short" : "empty trace";
+        if (traced.fine.truncated || traced.fine.edges.empty())
+            return false;
+
+        // Check every intersection point: outside the joint limits counts as invalid.
+        t = Clock::now();
+        const std::size_t count = traced.fine.edges.size();
+        std::vector<std::uint8_t> valid(count, 0);
+        const unsigned workers = resolveThreadCount(static_cast<unsigned>(threads_));
+        parallelFor(
+            count, workers,
+            [&](std::size_t begin, std::size_t end, std::size_t) {
+                ob::State *state = si_->allocState();
+                double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+                for (std::size_t k = begin; k < end; ++k)
+                {
+                    for (int i = 0; i < n; ++i)
+                        values[i] = cycle.lower(i) + traced.fine.points[k * n + i] * cycle.width(i);
+                    valid[k] = si_->satisfiesBounds(state) && si_->isValid(state) ? 1 : 0;
+                }
+                si_->freeState(state);
+            },
+            64);
+        std::size_t free = 0;
+        ob::State *state = si_->allocState();
+        double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            for (int i = 0; i < n; ++i)
+                values[i] = cycle.lower(i) + traced.fine.points[k * n + i] * cycle.width(i);
+            if (valid[k] != 0)
+            {
+                if (free++ < 2000)
+                    prm_->addFreeMilestone(state);  // on the solve thread, between PRM slices
+            }
+            else if (manifoldCollisions_.size() < 20000)
+                manifoldCollisions_.emplace_back(values, values + n);
+        }
+        si_->freeState(state);
+        timeCheck_ += since(t);
+        freePoints_ += free;
+        outcome_ = std::to_string(free) + " free points returned";
+        if (free > 0)
+            return false;
+
+        const tracing::Separation separation =
+            tracing::countCrossings(learned.function, fine, traced.fine.edges, startUnit, goalUnit);
+        outcome_ = separation.decided ? "not separated" : "separation undecided";
+        if (!separation.separated())
+            return false;
+
+        auto p = std::make_shared<proof::InfeasibilityProof>();
+        p->dimension = n;
+        p->lower = cycle.lower;
+        p->width = cycle.width;
+        const manifold::RbfView view = learned.function.view();
+        p->supportVectors = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+            view.supportVectors, view.count, view.dimension);
+        p->coefficients = Eigen::Map<const Eigen::VectorXd>(view.coefficients, view.count);
+        p->gamma = view.gamma;
+        p->bias = view.bias;
+        p->lambda = lambda_;
+        p->k = subdivision_;
+        p->matrix = fine.matrix();
+        p->offset = fine.offset();
+        p->edges = traced.fine.edges;
+        p->points = traced.fine.points;
+        p->start = cycle.start;
+        p->goal = cycle.goal;
+        p->valueAtStart = mStart;
+        p->valueAtGoal = mGoal;
+        p->innerSide = innerIsStart ? "start" : "goal";
+        p->crossings = separation.crossings;
+        p->cycles = cycles_;
+        // Soundness first: the claim leaves the planner only if an independent check agrees.
+        const proof::ProofVerdict verdict = proof::verifyProof(*p, [this, n](const double *q) {
+            ob::State *s = si_->allocState();
+            std::copy(q, q + n, s->as<ob::RealVectorStateSpace::StateType>()->values);
+            const bool ok = si_->satisfiesBounds(s) && si_->isValid(s);
+            si_->freeState(s);
+            return ok;
+        });
+        outcome_ = "proof rejected by verifyProof";
+        if (!verdict.valid)
+        {
+            for (const std::string &reason : verdict.reasons)
+                OMPL_ERROR("%s: proof rejected by verifyProof: %s", getName().c_str(), reason.c_str());
+            return false;
+        }
+        proof_ = p;
+        outcome_ = "proof";
+        return true;
+    }
+
+    void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)
+    {
+        cycleCallback_ = std::move(callback);
+    }
+
+    void InfeasibilityPRM::report() const
+    {
+        if (!cycleCallback_)
+            return;
+        CycleReport r;
+        r.cycle = cycles_;
+        r.milestones = prm_ ? prm_->milestoneCount() : 0;
+        r.invalidSamples = recorder_ ? recorder_->invalidStates().size() : 0;
+        r.supportVectors = supportVectors_;
+        r.tracedEdges = tracedEdges_;
+        r.freePoints = freePoints_;
+        r.roadmap = timeRoadmap_;
+        r.learn = timeLearn_;
+        r.seeds = timeSeeds_;
+        r.triangulate = timeTriangulate_;
+        r.check = timeCheck_;
+        r.outcome = outcome_;
+        cycleCallback_(r);
+    }
+
+    void InfeasibilityPRM::getPlannerData(ob::PlannerData &data) const
+    {
+        ob::Planner::getPlannerData(data);
+        if (prm_)
+            prm_->getPlannerData(data);
+        data.properties["proof found BOOLEAN"] = proof_ ? "1" : "0";
+        data.properties["time to proof REAL"] = std::to_string(proof_ ? timeToProof_ : 0.0);
+        data.properties["cycles INTEGER"] = std::to_string(cycles_);
+        data.properties["support vectors INTEGER"] = std::to_string(supportVectors_);
+        data.properties["traced edges INTEGER"] = std::to_string(tracedEdges_);
+        data.properties["intersection points INTEGER"] = std::to_string(tracedEdges_);
+        data.properties["free points returned INTEGER"] = std::to_string(freePoints_);
+        data.properties["time roadmap REAL"] = std::to_string(timeRoadmap_);
+        data.properties["time learn REAL"] = std::to_string(timeLearn_);
+        data.properties["time seeds REAL"] = std::to_string(timeSeeds_);
+        data.properties["time triangulate REAL"] = std::to_string(timeTriangulate_);
+        data.properties["time check REAL"] = std::to_string(timeCheck_);
+    }
+
+    void InfeasibilityPRM::setLambda(double lambda)
+    {
+        lambda_ = lambda;
+    }
+    double InfeasibilityPRM::getLambda() const
+    {
+        return lambda_;
+    }
+    void InfeasibilityPRM::setSubdivision(int k)
+    {
+        subdivision_ = std::max(1, k);
+    }
+    int InfeasibilityPRM::getSubdivision() const
+    {
+        return subdivision_;
+    }
+    void InfeasibilityPRM::setSvmGamma(double gamma)
+    {
+        svmGamma_ = gamma;
+    }
+    double InfeasibilityPRM::getSvmGamma() const
+    {
+        return svmGamma_;
+    }
+    void InfeasibilityPRM::setSvmC(double c)
+    {
+        svmC_ = c;
+    }
+    double InfeasibilityPRM::getSvmC() const
+    {
+        return svmC_;
+    }
+    void InfeasibilityPRM::setSeedsPerCycle(int seeds)
+    {
+        seedsPerCycle_ = std::max(1, seeds);
+    }
+    int InfeasibilityPRM::getSeedsPerCycle() const
+    {
+        return seedsPerCycle_;
+    }
+    void InfeasibilityPRM::setRoadmapSlice(double seconds)
+    {
+        roadmapSlice_ = seconds;
+    }
+    double InfeasibilityPRM::getRoadmapSlice() const
+    {
+        return roadmapSlice_;
+    }
+    void InfeasibilityPRM::setBackend(const std::string &backend)
+    {
+        if (backend != "auto" && backend != "cpu" && backend != "cuda")
+            throw ompl::Exception(getName(), "backend '" + backend + "': expected auto, cpu or cuda");
+        backend_ = backend;
+    }
+    std::string InfeasibilityPRM::getBackend() const
+    {
+        return backend_;
+    }
+    void InfeasibilityPRM::setMemoryCap(double megabytes)
+    {
+        memoryCapMb_ = megabytes;
+    }
+    double InfeasibilityPRM::getMemoryCap() const
+    {
+        return memoryCapMb_;
+    }
+    void InfeasibilityPRM::setRefineTolerance(double tolerance)
+    {
+        refineTolerance_ = tolerance;
+    }
+    double InfeasibilityPRM::getRefineTolerance() const
+    {
+        return refineTolerance_;
+    }
+    void InfeasibilityPRM::setThreads(int threads)
+    {
+        threads_ = std::max(0, threads);
+    }
+    int InfeasibilityPRM::getThreads() const
+    {
+        return threads_;
+    }
+}  // namespace ompl_infeas

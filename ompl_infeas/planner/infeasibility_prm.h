@@ -1,0 +1,126 @@
+#ifndef OMPL_INFEAS_PLANNER_INFEASIBILITY_PRM_H
+#define OMPL_INFEAS_PLANNER_INFEASIBILITY_PRM_H
+
+#include <functional>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <ompl/base/Planner.h>
+
+#include "ompl_infeas/proof/infeasibility_proof.h"
+
+namespace ompl_infeas
+{
+    namespace detail
+    {
+        class RoadmapPRM;
+        class RecordingValidityChecker;
+    }  // namespace detail
+
+    /// \brief A PRM that either finds a path or proves that none exists.
+    ///
+    /// Each solve cycle grows OMPL's PRM for a slice of time (a path ends the solve), learns an
+    /// RBF-SVM manifold separating the free samples of the start's or the goal's roadmap
+    /// component (the smaller) from every other sample (colliding ones included), samples seeds
+    /// on it, traces it by batch triangulation on a Coxeter triangulation of the joint-limit cube,
+    /// and checks every intersection point. Free points go back into the roadmap; when none is
+    /// free, the traced surface is closed and it separates start from goal (odd crossing
+    /// count), the planner verifies the proof independently and returns
+    /// PlannerStatus::INFEASIBLE, with the proof in getProof().
+    ///
+    /// Works on any RealVectorStateSpace with bounds and any thread-safe StateValidityChecker;
+    /// a goal must be a single state (GoalState) for a proof. Parameters (settable by name):
+    /// lambda, subdivision, svm_gamma, svm_c, seeds_per_cycle, roadmap_slice, backend,
+    /// memory_cap_mb, refine_tolerance, threads.
+    /// \brief What one solve cycle did (for progress output); times are totals so far, seconds.
+    struct CycleReport
+    {
+        int cycle{0};
+        std::size_t milestones{0}, invalidSamples{0}, supportVectors{0}, tracedEdges{0}, freePoints{0};
+        double roadmap{0}, learn{0}, seeds{0}, triangulate{0}, check{0};
+        /// \brief How the cycle ended: "no classes yet", "start and goal on one side", "no seeds",
+        /// "trace cut short", "free points returned", "not separated", "proof", ...
+        std::string outcome;
+    };
+
+    class InfeasibilityPRM : public ompl::base::Planner
+    {
+    public:
+        explicit InfeasibilityPRM(const ompl::base::SpaceInformationPtr &si);
+        ~InfeasibilityPRM() override;
+
+        ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override;
+        void clear() override;
+        void setup() override;
+        void getPlannerData(ompl::base::PlannerData &data) const override;
+
+        /// \brief Called on the solve thread after every cycle.
+        void setCycleCallback(std::function<void(const CycleReport &)> callback);
+
+        /// \brief The proof of the last INFEASIBLE answer, or nullptr.
+        std::shared_ptr<const proof::InfeasibilityProof> getProof() const;
+
+        /// \brief Fine simplex size, in the unit cube of the joint limits.
+        void setLambda(double lambda);
+        double getLambda() const;
+        /// \brief Batch triangulation's subdivision factor k (coarse trace at lambda * k).
+        void setSubdivision(int k);
+        int getSubdivision() const;
+        /// \brief RBF kernel width (0: automatic) and soft-margin penalty of the SVM.
+        void setSvmGamma(double gamma);
+        double getSvmGamma() const;
+        void setSvmC(double c);
+        double getSvmC() const;
+        /// \brief Seed optimisations per cycle.
+        void setSeedsPerCycle(int seeds);
+        int getSeedsPerCycle() const;
+        /// \brief Seconds of roadmap growth per cycle.
+        void setRoadmapSlice(double seconds);
+        double getRoadmapSlice() const;
+        /// \brief "auto", "cpu" or "cuda" (tracing on the GPU arrives with the CUDA backend).
+        void setBackend(const std::string &backend);
+        std::string getBackend() const;
+        /// \brief Memory cap for batch triangulation, MiB (0: no cap).
+        void setMemoryCap(double megabytes);
+        double getMemoryCap() const;
+        /// \brief Refine intersection points along their edges to |M| <= tolerance (0: off).
+        void setRefineTolerance(double tolerance);
+        double getRefineTolerance() const;
+        /// \brief Worker threads for tracing and checking (0: all).
+        void setThreads(int threads);
+        int getThreads() const;
+
+    private:
+        struct Cycle;
+        bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
+        void report() const;
+
+        double lambda_{0.01};
+        int subdivision_{4};
+        double svmGamma_{0.0};
+        double svmC_{1e4};
+        int seedsPerCycle_{40};
+        double roadmapSlice_{0.25};
+        std::string backend_{"auto"};
+        double memoryCapMb_{0.0};
+        double refineTolerance_{0.0};
+        int threads_{0};
+
+        std::shared_ptr<detail::RecordingValidityChecker> recorder_;
+        ompl::base::SpaceInformationPtr recordingSi_;
+        std::shared_ptr<detail::RoadmapPRM> prm_;
+        std::vector<std::vector<double>> manifoldCollisions_;
+        std::shared_ptr<const proof::InfeasibilityProof> proof_;
+        std::function<void(const CycleReport &)> cycleCallback_;
+        std::string outcome_;
+        Eigen::VectorXd offset_;
+
+        // Statistics of the last solve, for planner data and benchmarks.
+        int cycles_{0};
+        std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0};
+        double timeRoadmap_{0}, timeLearn_{0}, timeSeeds_{0}, timeTriangulate_{0}, timeCheck_{0}, timeToProof_{0};
+    };
+}  // namespace ompl_infeas
+
+#endif

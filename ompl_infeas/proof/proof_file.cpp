@@ -1,0 +1,236 @@
+#include "ompl_infeas/proof/proof_file.h"
+
+#include <algorithm>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iomanip>
+#include <map>
+#include <sstream>
+#include <vector>
+
+namespace ompl_infeas::proof
+{
+    namespace
+    {
+        constexpr int kVersion = 1;
+        static_assert(sizeof(double) == 8, "IEEE doubles");
+
+        std::uint64_t fnv1a(const std::string &bytes)
+        {
+            std::uint64_t h = 0xcbf29ce484222325ULL;
+            for (unsigned char c : bytes)
+            {
+                h ^= c;
+                h *= 0x100000001b3ULL;
+            }
+            return h;
+        }
+
+        bool littleEndian()
+        {
+            const std::uint16_t one = 1;
+            unsigned char first = 0;
+            std::memcpy(&first, &one, 1);
+            return first == 1;
+        }
+
+        template <class T>
+        void put(std::string &out, T value)
+        {
+            unsigned char bytes[sizeof(T)];
+            std::memcpy(bytes, &value, sizeof(T));
+            if (!littleEndian())
+                std::reverse(bytes, bytes + sizeof(T));
+            out.append(reinterpret_cast<const char *>(bytes), sizeof(T));
+        }
+
+        template <class T>
+        T get(const std::string &in, std::size_t &at)
+        {
+            unsigned char bytes[sizeof(T)];
+            std::memcpy(bytes, in.data() + at, sizeof(T));
+            if (!littleEndian())
+                std::reverse(bytes, bytes + sizeof(T));
+            at += sizeof(T);
+            T value;
+            std::memcpy(&value, bytes, sizeof(T));
+            return value;
+        }
+
+        void putMatrix(std::string &out, const Eigen::MatrixXd &m)  // row-major
+        {
+            for (Eigen::Index r = 0; r < m.rows(); ++r)
+                for (Eigen::Index c = 0; c < m.cols(); ++c)
+                    put<double>(out, m(r, c));
+        }
+    }  // namespace
+
+    void saveProof(const InfeasibilityProof &p, const std::string &path)
+    {
+        const int n = p.dimension;
+        std::string payload;
+        putMatrix(payload, p.lower.transpose());
+        putMatrix(payload, p.width.transpose());
+        putMatrix(payload, p.matrix);
+        putMatrix(payload, p.offset.transpose());
+        putMatrix(payload, p.start.transpose());
+        putMatrix(payload, p.goal.transpose());
+        putMatrix(payload, p.supportVectors);
+        putMatrix(payload, p.coefficients.transpose());
+        for (const coxeter::EdgeKey &e : p.edges)
+        {
+            put<std::uint64_t>(payload, e.hi);
+            put<std::uint64_t>(payload, e.lo);
+        }
+        for (double v : p.points)
+            put<double>(payload, v);
+        std::ostringstream header;
+        header << std::setprecision(17) << "ompl_infeas proof\n"
+               << "version " << kVersion << "\n"
+               << "dimension " << n << "\n"
+               << "support_vectors " << p.supportVectors.rows() << "\n"
+               << "edges " << p.edges.size() << "\n"
+               << "lambda " << p.lambda << "\n"
+               << "k " << p.k << "\n"
+               << "gamma " << p.gamma << "\n"
+               << "bias " << p.bias << "\n"
+               << "value_at_start " << p.valueAtStart << "\n"
+               << "value_at_goal " << p.valueAtGoal << "\n"
+               << "inner_side " << p.innerSide << "\n"
+               << "crossings " << p.crossings << "\n"
+               << "cycles " << p.cycles << "\n"
+               << "payload_bytes " << payload.size() << "\n"
+               << "payload_fnv1a " << fnv1a(payload) << "\n"
+               << "end_header\n";
+        std::ofstream out(path, std::ios::binary | std::ios::trunc);
+        out << header.str();
+        out.write(payload.data(), static_cast<std::streamsize>(payload.size()));
+        if (!out)
+            throw ProofFileError(path + ": could not write the proof file");
+    }
+
+    InfeasibilityProof loadProof(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw ProofFileError(path + ": cannot open the proof file");
+        std::string line;
+        if (!std::getline(in, line) || line != "ompl_infeas proof")
+            throw ProofFileError(path + ": not an ompl_infeas proof file (first line is not 'ompl_infeas proof')");
+        std::map<std::string, std::string> fields;
+        bool ended = false;
+        while (std::getline(in, line))
+        {
+            if (line == "end_header")
+            {
+                ended = true;
+                break;
+            }
+            const auto space = line.find(' ');
+            if (space == std::string::npos || fields.size() > 64)
+                throw ProofFileError(path + ": malformed header line '" + line.substr(0, 80) + "'");
+            fields[line.substr(0, space)] = line.substr(space + 1);
+        }
+        if (!ended)
+            throw ProofFileError(path + ": truncated header (no end_header line)");
+        auto field = [&](const std::string &key) -> const std::string & {
+            const auto it = fields.find(key);
+            if (it == fields.end())
+                throw ProofFileError(path + ": header field '" + key + "' is missing");
+            return it->second;
+        };
+        auto integer = [&](const std::string &key, long lo, long hi) {
+            std::size_t used = 0;
+            long v = 0;
+            try
+            {
+                v = std::stol(field(key), &used);
+            }
+            catch (const std::exception &)
+            {
+                used = 0;
+            }
+            if (used != field(key).size() || v < lo || v > hi)
+                throw ProofFileError(path + ": header field '" + key + "' is '" + field(key) + "'; expected an integer in [" +
+                                     std::to_string(lo) + ", " + std::to_string(hi) + "]");
+            return v;
+        };
+        auto real = [&](const std::string &key) {
+            std::size_t used = 0;
+            double v = 0;
+            try
+            {
+                v = std::stod(field(key), &used);
+            }
+            catch (const std::exception &)
+            {
+                used = 0;
+            }
+            if (used != field(key).size())
+                throw ProofFileError(path + ": header field '" + key + "' is '" + field(key) + "'; expected a number");
+            return v;
+        };
+        if (integer("version", 0, 1000000) != kVersion)
+            throw ProofFileError(path + ": format version " + field("version") + " is not supported (expected " +
+                                 std::to_string(kVersion) + ")");
+        InfeasibilityProof p;
+        p.dimension = static_cast<int>(integer("dimension", 2, 8));
+        const long sv = integer("support_vectors", 1, 100000000);
+        const long edges = integer("edges", 0, 1000000000);
+        p.lambda = real("lambda");
+        p.k = static_cast<int>(integer("k", 1, 512));
+        p.gamma = real("gamma");
+        p.bias = real("bias");
+        p.valueAtStart = real("value_at_start");
+        p.valueAtGoal = real("value_at_goal");
+        p.innerSide = field("inner_side");
+        p.crossings = static_cast<int>(integer("crossings", 0, 2000000000));
+        p.cycles = static_cast<int>(integer("cycles", 0, 2000000000));
+        const long bytes = integer("payload_bytes", 0, 1L << 40);
+        const int n = p.dimension;
+        const long expected = 8L * (5L * n + static_cast<long>(n) * n + sv * n + sv) + 16L * edges + 8L * edges * n;
+        if (bytes != expected)
+            throw ProofFileError(path + ": payload_bytes is " + std::to_string(bytes) + " but the header's sizes need " +
+                                 std::to_string(expected));
+        std::string payload(static_cast<std::size_t>(bytes), '\0');
+        in.read(payload.data(), bytes);
+        if (in.gcount() != bytes)
+            throw ProofFileError(path + ": truncated: the payload has " + std::to_string(in.gcount()) + " of " +
+                                 std::to_string(bytes) + " bytes");
+        if (in.peek() != std::ifstream::traits_type::eof())
+            throw ProofFileError(path + ": trailing bytes after the payload");
+        if (std::to_string(fnv1a(payload)) != field("payload_fnv1a"))
+            throw ProofFileError(path + ": corrupted: the payload's checksum does not match payload_fnv1a");
+        std::size_t at = 0;
+        auto vector = [&](Eigen::VectorXd &v, long size) {
+            v.resize(size);
+            for (long i = 0; i < size; ++i)
+                v(i) = get<double>(payload, at);
+        };
+        vector(p.lower, n);
+        vector(p.width, n);
+        p.matrix.resize(n, n);
+        for (int r = 0; r < n; ++r)
+            for (int c = 0; c < n; ++c)
+                p.matrix(r, c) = get<double>(payload, at);
+        vector(p.offset, n);
+        vector(p.start, n);
+        vector(p.goal, n);
+        p.supportVectors.resize(sv, n);
+        for (long r = 0; r < sv; ++r)
+            for (int c = 0; c < n; ++c)
+                p.supportVectors(r, c) = get<double>(payload, at);
+        vector(p.coefficients, sv);
+        p.edges.resize(static_cast<std::size_t>(edges));
+        for (auto &e : p.edges)
+        {
+            e.hi = get<std::uint64_t>(payload, at);
+            e.lo = get<std::uint64_t>(payload, at);
+        }
+        p.points.resize(static_cast<std::size_t>(edges * n));
+        for (double &v : p.points)
+            v = get<double>(payload, at);
+        return p;
+    }
+}  // namespace ompl_infeas::proof

@@ -1,0 +1,218 @@
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/coxeter/edge_key_check.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/tracing/crossing.h"
+#include "ompl_infeas/tracing/key_table.h"
+#include "ompl_infeas/tracing/separation.h"
+
+namespace ompl_infeas::proof
+{
+    manifold::RbfFunction InfeasibilityProof::function() const
+    {
+        return manifold::RbfFunction(supportVectors, coefficients, gamma, bias);
+    }
+
+    coxeter::CoxeterTriangulation InfeasibilityProof::triangulation() const
+    {
+        return coxeter::CoxeterTriangulation(matrix, offset);
+    }
+
+    Eigen::VectorXd InfeasibilityProof::toConfiguration(const double *unitPoint) const
+    {
+        return lower + Eigen::Map<const Eigen::VectorXd>(unitPoint, dimension).cwiseProduct(width);
+    }
+
+    Eigen::VectorXd InfeasibilityProof::toUnit(const Eigen::VectorXd &q) const
+    {
+        return (q - lower).cwiseQuotient(width);
+    }
+
+    namespace
+    {
+        // Collects reasons, keeping a few examples per kind and counting the rest.
+        class Reasons
+        {
+        public:
+            void add(const std::string &kind, const std::string &example)
+            {
+                auto it = std::find_if(kinds_.begin(), kinds_.end(), [&](const auto &k) { return k.first == kind; });
+                if (it == kinds_.end())
+                {
+                    kinds_.push_back({kind, {}});
+                    counts_.push_back(0);
+                    it = kinds_.end() - 1;
+                }
+                const auto i = static_cast<std::size_t>(it - kinds_.begin());
+                if (++counts_[i] <= 3)
+                    it->second.push_back(example);
+            }
+            bool empty() const
+            {
+                return kinds_.empty();
+            }
+            std::vector<std::string> list() const
+            {
+                std::vector<std::string> out;
+                for (std::size_t i = 0; i < kinds_.size(); ++i)
+                {
+                    std::ostringstream s;
+                    s << kinds_[i].first << " (" << counts_[i] << "x";
+                    for (const std::string &e : kinds_[i].second)
+                        s << "; " << e;
+                    s << ")";
+                    out.push_back(s.str());
+                }
+                return out;
+            }
+
+        private:
+            std::vector<std::pair<std::string, std::vector<std::string>>> kinds_;
+            std::vector<std::size_t> counts_;
+        };
+
+        std::string where(int n, const double *p)
+        {
+            std::ostringstream s;
+            s << "at (";
+            for (int i = 0; i < n; ++i)
+                s << (i ? ", " : "") << p[i];
+            s << ")";
+            return s.str();
+        }
+
+        bool structureOk(const InfeasibilityProof &p, Reasons &r)
+        {
+            const long n = p.dimension;
+            if (n < coxeter::kMinDimension || n > coxeter::kMaxDimension)
+            {
+                r.add("dimension out of range", std::to_string(n));
+                return false;
+            }
+            if (p.lower.size() != n || p.width.size() != n || p.matrix.rows() != n || p.matrix.cols() != n ||
+                p.offset.size() != n || p.supportVectors.cols() != n || p.start.size() != n || p.goal.size() != n)
+                r.add("arrays disagree with the dimension", std::to_string(n));
+            if (p.coefficients.size() != p.supportVectors.rows() || p.supportVectors.rows() == 0)
+                r.add("coefficients and support vectors disagree", std::to_string(p.coefficients.size()));
+            if (p.points.size() != p.edges.size() * static_cast<std::size_t>(std::max<long>(n, 0)))
+                r.add("points and edges disagree", std::to_string(p.points.size()));
+            if (p.edges.empty())
+                r.add("no traced edges", "an empty surface separates nothing");
+            if (!std::is_sorted(p.edges.begin(), p.edges.end()) ||
+                std::adjacent_find(p.edges.begin(), p.edges.end()) != p.edges.end())
+                r.add("edges not sorted and distinct", "");
+            if (p.innerSide != "start" && p.innerSide != "goal")
+                r.add("innerSide is neither start nor goal", p.innerSide);
+            if (p.k < 1)
+                r.add("subdivision factor below 1", std::to_string(p.k));
+            return r.empty();
+        }
+
+        template <int N>
+        void verifyGeometry(const InfeasibilityProof &p, const ValidityFunction &isValid, ProofVerdict &v, Reasons &r)
+        {
+            const manifold::RbfFunction f = p.function();
+            const coxeter::CoxeterTriangulation t = p.triangulation();
+            const coxeter::LatticeMap<N> map = t.latticeMap<N>();
+            tracing::KeyTable<double> cache;
+            auto valueAt = [&](const coxeter::Vertex<N> &u) {
+                const coxeter::EdgeKey key = coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u, 0});
+                if (const double *hit = cache.find(key))
+                    return *hit;
+                double x[N], value = 0.0;
+                coxeter::cartesian<N>(map, u, x);
+                f.values(x, 1, &value);
+                cache.insert(key, value);
+                return value;
+            };
+            // One coarse simplex beyond the unit cube, as the planner's closure stops there.
+            double margin[N];
+            coxeter::simplexExtent<N>(map, margin);
+            auto beyond = [&](const double *x) {
+                for (int i = 0; i < N; ++i)
+                    if (x[i] < -p.k * margin[i] || x[i] > 1.0 + p.k * margin[i])
+                        return true;
+                return false;
+            };
+            for (std::size_t e = 0; e < p.edges.size(); ++e)
+            {
+                const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(p.edges[e]);
+                const coxeter::Vertex<N> w = coxeter::edgeEnd<N>(edge);
+                const double f0 = valueAt(edge.base), f1 = valueAt(w);
+                double x0[N], x1[N], expected[N];
+                coxeter::cartesian<N>(map, edge.base, x0);
+                coxeter::cartesian<N>(map, w, x1);
+                const double *point = p.points.data() + e * N;
+                ++v.edgesChecked;
+                if (!tracing::crosses(f0, f1))
+                {
+                    r.add("a traced edge does not cross M = 0", where(N, point));
+                    continue;
+                }
+                tracing::crossingPoint<N>(x0, x1, f0, f1, expected);
+                double off = 0.0;
+                for (int i = 0; i < N; ++i)
+                    off = std::max(off, std::abs(point[i] - expected[i]));
+                if (!(off <= 1e-9))
+                    r.add("an intersection point is not on its edge", where(N, point));
+                const Eigen::VectorXd q = p.toConfiguration(point);
+                if (isValid(q.data()))
+                    r.add("an intersection point is valid (collision-free)", where(N, q.data()));
+                else
+                    ++v.pointsInvalid;
+                if (beyond(x0) && beyond(x1))
+                    continue;
+                coxeter::forEachTriangleCoface<N>(edge, [&](const coxeter::Simplex<N> &tri) {
+                    coxeter::forEachEdge<N>(tri, [&](const coxeter::Edge<N> &side) {
+                        if (side == edge)
+                            return;
+                        if (!tracing::crosses(valueAt(side.base), valueAt(coxeter::edgeEnd<N>(side))))
+                            return;
+                        if (!std::binary_search(p.edges.begin(), p.edges.end(), coxeter::packEdgeKeyOrThrow<N>(side)))
+                            r.add("the surface is open: a crossing edge next to a traced one is not traced",
+                                  where(N, point));
+                    });
+                });
+            }
+            const tracing::Separation s = tracing::countCrossings(f, t, p.edges, p.toUnit(p.start), p.toUnit(p.goal));
+            if (!s.decided)
+                r.add("separation undecided", "start, goal or the path between them lies on M = 0");
+            else if (s.crossings != p.crossings)
+                r.add("crossing count differs from the proof's", std::to_string(s.crossings));
+            if (s.decided && !s.separated())
+                r.add("start and goal are on the same side of the traced surface",
+                      std::to_string(s.crossings) + " crossings");
+            const double ms = f.value(p.toUnit(p.start)), mg = f.value(p.toUnit(p.goal));
+            if (!(ms * mg < 0.0))
+                r.add("M(start) and M(goal) do not have opposite signs", std::to_string(ms) + ", " + std::to_string(mg));
+            if ((p.innerSide == "start" && !(ms > 0.0)) || (p.innerSide == "goal" && !(mg > 0.0)))
+                r.add("the inner side is not where M > 0", p.innerSide);
+        }
+    }  // namespace
+
+    ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid)
+    {
+        ProofVerdict verdict;
+        Reasons reasons;
+        try
+        {
+            if (structureOk(proof, reasons))
+                coxeter::dispatchDimension(proof.dimension, [&](auto n) {
+                    verifyGeometry<decltype(n)::value>(proof, isValid, verdict, reasons);
+                });
+        }
+        catch (const std::exception &e)
+        {
+            reasons.add("the proof's data is unusable", e.what());
+        }
+        verdict.reasons = reasons.list();
+        verdict.valid = reasons.empty();
+        verdict.level = verdict.valid ? "vertices" : "none";
+        return verdict;
+    }
+}  // namespace ompl_infeas::proof
