@@ -107,9 +107,8 @@ namespace ompl_infeas
         ob::Planner::clear();
         if (prm_)
             prm_->clear();
-        prm_.reset();
-        recorder_.reset();
-        recordingSi_.reset();
+        if (recorder_)
+            recorder_->clear();
         manifoldCollisions_.clear();
         proof_.reset();
         cycles_ = 0;
@@ -145,15 +144,15 @@ namespace ompl_infeas
             cycle.goal = Eigen::Map<const Eigen::VectorXd>(
                 goalState->getState()->as<ob::RealVectorStateSpace::StateType>()->values, n);
 
-        if (!prm_->getProblemDefinition())
-        {
-            auto internal = std::make_shared<ob::ProblemDefinition>(recordingSi_);
-            for (unsigned s = 0; s < pdef_->getStartStateCount(); ++s)
-                internal->addStartState(pdef_->getStartState(s));
-            internal->setGoal(pdef_->getGoal());
-            prm_->setProblemDefinition(internal);
+        // The user may change start or goal between solves: PRM's query follows each time (its
+        // roadmap stays; PRM re-adds start and goal as milestones).
+        auto internal = std::make_shared<ob::ProblemDefinition>(recordingSi_);
+        for (unsigned s = 0; s < pdef_->getStartStateCount(); ++s)
+            internal->addStartState(pdef_->getStartState(s));
+        internal->setGoal(pdef_->getGoal());
+        prm_->setProblemDefinition(internal);
+        if (!prm_->isSetup())
             prm_->setup();
-        }
         while (!ptc())
         {
             ++cycles_;

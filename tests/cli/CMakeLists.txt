@@ -13,3 +13,24 @@ ompl_infeas_add_cli_test(version ARGS --version EXIT 0
 ompl_infeas_add_cli_test(help ARGS --help EXIT 0 OUTPUT "usage: ompl_infeas")
 ompl_infeas_add_cli_test(unknown-command ARGS frobnicate EXIT 2
   OUTPUT "unknown command 'frobnicate'.*usage: ompl_infeas")
+
+# prove / verify / info on the shipped point-robot scenes, with their documented exit codes.
+set(scenes "${PROJECT_SOURCE_DIR}/scenes")
+ompl_infeas_add_cli_test(info ARGS "info|${scenes}/planar3_post.yaml" EXIT 0
+  OUTPUT "scene planar3_post.*expect: infeasible, feasible twin planar3_post_far.yaml.*joint1")
+ompl_infeas_add_cli_test(prove-feasible ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|30|--quiet" EXIT 0
+  OUTPUT "path found")
+ompl_infeas_add_cli_test(prove-infeasible
+  ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--proof|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof" EXIT 10
+  OUTPUT "cycle +1:.*proven infeasible.*proof written")
+ompl_infeas_add_cli_test(verify-valid ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof"
+  EXIT 0 OUTPUT "verdict: VALID")
+ompl_infeas_add_cli_test(verify-other-scene ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof"
+  EXIT 1 OUTPUT "is valid \\(collision-free\\).*verdict: INVALID")
+set_tests_properties("cli: verify-valid" "cli: verify-other-scene" PROPERTIES DEPENDS "cli: prove-infeasible")
+ompl_infeas_add_cli_test(prove-bad-scene ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/bad/unknown_joint.yaml" EXIT 2
+  OUTPUT "robot.active_joints\\[1\\]")
+ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|soon" EXIT 2
+  OUTPUT "--time expects a positive number")
+ompl_infeas_add_cli_test(verify-bad-file ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${scenes}/point2d_open_goal.yaml"
+  EXIT 2 OUTPUT "not an ompl_infeas proof file")

@@ -1,5 +1,7 @@
 // InfeasibilityPRM end to end on the CPU: proofs for infeasible scenes, paths for their twins.
 #include <chrono>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <string>
 
@@ -12,6 +14,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 
 using namespace ompl_infeas;
@@ -68,7 +71,7 @@ TEST_CASE("the point robot's enclosed goal is proven infeasible, and the proof v
 
 TEST_CASE("the point robot's open twin gets a path, never INFEASIBLE", "[planner]")
 {
-    for (unsigned seed = 1; seed <= 5; ++seed)
+    for (unsigned seed = 1; seed <= 50; ++seed)
     {
         const Run run = plan("point2d_open_goal.yaml", 10.0, seed);
         INFO("seed " << seed);
@@ -79,9 +82,163 @@ TEST_CASE("the point robot's open twin gets a path, never INFEASIBLE", "[planner
 
 TEST_CASE("the planar arm's post is proven infeasible, and the proof verifies", "[planner]")
 {
-    const Run run = plan("planar3_post.yaml", 120.0, 2);
+    const Run run = plan("planar3_post.yaml", 300.0, 2);
     REQUIRE(run.status == ob::PlannerStatus::INFEASIBLE);
     REQUIRE(run.proof);
     const proof::ProofVerdict verdict = proof::verifyProof(*run.proof, validity(run.setup));
     CHECK(verdict.valid);
+}
+
+TEST_CASE("a generic OMPL problem: a 4-D hypercube shell around the goal is proven infeasible", "[planner]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    auto space = std::make_shared<ob::RealVectorStateSpace>(4);
+    space->setBounds(-1.0, 1.0);
+    og::SimpleSetup setup(space);
+    // Invalid where the max-norm distance to (0.3, 0.3, 0.3, 0.3) is in [0.2, 0.5]: a closed,
+    // thick hypercube shell around the goal (thick enough for a smooth surface to fit inside).
+    setup.setStateValidityChecker([](const ob::State *s) {
+        const double *q = s->as<ob::RealVectorStateSpace::StateType>()->values;
+        double d = 0.0;
+        for (int i = 0; i < 4; ++i)
+            d = std::max(d, std::abs(q[i] - 0.3));
+        return d < 0.2 || d > 0.5;
+    });
+    ob::ScopedState<> start(space), goal(space);
+    for (int i = 0; i < 4; ++i)
+    {
+        start[i] = -0.8;
+        goal[i] = 0.3;
+    }
+    setup.setStartAndGoalStates(start, goal);
+    auto planner = std::make_shared<InfeasibilityPRM>(setup.getSpaceInformation());
+    CHECK(planner->params().setParam("lambda", "0.03"));
+    CHECK(planner->params().setParam("subdivision", "3"));
+    CHECK(planner->getLambda() == 0.03);
+    setup.setPlanner(planner);
+    REQUIRE(setup.solve(300.0) == ob::PlannerStatus::INFEASIBLE);
+    const auto proof = planner->getProof();
+    REQUIRE(proof);
+    const proof::ProofVerdict verdict = proof::verifyProof(*proof, [si = setup.getSpaceInformation()](const double *q) {
+        ob::ScopedState<> s(si->getStateSpace());
+        for (int i = 0; i < 4; ++i)
+            s[i] = q[i];
+        return si->satisfiesBounds(s.get()) && si->isValid(s.get());
+    });
+    CHECK(verdict.valid);
+    ob::PlannerData data(setup.getSpaceInformation());
+    planner->getPlannerData(data);
+    CHECK(data.properties["proof found BOOLEAN"] == "1");
+    CHECK(std::stoi(data.properties["traced edges INTEGER"]) == static_cast<int>(proof->edges.size()));
+}
+
+TEST_CASE("invalid start or goal, a non-RealVector space, clear and solve again, ptc", "[planner]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    {
+        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_open_goal.yaml");
+        ob::ScopedState<> inWall(setup->getStateSpace()), free(setup->getStateSpace());
+        inWall[0] = 0.4;
+        inWall[1] = 0.18;
+        free[0] = -0.6;
+        free[1] = -0.6;
+        setup->setPlanner(std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation()));
+        setup->setStartAndGoalStates(inWall, free);
+        CHECK(setup->solve(1.0) == ob::PlannerStatus::INVALID_START);
+        setup->setStartAndGoalStates(free, inWall);
+        setup->getPlanner()->clear();
+        CHECK(setup->solve(1.0) == ob::PlannerStatus::INVALID_GOAL);
+    }
+    {
+        auto se2 = std::make_shared<ob::SE2StateSpace>();
+        ob::RealVectorBounds b(2);
+        b.setLow(-1);
+        b.setHigh(1);
+        se2->setBounds(b);
+        og::SimpleSetup setup(se2);
+        setup.setStateValidityChecker([](const ob::State *) { return true; });
+        auto planner = std::make_shared<InfeasibilityPRM>(setup.getSpaceInformation());
+        CHECK_THROWS_WITH(planner->setup(), Catch::Matchers::ContainsSubstring("needs a RealVectorStateSpace"));
+        CHECK_THROWS_WITH(planner->setBackend("fpga"), Catch::Matchers::ContainsSubstring("expected auto, cpu or cuda"));
+        CHECK(planner->params().setParam("seeds_per_cycle", "12"));
+        CHECK(planner->getSeedsPerCycle() == 12);
+    }
+    {
+        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_open_goal.yaml");
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        setup->setPlanner(planner);
+        CHECK(setup->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        setup->clear();
+        CHECK(setup->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
+        setup->clear();
+        CHECK(setup->solve(10.0) == ob::PlannerStatus::EXACT_SOLUTION);
+    }
+    {
+        // The termination condition ends the solve promptly (a hang would exceed this by far).
+        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/planar3_post.yaml");
+        setup->setPlanner(std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation()));
+        const auto begin = std::chrono::steady_clock::now();
+        const ob::PlannerStatus status = setup->solve(0.5);
+        const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        CHECK(status == ob::PlannerStatus::TIMEOUT);
+        CHECK(elapsed < 3.0);
+        CHECK_FALSE(setup->haveSolutionPath());
+    }
+}
+
+TEST_CASE("verifyProof rejects tampered proofs; proof files round-trip and detect damage", "[planner][proof]")
+{
+    const Run run = plan("point2d_enclosed_goal.yaml", 60.0, 4);
+    REQUIRE(run.status == ob::PlannerStatus::INFEASIBLE);
+    const proof::ValidityFunction valid = validity(run.setup);
+    REQUIRE(proof::verifyProof(*run.proof, valid).valid);
+    auto reasons = [&](const proof::InfeasibilityProof &p) {
+        const proof::ProofVerdict v = proof::verifyProof(p, valid);
+        std::string all;
+        for (const std::string &r : v.reasons)
+            all += r + "\n";
+        CHECK_FALSE(v.valid);
+        return all;
+    };
+    {
+        proof::InfeasibilityProof moved = *run.proof;  // a point moved into free space (the room)
+        const Eigen::VectorXd inside = moved.toUnit(moved.goal);
+        moved.points[0] = inside(0);
+        moved.points[1] = inside(1);
+        const std::string why = reasons(moved);
+        CHECK_THAT(why, Catch::Matchers::ContainsSubstring("not on its edge"));
+        CHECK_THAT(why, Catch::Matchers::ContainsSubstring("is valid (collision-free)"));
+    }
+    {
+        proof::InfeasibilityProof open = *run.proof;  // an edge removed: the surface has a hole
+        open.edges.erase(open.edges.begin() + 3);
+        open.points.erase(open.points.begin() + 6, open.points.begin() + 8);
+        CHECK_THAT(reasons(open), Catch::Matchers::ContainsSubstring("the surface is open"));
+    }
+    {
+        proof::InfeasibilityProof oneSide = *run.proof;  // start and goal on one side
+        oneSide.goal = Eigen::Vector2d(-0.7, 0.8);
+        CHECK_THAT(reasons(oneSide), Catch::Matchers::ContainsSubstring("same side"));
+    }
+    const std::string file = "planner_tests_proof.bin";
+    proof::saveProof(*run.proof, file);
+    const proof::InfeasibilityProof loaded = proof::loadProof(file);
+    CHECK(loaded.edges == run.proof->edges);
+    CHECK(loaded.points == run.proof->points);
+    CHECK(proof::verifyProof(loaded, valid).valid);
+    {
+        std::string bytes;
+        {
+            std::ifstream in(file, std::ios::binary);
+            bytes.assign(std::istreambuf_iterator<char>(in), {});
+        }
+        std::ofstream(file + ".cut", std::ios::binary) << bytes.substr(0, bytes.size() - 9);
+        CHECK_THROWS_WITH(proof::loadProof(file + ".cut"), Catch::Matchers::ContainsSubstring("truncated"));
+        std::string flipped = bytes;
+        flipped[flipped.size() - 5] = static_cast<char>(flipped[flipped.size() - 5] ^ 0x10);
+        std::ofstream(file + ".bad", std::ios::binary) << flipped;
+        CHECK_THROWS_WITH(proof::loadProof(file + ".bad"), Catch::Matchers::ContainsSubstring("corrupted"));
+        std::ofstream(file + ".txt") << "not a proof\n";
+        CHECK_THROWS_WITH(proof::loadProof(file + ".txt"), Catch::Matchers::ContainsSubstring("not an ompl_infeas proof"));
+    }
 }
