@@ -2,14 +2,18 @@
 # [cuda] SKIP (Catch2 exit code 4, reported by ctest as skipped) when no GPU is usable.
 include(Catch)
 
-# ompl_infeas_add_catch_test(NAME SOURCES... [LIBS ...])
+# ompl_infeas_add_catch_test(NAME SOURCES... [LIBS ...] [LABELS ...])
 function(ompl_infeas_add_catch_test name)
-  cmake_parse_arguments(arg "" "" "SOURCES;LIBS" ${ARGN})
+  cmake_parse_arguments(arg "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   add_executable(${name} ${arg_SOURCES})
   target_link_libraries(${name} PRIVATE Catch2::Catch2WithMain ompl_infeas ompl_infeas_warnings ${arg_LIBS})
   target_include_directories(${name} PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}/support")
   set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/tests")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_MODE PRE_TEST)
+  if(arg_LABELS)
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_MODE PRE_TEST PROPERTIES LABELS "${arg_LABELS}")
+  else()
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " DISCOVERY_MODE PRE_TEST)
+  endif()
 endfunction()
 
 ompl_infeas_add_catch_test(unit_tests SOURCES
@@ -44,8 +48,12 @@ target_compile_definitions(scene_tests PRIVATE
 ompl_infeas_add_catch_test(learning_tests SOURCES learning/test_learning.cpp)
 target_compile_definitions(learning_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
-ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp)
+ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp)
 target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+
+# Long soaks against false proofs (label "soak", outside the default run: ctest -L soak).
+ompl_infeas_add_catch_test(soak_tests SOURCES planner/test_soak.cpp LABELS soak)
+target_compile_definitions(soak_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)

@@ -244,6 +244,7 @@ namespace ompl_infeas
         tracingOptions.shouldStop = [&ptc] { return ptc(); };
         tracing::BatchOptions batch;
         batch.k = subdivision_;
+        batch.batchSize = 256;  // small batches: the termination condition is polled per batch
         batch.threads = static_cast<unsigned>(threads_);
         const tracing::BatchTriangulation traced =
             tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);

@@ -1,6 +1,7 @@
 #include "ompl_infeas/tracing/batch_triangulation.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cstring>
 #include <stdexcept>
@@ -81,19 +82,29 @@ namespace ompl_infeas::tracing
             v.erase(std::unique(v.begin(), v.end()), v.end());
         }
 
-        // The distinct N-simplex cofaces of the coarse edges, sorted.
+        // The distinct N-simplex cofaces of the coarse edges, sorted (empty if stopped).
         template <int N>
-        std::vector<CoarseSimplex<N>> coarseSimplices(const std::vector<EdgeKey> &edges, unsigned threads)
+        std::vector<CoarseSimplex<N>> coarseSimplices(const std::vector<EdgeKey> &edges, unsigned threads,
+                                                      const std::function<bool()> &shouldStop)
         {
             std::vector<std::vector<CoarseSimplex<N>>> parts(threads);
+            std::atomic<bool> stopped{false};
             parallelFor(edges.size(), threads, [&](std::size_t begin, std::size_t end, std::size_t slice) {
                 auto &out = parts[slice];
                 for (std::size_t e = begin; e < end; ++e)
+                {
+                    if (((e - begin) & 255) == 0 && shouldStop && shouldStop())
+                        stopped = true;
+                    if (stopped)
+                        return;
                     coxeter::forEachFullCoface<N>(coxeter::unpackEdgeKey<N>(edges[e]), [&](const coxeter::Simplex<N> &s) {
                         out.push_back(fromSimplex<N>(s));
                     });
+                }
                 sortUnique(out);
             });
+            if (stopped)
+                return {};
             std::vector<CoarseSimplex<N>> all;
             for (auto &p : parts)
                 all.insert(all.end(), p.begin(), p.end());
@@ -128,7 +139,9 @@ namespace ompl_infeas::tracing
 
             void run(const TracedManifold &coarse, BatchTriangulation &out)
             {
-                std::vector<CoarseSimplex<N>> round = coarseSimplices<N>(coarse.edges, threads_);
+                std::vector<CoarseSimplex<N>> round = coarseSimplices<N>(coarse.edges, threads_, shouldStop_);
+                if (shouldStop_ && shouldStop_())
+                    out.fine.truncated = true;
                 out.statistics.coarseEdges = coarse.edges.size();
                 out.statistics.templateEdges = local_.edges.size();
                 out.fine.dimension = N;
@@ -148,6 +161,10 @@ namespace ompl_infeas::tracing
                     ++out.statistics.closureRounds;
                     out.statistics.closureSimplices += round.size();
                 }
+                // A stop seen anywhere may have left partial work: once the condition has fired,
+                // the result is marked truncated (conditions stay true once they fire).
+                if (shouldStop_ && shouldStop_())
+                    out.fine.truncated = true;
                 out.statistics.coarseSimplices = processed_.size();
                 out.fine.statistics.functionEvaluations = processed_.size() * local_.points.size();
                 sortByKey(out.fine.edges, out.fine.points, N);
@@ -212,6 +229,8 @@ namespace ompl_infeas::tracing
                 std::vector<coxeter::Vertex<N>> vertices(points);
                 for (std::size_t s = begin; s < end; ++s)
                 {
+                    if (((s - begin) & 15) == 0 && shouldStop_ && shouldStop_())
+                        return;  // the batch loop sees the stop and marks the result truncated
                     const CoarseSimplex<N> &c = simplices[s];
                     for (std::size_t p = 0; p < points; ++p)
                     {
@@ -246,6 +265,8 @@ namespace ompl_infeas::tracing
                 parallelFor(edges.size() - firstNew, threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
                     for (std::size_t i = firstNew + begin; i < firstNew + end; ++i)
                     {
+                        if (((i - begin) & 255) == 0 && shouldStop_ && shouldStop_())
+                            return;  // the next round's check marks the result truncated
                         if (*kept_.find(edges[i]) == 2)  // beyond the bounds margin: not followed
                             continue;
                         const coxeter::Edge<N> e = coxeter::unpackEdgeKey<N>(edges[i]);

@@ -1,6 +1,7 @@
 #include "ompl_infeas/tracing/manifold_tracer.h"
 
 #include <algorithm>
+#include <atomic>
 #include <chrono>
 #include <cmath>
 #include <stdexcept>
@@ -107,6 +108,7 @@ namespace ompl_infeas::tracing
                     std::vector<EdgeKey> next = expand(frontier);
                     frontier = test(next);
                 }
+                result_.truncated = result_.truncated || stopped_;
                 sortByKey(result_.edges, result_.points, N);
                 result_.statistics.seconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
@@ -114,13 +116,23 @@ namespace ompl_infeas::tracing
             }
 
         private:
+            // Polled every few hundred items inside the parallel stages, so that a termination
+            // condition cuts even a single huge BFS level short.
+            bool stopRequested(std::size_t item) const
+            {
+                if ((item & 255) != 0 || !options_.shouldStop || !options_.shouldStop())
+                    return false;
+                stopped_ = true;
+                return true;
+            }
+
             // The untested edges of the 2-simplex cofaces of the frontier, possibly repeated.
             std::vector<EdgeKey> expand(const std::vector<EdgeKey> &frontier) const
             {
                 std::vector<std::vector<EdgeKey>> found(threads_);
                 parallelFor(frontier.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
                     std::vector<EdgeKey> &out = found[slice];
-                    for (std::size_t f = begin; f < end; ++f)
+                    for (std::size_t f = begin; f < end && !stopRequested(f - begin); ++f)
                     {
                         const Edge<N> e = coxeter::unpackEdgeKey<N>(frontier[f]);
                         coxeter::forEachTriangleCoface<N>(e, [&](const Simplex<N> &t) {
@@ -156,6 +168,8 @@ namespace ompl_infeas::tracing
                 std::vector<EdgeKey> vertices = concatenate(missing);
                 sortUnique(vertices);
                 std::vector<double> values(vertices.size());
+                if (stopped_)
+                    return;
                 parallelFor(vertices.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t) {
                     std::vector<double> coordinates((end - begin) * N);
                     for (std::size_t k = begin; k < end; ++k)
@@ -205,8 +219,12 @@ namespace ompl_infeas::tracing
             // Tests the candidates, records the crossings, returns the edges to expand next.
             std::vector<EdgeKey> test(std::vector<EdgeKey> &candidates)
             {
+                if (stopped_)
+                    return {};
                 sortUnique(candidates);
                 evaluateVertices(candidates);
+                if (stopped_)
+                    return {};
                 std::vector<std::vector<Crossing<N>>> crossings(threads_);
                 parallelFor(candidates.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
                     for (std::size_t c = begin; c < end; ++c)
@@ -260,6 +278,7 @@ namespace ompl_infeas::tracing
             TracingOptions options_;
             unsigned threads_;
             BoundsTest<N> bounds_;
+            mutable std::atomic<bool> stopped_{false};
             KeyTable<double> vertexValues_;
             KeyTable<std::uint8_t> tested_;
             TracedManifold result_;
