@@ -173,7 +173,8 @@ namespace ompl_infeas
             prm_->getProblemDefinition()->clearSolutionPaths();
             if (status == ob::PlannerStatus::INVALID_START || status == ob::PlannerStatus::INVALID_GOAL)
                 return status;
-            if (goalState == nullptr || ptc())
+            // A proof separates one start from one goal state; other queries only plan.
+            if (goalState == nullptr || pdef_->getStartStateCount() != 1 || ptc())
                 continue;
             const bool proven = runCycle(ptc, cycle);
             report();
@@ -262,15 +263,13 @@ namespace ompl_infeas
         parallelFor(
             count, workers,
             [&](std::size_t begin, std::size_t end, std::size_t) {
-                ob::State *state = si_->allocState();
-                double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+                std::vector<double> q(n);
                 for (std::size_t k = begin; k < end; ++k)
                 {
                     for (int i = 0; i < n; ++i)
-                        values[i] = cycle.lower(i) + traced.fine.points[k * n + i] * cycle.width(i);
-                    valid[k] = si_->satisfiesBounds(state) && si_->isValid(state) ? 1 : 0;
+                        q[i] = cycle.lower(i) + traced.fine.points[k * n + i] * cycle.width(i);
+                    valid[k] = validConfiguration(q.data()) ? 1 : 0;
                 }
-                si_->freeState(state);
             },
             64);
         std::size_t free = 0;
@@ -325,13 +324,8 @@ namespace ompl_infeas
         p->crossings = separation.crossings;
         p->cycles = cycles_;
         // Soundness first: the claim leaves the planner only if an independent check agrees.
-        const proof::ProofVerdict verdict = proof::verifyProof(*p, [this, n](const double *q) {
-            ob::State *s = si_->allocState();
-            std::copy(q, q + n, s->as<ob::RealVectorStateSpace::StateType>()->values);
-            const bool ok = si_->satisfiesBounds(s) && si_->isValid(s);
-            si_->freeState(s);
-            return ok;
-        });
+        const proof::ProofVerdict verdict =
+            proof::verifyProof(*p, [this](const double *q) { return validConfiguration(q); });
         outcome_ = "proof rejected by verifyProof";
         if (!verdict.valid)
         {
@@ -342,6 +336,16 @@ namespace ompl_infeas
         proof_ = p;
         outcome_ = "proof";
         return true;
+    }
+
+    bool InfeasibilityPRM::validConfiguration(const double *q) const
+    {
+        // Outside the bounds is invalid: the joint limits are obstacles for the proof.
+        ob::State *state = si_->allocState();
+        std::copy(q, q + si_->getStateDimension(), state->as<ob::RealVectorStateSpace::StateType>()->values);
+        const bool valid = si_->satisfiesBounds(state) && si_->isValid(state);
+        si_->freeState(state);
+        return valid;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

@@ -95,6 +95,7 @@ namespace ompl_infeas
         struct Cycle;
         bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
         void report() const;
+        bool validConfiguration(const double *q) const;
 
         double lambda_{0.01};
         int subdivision_{4};
