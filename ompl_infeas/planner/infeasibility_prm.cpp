@@ -88,7 +88,16 @@ namespace ompl_infeas
             throw ompl::Exception(getName(), "backend 'cuda': GPU tracing is not built yet; use 'cpu' or 'auto'");
         if (prm_)
             return;
-        recordingSi_ = std::make_shared<ob::SpaceInformation>(si_->getStateSpace());
+        // PRM runs on a space of its own with the same dimension, bounds and names (states are
+        // interchangeable): setting up a second SpaceInformation on the user's space would set
+        // that space up again and replace its default projection under its registered
+        // parameters, which OMPL's benchmark then reads (a crash seen with PRM in the same run).
+        const unsigned dim = si_->getStateDimension();
+        auto ownSpace = std::make_shared<ob::RealVectorStateSpace>(dim);
+        ownSpace->setBounds(space->getBounds());
+        for (unsigned i = 0; i < dim; ++i)
+            ownSpace->setDimensionName(i, space->getDimensionName(i));
+        recordingSi_ = std::make_shared<ob::SpaceInformation>(ownSpace);
         recorder_ = std::make_shared<detail::RecordingValidityChecker>(recordingSi_, si_->getStateValidityChecker(),
                                                                        si_->getStateDimension());
         recordingSi_->setStateValidityChecker(recorder_);

@@ -1,0 +1,117 @@
+// OMPL's benchmark harness over a scene file: InfeasibilityPRM beside PRM, LazyPRM, SPARS
+// (OMPL's heuristic INFEASIBLE) and RRTConnect, same time and memory limits, N runs each,
+// written as a standard OMPL benchmark log (for ompl_benchmark_statistics.py and Planner Arena).
+//   ompl_benchmark SCENE [--runs N] [--time S] [--memory MB] [--log FILE] [--planners a,b,...]
+// Each InfeasibilityPRM run also gets "proof verified BOOLEAN": verifyProof on its proof.
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <memory>
+#include <sstream>
+#include <string>
+
+#include <ompl/geometric/planners/prm/LazyPRM.h>
+#include <ompl/geometric/planners/prm/PRM.h>
+#include <ompl/geometric/planners/prm/SPARS.h>
+#include <ompl/geometric/planners/rrt/RRTConnect.h>
+#include <ompl/tools/benchmark/Benchmark.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+int main(int argc, char **argv)
+{
+    std::string sceneFile, log, planners = "InfeasibilityPRM,PRM,LazyPRM,SPARS,RRTConnect";
+    unsigned runs = 10;
+    double seconds = 30.0, memory = 4096.0;
+    for (int i = 1; i < argc; ++i)
+    {
+        const std::string a = argv[i];
+        const bool hasValue = i + 1 < argc;
+        if (a == "--runs" && hasValue)
+            runs = static_cast<unsigned>(std::stoul(argv[++i]));
+        else if (a == "--time" && hasValue)
+            seconds = std::stod(argv[++i]);
+        else if (a == "--memory" && hasValue)
+            memory = std::stod(argv[++i]);
+        else if (a == "--log" && hasValue)
+            log = argv[++i];
+        else if (a == "--planners" && hasValue)
+            planners = argv[++i];
+        else if (!a.empty() && a[0] != '-' && sceneFile.empty())
+            sceneFile = a;
+        else
+        {
+            std::cerr << "usage: ompl_benchmark SCENE [--runs N] [--time S] [--memory MB] [--log FILE] "
+                         "[--planners InfeasibilityPRM,PRM,LazyPRM,SPARS,RRTConnect]\n";
+            return 2;
+        }
+    }
+    if (sceneFile.empty())
+    {
+        std::cerr << "ompl_benchmark: no scene file given\n";
+        return 2;
+    }
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    try
+    {
+        const auto scene = std::make_shared<const ompl_infeas::scene::Scene>(ompl_infeas::scene::loadScene(sceneFile));
+        auto setup = ompl_infeas::scene::makeSimpleSetup(scene);
+        const ob::SpaceInformationPtr si = setup->getSpaceInformation();
+        ompl::tools::Benchmark benchmark(*setup, scene->name);
+        benchmark.addExperimentParameter("scene", "VARCHAR(512)", scene->file);
+        std::stringstream list(planners);
+        for (std::string name; std::getline(list, name, ',');)
+        {
+            if (name == "InfeasibilityPRM")
+                benchmark.addPlanner(std::make_shared<ompl_infeas::InfeasibilityPRM>(si));
+            else if (name == "PRM")
+                benchmark.addPlanner(std::make_shared<og::PRM>(si));
+            else if (name == "LazyPRM")
+                benchmark.addPlanner(std::make_shared<og::LazyPRM>(si));
+            else if (name == "SPARS")
+                benchmark.addPlanner(std::make_shared<og::SPARS>(si));
+            else if (name == "RRTConnect")
+                benchmark.addPlanner(std::make_shared<og::RRTConnect>(si));
+            else
+            {
+                std::cerr << "ompl_benchmark: unknown planner '" << name << "'\n";
+                return 2;
+            }
+        }
+        // After each run: our planner's proof, re-checked independently, as a run property.
+        const ompl_infeas::scene::SceneChecker checker(scene);
+        benchmark.setPostRunEvent([&checker](const ob::PlannerPtr &planner, ompl::tools::Benchmark::RunProperties &run) {
+            const auto *ours = dynamic_cast<const ompl_infeas::InfeasibilityPRM *>(planner.get());
+            if (ours == nullptr)
+                return;
+            const auto proof = ours->getProof();
+            const bool verified =
+                proof && ompl_infeas::proof::verifyProof(*proof, [&checker](const double *q) {
+                             return !checker.collides(q);
+                         }).valid;
+            run["proof verified BOOLEAN"] = verified ? "1" : "0";
+        });
+        ompl::tools::Benchmark::Request request(seconds, memory, runs);
+        request.displayProgress = false;
+        benchmark.benchmark(request);
+        if (log.empty())
+            log = scene->name + ".log";
+        if (!benchmark.saveResultsToFile(log.c_str()))
+        {
+            std::cerr << "ompl_benchmark: could not write " << log << "\n";
+            return 1;
+        }
+        std::printf("ompl_benchmark: %u runs per planner on %s, log in %s\n", runs, scene->name.c_str(), log.c_str());
+        return 0;
+    }
+    catch (const std::exception &e)
+    {
+        std::cerr << "ompl_benchmark: " << e.what() << "\n";
+        return 2;
+    }
+}
