@@ -2,29 +2,25 @@
 # Each program has a --quick mode that ctest runs as a smoke test (label "bench"), so that the
 # benchmarks keep building and running; their full results go to benchmarks/RESULTS.md.
 
-add_executable(tracer_bench tracer_bench.cpp)
-target_link_libraries(tracer_bench PRIVATE ompl_infeas ompl_infeas_warnings GUDHI::GUDHI)
-target_include_directories(tracer_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
-set_target_properties(tracer_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/benchmarks")
+# ompl_infeas_add_benchmark(NAME LIBS ... [QUICK]): one program per source file NAME.cpp, built
+# into build/benchmarks, with the test support headers; QUICK adds its --quick smoke test.
+function(ompl_infeas_add_benchmark name)
+  cmake_parse_arguments(arg "QUICK" "" "LIBS" ${ARGN})
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE ompl_infeas ompl_infeas_warnings ${arg_LIBS})
+  target_compile_definitions(${name} PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+  target_include_directories(${name} PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
+  set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/benchmarks")
+  if(arg_QUICK AND OMPL_INFEAS_BUILD_TESTS)
+    add_test(NAME "bench: ${name} --quick" COMMAND ${name} --quick)
+    set_tests_properties("bench: ${name} --quick" PROPERTIES LABELS bench)
+  endif()
+endfunction()
 
-if(OMPL_INFEAS_BUILD_TESTS)
-  add_test(NAME "bench: tracer_bench --quick" COMMAND tracer_bench --quick)
-  set_tests_properties("bench: tracer_bench --quick" PROPERTIES LABELS bench)
-endif()
+ompl_infeas_add_benchmark(tracer_bench QUICK LIBS GUDHI::GUDHI)
+ompl_infeas_add_benchmark(collision_bench QUICK LIBS fcl)
+ompl_infeas_add_benchmark(ompl_benchmark)
 
-add_executable(collision_bench collision_bench.cpp)
-target_link_libraries(collision_bench PRIVATE ompl_infeas ompl_infeas_warnings fcl)
-target_compile_definitions(collision_bench PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
-target_include_directories(collision_bench PRIVATE "${PROJECT_SOURCE_DIR}/tests/support")
-set_target_properties(collision_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/benchmarks")
-if(OMPL_INFEAS_BUILD_TESTS)
-  add_test(NAME "bench: collision_bench --quick" COMMAND collision_bench --quick)
-  set_tests_properties("bench: collision_bench --quick" PROPERTIES LABELS bench)
-endif()
-
-add_executable(ompl_benchmark ompl_benchmark.cpp)
-target_link_libraries(ompl_benchmark PRIVATE ompl_infeas ompl_infeas_warnings)
-set_target_properties(ompl_benchmark PROPERTIES RUNTIME_OUTPUT_DIRECTORY "${PROJECT_BINARY_DIR}/benchmarks")
 if(OMPL_INFEAS_BUILD_TESTS)
   # The harness end to end: logs from a tiny benchmark, the SQLite database, a query (seconds).
   add_test(NAME "bench: OMPL benchmark log to database"
