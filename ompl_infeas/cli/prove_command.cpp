@@ -8,6 +8,7 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "commands.h"
+#include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -26,20 +27,6 @@ namespace ompl_infeas::cli
             std::cerr << "ompl_infeas prove: " << message << "\n" << kUsage;
             return kBadInput;
         }
-
-        bool number(const std::string &text, double &out)
-        {
-            try
-            {
-                std::size_t used = 0;
-                out = std::stod(text, &used);
-                return used == text.size();
-            }
-            catch (const std::exception &)
-            {
-                return false;
-            }
-        }
     }  // namespace
 
     int prove(const std::vector<std::string> &args)
@@ -51,7 +38,7 @@ namespace ompl_infeas::cli
         {
             const std::string &a = args[i];
             auto value = [&](double &out) {
-                return i + 1 < args.size() && number(args[++i], out);
+                return i + 1 < args.size() && parseWhole(args[++i], out);
             };
             if (a == "--time")
             {

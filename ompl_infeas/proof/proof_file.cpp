@@ -1,5 +1,7 @@
 #include "ompl_infeas/proof/proof_file.h"
 
+#include "ompl_infeas/core/parse_number.h"
+
 #include <algorithm>
 #include <cstdint>
 #include <cstring>
@@ -141,33 +143,15 @@ namespace ompl_infeas::proof
             return it->second;
         };
         auto integer = [&](const std::string &key, long lo, long hi) {
-            std::size_t used = 0;
             long v = 0;
-            try
-            {
-                v = std::stol(field(key), &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != field(key).size() || v < lo || v > hi)
+            if (!parseWhole(field(key), v) || v < lo || v > hi)
                 throw ProofFileError(path + ": header field '" + key + "' is '" + field(key) + "'; expected an integer in [" +
                                      std::to_string(lo) + ", " + std::to_string(hi) + "]");
             return v;
         };
         auto real = [&](const std::string &key) {
-            std::size_t used = 0;
             double v = 0;
-            try
-            {
-                v = std::stod(field(key), &used);
-            }
-            catch (const std::exception &)
-            {
-                used = 0;
-            }
-            if (used != field(key).size())
+            if (!parseWhole(field(key), v))
                 throw ProofFileError(path + ": header field '" + key + "' is '" + field(key) + "'; expected a number");
             return v;
         };
