@@ -137,9 +137,16 @@ namespace ompl_infeas::tracing
             {
             }
 
-            void run(const TracedManifold &coarse, BatchTriangulation &out)
+            void run(const TracedManifold &coarse, const Eigen::MatrixXd &seeds, BatchTriangulation &out)
             {
                 std::vector<CoarseSimplex<N>> round = coarseSimplices<N>(coarse.edges, threads_, shouldStop_);
+                // The seeds' own coarse simplices too: a surface piece smaller than a coarse
+                // simplex (a pocket around one sample) crosses no coarse edge, but a seed on it
+                // names the simplex that holds it, and closure grows it from there.
+                const std::size_t fromEdges = round.size();
+                addSeedSimplices(seeds, round);
+                if (round.size() != fromEdges)
+                    sortUnique(round);
                 if (shouldStop_ && shouldStop_())
                     out.fine.truncated = true;
                 out.statistics.coarseEdges = coarse.edges.size();
@@ -167,7 +174,10 @@ namespace ompl_infeas::tracing
                     out.fine.truncated = true;
                 out.statistics.coarseSimplices = processed_.size();
                 out.fine.statistics.functionEvaluations = processed_.size() * local_.points.size();
-                sortByKey(out.fine.edges, out.fine.points, N);
+                // A cut-short surface is a set of points to check, not a proof: leave it in the
+                // order found (sorting tens of millions of edges would delay the stop by seconds).
+                if (!out.fine.truncated)
+                    sortByKey(out.fine.edges, out.fine.points, N);
             }
 
         private:
@@ -178,11 +188,34 @@ namespace ompl_infeas::tracing
                 return out.fine.truncated;
             }
 
+            void addSeedSimplices(const Eigen::MatrixXd &seeds, std::vector<CoarseSimplex<N>> &round) const
+            {
+                const coxeter::LatticeMap<N> coarse = coarseMap(map_, options_.k);
+                for (Eigen::Index r = 0; r < seeds.rows(); ++r)
+                {
+                    double p[N];
+                    bool inside = true;
+                    for (int i = 0; i < N; ++i)
+                    {
+                        p[i] = seeds(r, i);
+                        inside = inside && p[i] >= bounds_.lower[i] && p[i] <= bounds_.upper[i];
+                    }
+                    coxeter::Simplex<N> located{};
+                    if (!inside || !coxeter::locate<N>(coarse, p, located))
+                        continue;
+                    coxeter::forEachFullCoface<N>(located, [&](const coxeter::Simplex<N> &c) {
+                        round.push_back(fromSimplex<N>(c));
+                    });
+                }
+            }
+
             // Tracing's margin is one coarse simplex.
             static coxeter::LatticeMap<N> coarseMap(coxeter::LatticeMap<N> fine, int k)
             {
                 for (double &m : fine.matrix)
                     m *= k;
+                for (double &m : fine.inverse)
+                    m /= k;
                 return fine;
             }
 
@@ -205,6 +238,7 @@ namespace ompl_infeas::tracing
                         },
                         4);
                     out.statistics.fineEdgesTested += (last - first) * local_.edges.size();
+                    const std::size_t before = out.fine.edges.size();
                     // Edges on faces shared by two coarse simplices come twice, with equal points.
                     for (const auto &slice : found)
                         for (const FineCrossing<N> &x : slice)
@@ -216,6 +250,14 @@ namespace ompl_infeas::tracing
                                 if (x.beyondMargin)
                                     ++out.fine.statistics.edgesBeyondBounds;
                             }
+                    const std::size_t added = out.fine.edges.size() - before;
+                    if (options_.afterBatch && added > 0 &&
+                        options_.afterBatch(out.fine.points.data() + before * N, added))
+                    {
+                        out.stoppedEarly = true;
+                        out.fine.truncated = true;
+                        return;
+                    }
                 }
                 out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
             }
@@ -329,7 +371,7 @@ namespace ompl_infeas::tracing
             out.fine.statistics.seeds = out.coarse.statistics.seeds;
             out.fine.statistics.seedsLocated = out.coarse.statistics.seedsLocated;
             out.fine.truncated = out.coarse.truncated;
-            batch.run(out.coarse, out);
+            batch.run(out.coarse, seeds, out);
             out.statistics.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
             out.fine.statistics.seconds = out.statistics.seconds;
             return out;

@@ -2,6 +2,7 @@
 #define OMPL_INFEAS_TRACING_BATCH_TRIANGULATION_H
 
 #include <cstddef>
+#include <functional>
 
 #include "ompl_infeas/tracing/manifold_tracer.h"
 
@@ -22,6 +23,11 @@ namespace ompl_infeas::tracing
         /// more than one coarse simplex outside the bounds). Then every found fine edge has all
         /// its fine 2-simplex cofaces inside subdivided coarse simplices.
         bool closeSurface{true};
+        /// \brief Called after each batch with the fine crossing points it added (row-major,
+        /// \e count rows of the function's dimension). Returning true ends the triangulation
+        /// early (BatchTriangulation::stoppedEarly): a caller that checks points as they come
+        /// stops as soon as it has seen enough free points, since such a surface proves nothing.
+        std::function<bool(const double *points, std::size_t count)> afterBatch;
     };
 
     /// \brief Counts of what batch triangulation did.
@@ -48,6 +54,8 @@ namespace ompl_infeas::tracing
         /// \brief The coarse trace at scale lambda * k.
         TracedManifold coarse;
         BatchStatistics statistics;
+        /// \brief True when BatchOptions::afterBatch ended the run (fine.truncated is set too).
+        bool stoppedEarly{false};
     };
 
     /// \brief Traces M = 0 on \e fineTriangulation.coarsened(k), takes the N-simplex cofaces of

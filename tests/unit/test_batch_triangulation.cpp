@@ -135,6 +135,33 @@ TEST_CASE("closure subdivides coarse simplices the surface crosses without a coa
     CHECK(closed.fine.points == direct.points);
 }
 
+TEMPLATE_TEST_CASE("a pocket smaller than a coarse simplex is found from the seed's own coarse simplex",
+                   "[batch]", (std::integral_constant<int, 3>), (std::integral_constant<int, 5>))
+{
+    // A bubble around one sample (what the SVM learns for a goal pocket): no coarse edge crosses
+    // it, so only the seed's coarse simplex and closure can find it. The coarse lattice map
+    // must locate the seed at the coarse scale (a bug once located it at the fine scale).
+    constexpr int N = TestType::value;
+    Eigen::VectorXd centre(N);
+    for (int i = 0; i < N; ++i)
+        centre(i) = 0.3 + 0.07 * i;
+    const double radius = N == 3 ? 0.008 : 0.0157;
+    const manifold::SphereFunction bubble(centre, radius);
+    Eigen::MatrixXd seeds = centre.transpose();
+    seeds(0, 0) += radius;
+    const auto fine = CoxeterTriangulation::coxeter(N, 0.0064, Eigen::VectorXd::Constant(N, 0.0001));
+    tracing::BatchOptions batch;
+    batch.k = 4;
+    const auto direct = tracing::traceManifold(bubble, fine, seeds, box(N, 1.0));
+    const auto got = tracing::batchTriangulate(bubble, fine, seeds, box(N, 1.0), {}, batch);
+    INFO("N = " << N << ": direct " << direct.edges.size() << ", batch " << got.fine.edges.size() << ", coarse edges "
+                << got.statistics.coarseEdges);
+    REQUIRE(direct.edges.size() > 50);
+    CHECK(got.statistics.coarseEdges == 0);
+    CHECK(got.fine.edges == direct.edges);
+    CHECK(got.fine.points == direct.points);
+}
+
 TEST_CASE("batch triangulation does not depend on the batch size or the thread count", "[batch]")
 {
     constexpr int N = 3;
