@@ -31,6 +31,7 @@ add_library(ompl_infeas
   scene/scene_loader.cpp
   scene/scene_checker.cpp
   scene/ompl_setup.cpp
+  scene/motion_resolution.cpp
   learning/manifold_learner.cpp
   learning/seed_sampler.cpp
   proof/verify_proof.cpp

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "ompl_infeas/scene/motion_resolution.h"
 #include "ompl_infeas/scene/scene.h"
 
 namespace ompl_infeas::cli
@@ -28,6 +29,8 @@ namespace ompl_infeas::cli
             for (int i = 0; i < s.dimension(); ++i)
                 std::printf("  %-24s [%9.4f, %9.4f]  start %9.4f  goal %9.4f\n", s.robot.jointNames[i].c_str(),
                             s.robot.lower[i], s.robot.upper[i], s.start[i], s.goal[i]);
+            std::printf("motion checks: sphere speed <= %.4g m per unit of joint motion, step %.4g\n",
+                        scene::sphereSpeedBound(s.robot), scene::motionCheckStep(s));
             std::printf("obstacles: %zu\n", s.obstacles.size());
             for (std::size_t o = 0; o < s.obstacles.size(); ++o)
             {

@@ -1,6 +1,10 @@
 #include "ompl_infeas/scene/ompl_setup.h"
 
+#include <algorithm>
+
 #include <ompl/base/spaces/RealVectorStateSpace.h>
+
+#include "ompl_infeas/scene/motion_resolution.h"
 
 namespace ompl_infeas::scene
 {
@@ -45,6 +49,11 @@ namespace ompl_infeas::scene
             goal[i] = scene->goal[i];
         }
         setup->setStartAndGoalStates(start, goal);
+        // OMPL takes the step as a fraction of the space's largest extent.
+        const double step = motionCheckStep(*scene);
+        const double extent = space->getMaximumExtent();
+        if (extent > 0.0)
+            setup->getSpaceInformation()->setStateValidityCheckingResolution(std::min(0.01, step / extent));
         return setup;
     }
 
