@@ -33,6 +33,7 @@ add_library(ompl_infeas
   scene/ompl_setup.cpp
   scene/motion_resolution.cpp
   learning/manifold_learner.cpp
+  learning/training_set.cpp
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp

@@ -52,8 +52,8 @@ namespace ompl_infeas::cli
             }
             else if (a == "--lambda")
             {
-                if (!value(lambda) || !(lambda > 0))
-                    return bad("--lambda expects a positive simplex size (unit cube of the joint limits)");
+                if (!value(lambda) || !(lambda >= 0))
+                    return bad("--lambda expects a simplex size >= 0 (unit cube of the joint limits; 0 = automatic)");
             }
             else if (a == "--subdivision")
             {
@@ -91,7 +91,7 @@ namespace ompl_infeas::cli
             auto setup = scene::makeSimpleSetup(sceneFile);
             auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
             planner->setBackend(backend);
-            if (lambda > 0)
+            if (lambda >= 0)
                 planner->setLambda(lambda);
             if (subdivision >= 1)
                 planner->setSubdivision(static_cast<int>(subdivision));

@@ -60,7 +60,7 @@ namespace ompl_infeas::learning
         const double variance = sumSquares / (static_cast<double>(count) * n) - mean * mean;
         double gamma = options.gamma;
         if (gamma <= 0.0)
-            gamma = variance > 0.0 ? 1.0 / (n * variance) : 1.0;
+            gamma = options.gammaFactor * (variance > 0.0 ? 1.0 / (n * variance) : 1.0);
 
         svm_problem problem{};
         problem.l = count;

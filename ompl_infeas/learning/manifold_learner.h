@@ -13,6 +13,9 @@ namespace ompl_infeas::learning
         /// \brief Kernel width in unit-cube coordinates; 0 picks 1 / (n var(X)) over the training
         /// points (scikit-learn's "scale" rule).
         double gamma{0.0};
+        /// \brief Multiplies the automatic gamma (gamma = 0); the planner raises it while the
+        /// learned surface fails to separate start from goal (a pocket with few samples).
+        double gammaFactor{1.0};
         /// \brief Soft-margin penalty; large values approach a hard margin (the classes are
         /// separable by construction: free samples of one roadmap component against the rest).
         double C{1e4};

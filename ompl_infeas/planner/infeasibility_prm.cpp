@@ -13,6 +13,7 @@
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/seed_sampler.h"
+#include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "ompl_infeas/tracing/separation.h"
@@ -29,19 +30,21 @@ namespace ompl_infeas
             return std::chrono::duration<double>(Clock::now() - t).count();
         }
 
-        // Every stride-th row, so that large classes are thinned evenly (deterministically).
-        Eigen::MatrixXd thinned(const std::vector<std::vector<double>> &rows, std::size_t cap,
-                                const Eigen::VectorXd &lower, const Eigen::VectorXd &width)
+        // Every stride-th row, at most cap of them (deterministic, spread over the whole set).
+        Eigen::MatrixXd everyStride(const Eigen::MatrixXd &rows, std::size_t cap)
         {
-            const std::size_t stride = std::max<std::size_t>(1, (rows.size() + cap - 1) / std::max<std::size_t>(cap, 1));
-            const auto n = lower.size();
-            Eigen::MatrixXd out((rows.size() + stride - 1) / stride, n);
+            const auto count = static_cast<std::size_t>(rows.rows());
+            const std::size_t stride = std::max<std::size_t>(1, (count + cap - 1) / std::max<std::size_t>(cap, 1));
+            Eigen::MatrixXd out(static_cast<Eigen::Index>((count + stride - 1) / stride), rows.cols());
             Eigen::Index r = 0;
-            for (std::size_t k = 0; k < rows.size(); k += stride, ++r)
-                for (Eigen::Index i = 0; i < n; ++i)
-                    out(r, i) = (rows[k][static_cast<std::size_t>(i)] - lower(i)) / width(i);
+            for (std::size_t k = 0; k < count; k += stride, ++r)
+                out.row(r) = rows.row(static_cast<Eigen::Index>(k));
             return out;
         }
+
+        constexpr double maxGammaBoost = 4096.0;
+        constexpr std::size_t maxFreeMilestones = 2000, maxManifoldCollisions = 20000;
+        constexpr double minAutoLambda = 0.002, maxAutoLambda = 0.05;
     }  // namespace
 
     struct InfeasibilityPRM::Cycle
@@ -56,7 +59,7 @@ namespace ompl_infeas
         specs_.multithreaded = true;
         specs_.provingSolutionNonExistence = true;
         declareParam<double>("lambda", this, &InfeasibilityPRM::setLambda, &InfeasibilityPRM::getLambda,
-                             "0.001:0.001:0.5");
+                             "0.:0.001:0.5");
         declareParam<int>("subdivision", this, &InfeasibilityPRM::setSubdivision, &InfeasibilityPRM::getSubdivision,
                           "1:1:32");
         declareParam<double>("svm_gamma", this, &InfeasibilityPRM::setSvmGamma, &InfeasibilityPRM::getSvmGamma,
@@ -105,10 +108,10 @@ namespace ompl_infeas
         recordingSi_->setup();
         prm_ = std::make_shared<detail::RoadmapPRM>(recordingSi_);
         const unsigned n = si_->getStateDimension();
-        offset_.resize(n);
+        offsetFraction_.resize(n);
         ompl::RNG rng;
         for (unsigned i = 0; i < n; ++i)
-            offset_(i) = rng.uniformReal(0.0, lambda_ * subdivision_);
+            offsetFraction_(i) = rng.uniformReal(0.0, 1.0);
     }
 
     void InfeasibilityPRM::clear()
@@ -121,6 +124,7 @@ namespace ompl_infeas
         manifoldCollisions_.clear();
         proof_.reset();
         cycles_ = 0;
+        gammaBoost_ = 1.0;
         supportVectors_ = tracedEdges_ = freePoints_ = 0;
         timeRoadmap_ = timeLearn_ = timeSeeds_ = timeTriangulate_ = timeCheck_ = timeToProof_ = 0;
     }
@@ -209,33 +213,37 @@ namespace ompl_infeas
         outer.insert(outer.end(), other.begin(), other.end());
         const auto invalid = recorder_->invalidStates();
         outer.insert(outer.end(), invalid.begin(), invalid.end());
+        const std::size_t sampledOuter = outer.size();  // the colliding manifold points go last
         outer.insert(outer.end(), manifoldCollisions_.begin(), manifoldCollisions_.end());
         outcome_ = "no classes yet";
         if (inner.empty() || outer.empty())
             return false;
 
         auto t = Clock::now();
-        const Eigen::MatrixXd innerUnit = thinned(inner, 3000, cycle.lower, cycle.width);
-        const Eigen::MatrixXd outerUnit = thinned(outer, 8000, cycle.lower, cycle.width);
+        const learning::TrainingSet training = learning::selectTrainingSet(inner, outer, cycle.lower, cycle.width, {}, sampledOuter);
         learning::SvmOptions svm;
         svm.gamma = svmGamma_;
+        svm.gammaFactor = gammaBoost_;
         svm.C = svmC_;
-        const learning::LearnedManifold learned = learning::learnManifold(innerUnit, outerUnit, svm);
+        const learning::LearnedManifold learned = learning::learnManifold(training.inner, training.outer, svm);
         timeLearn_ += since(t);
         supportVectors_ = static_cast<std::size_t>(learned.function.supportVectorCount());
         const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
         const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
         const double mStart = learned.function.value(startUnit), mGoal = learned.function.value(goalUnit);
         outcome_ = "start and goal on one side";
+        if (!(mStart * mGoal < 0.0))
+            gammaBoost_ = std::min(gammaBoost_ * 2.0, maxGammaBoost);
         if (!(mStart * mGoal < 0.0) || ptc())
             return false;
 
         t = Clock::now();
         const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
-        // Seeds start from samples of both classes, so they land on every side of the surface.
+        // Seeds start from training rows of both classes (the outer ones nearest the inner class
+        // among them), so they land on every side of the surface.
         const auto perClass = static_cast<std::size_t>(seedsPerCycle_ / 2 + 1);
-        const Eigen::MatrixXd fromInner = thinned(inner, perClass, cycle.lower, cycle.width);
-        const Eigen::MatrixXd fromOuter = thinned(outer, perClass, cycle.lower, cycle.width);
+        const Eigen::MatrixXd fromInner = everyStride(training.inner, perClass);
+        const Eigen::MatrixXd fromOuter = everyStride(training.outer, perClass);
         Eigen::MatrixXd starts(fromInner.rows() + fromOuter.rows(), n);
         starts << fromInner, fromOuter;
         const Eigen::MatrixXd seeds = learning::sampleSeeds(learned.function, starts, unit);
@@ -245,7 +253,15 @@ namespace ompl_infeas
             return false;
 
         t = Clock::now();
-        const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambda_, offset_);
+        // Automatic lambda: a few fine simplices across the gap between the classes, so that
+        // a pocket around a handful of samples is still crossed by fine edges, and a few across
+        // the kernel's width, which bounds how sharply the surface bends.
+        const double kernelWidth = std::sqrt(std::log(2.0) / learned.gamma);
+        const double lambda =
+            lambda_ > 0.0 ? lambda_
+                          : std::clamp(std::min(training.medianGap, kernelWidth) / 3.0, minAutoLambda, maxAutoLambda);
+        const Eigen::VectorXd offset = offsetFraction_ * (lambda * subdivision_);
+        const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambda, offset);
         tracing::TracingOptions tracingOptions;
         tracingOptions.threads = static_cast<unsigned>(threads_);
         tracingOptions.refinePoints = refineTolerance_ > 0.0;
@@ -256,51 +272,76 @@ namespace ompl_infeas
         batch.k = subdivision_;
         batch.batchSize = 256;  // small batches: the termination condition is polled per batch
         batch.threads = static_cast<unsigned>(threads_);
+        // Points are checked batch by batch as they are traced: once enough are free the cycle
+        // cannot end in a proof, so the rest of the trace would only cost time.
+        const unsigned workers = resolveThreadCount(static_cast<unsigned>(threads_));
+        std::vector<std::vector<double>> freeFound, invalidFound;
+        double checkSeconds = 0.0;
+        auto checkBatch = [&](const double *points, std::size_t count) {
+            const auto checkStart = Clock::now();
+            std::vector<std::uint8_t> valid(count, 0);
+            parallelFor(
+                count, workers,
+                [&](std::size_t begin, std::size_t end, std::size_t) {
+                    std::vector<double> q(n);
+                    for (std::size_t k = begin; k < end; ++k)
+                    {
+                        for (int i = 0; i < n; ++i)
+                            q[i] = cycle.lower(i) + points[k * n + i] * cycle.width(i);
+                        valid[k] = validConfiguration(q.data()) ? 1 : 0;
+                    }
+                },
+                64);
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                std::vector<double> q(n);
+                for (int i = 0; i < n; ++i)
+                    q[i] = cycle.lower(i) + points[k * n + i] * cycle.width(i);
+                if (valid[k] != 0)
+                {
+                    if (freeFound.size() < maxFreeMilestones)
+                        freeFound.push_back(std::move(q));
+                }
+                else if (invalidFound.size() < maxManifoldCollisions)
+                    invalidFound.push_back(std::move(q));
+            }
+            checkSeconds += since(checkStart);
+            return freeFound.size() >= maxFreeMilestones;
+        };
+        batch.afterBatch = checkBatch;
         const tracing::BatchTriangulation traced =
             tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
-        timeTriangulate_ += since(t);
+        timeTriangulate_ += since(t) - checkSeconds;
+        timeCheck_ += checkSeconds;
         tracedEdges_ = traced.fine.edges.size();
-        outcome_ = traced.fine.truncated ? "trace cut short" : "empty trace";
-        if (traced.fine.truncated || traced.fine.edges.empty())
-            return false;
 
-        // Check every intersection point: outside the joint limits counts as invalid.
-        t = Clock::now();
-        const std::size_t count = traced.fine.edges.size();
-        std::vector<std::uint8_t> valid(count, 0);
-        const unsigned workers = resolveThreadCount(static_cast<unsigned>(threads_));
-        parallelFor(
-            count, workers,
-            [&](std::size_t begin, std::size_t end, std::size_t) {
-                std::vector<double> q(n);
-                for (std::size_t k = begin; k < end; ++k)
-                {
-                    for (int i = 0; i < n; ++i)
-                        q[i] = cycle.lower(i) + traced.fine.points[k * n + i] * cycle.width(i);
-                    valid[k] = validConfiguration(q.data()) ? 1 : 0;
-                }
-            },
-            64);
-        std::size_t free = 0;
+        // Free points go into the roadmap on the solve thread, between PRM slices; the invalid
+        // ones join the outer class of the next training.
+        const auto t2 = Clock::now();
         ob::State *state = si_->allocState();
         double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (std::size_t k = 0; k < count; ++k)
+        for (const std::vector<double> &q : freeFound)
         {
-            for (int i = 0; i < n; ++i)
-                values[i] = cycle.lower(i) + traced.fine.points[k * n + i] * cycle.width(i);
-            if (valid[k] != 0)
-            {
-                if (free++ < 2000)
-                    prm_->addFreeMilestone(state);  // on the solve thread, between PRM slices
-            }
-            else if (manifoldCollisions_.size() < 20000)
-                manifoldCollisions_.emplace_back(values, values + n);
+            std::copy(q.begin(), q.end(), values);
+            prm_->addFreeMilestone(state);
         }
         si_->freeState(state);
-        timeCheck_ += since(t);
-        freePoints_ += free;
-        outcome_ = std::to_string(free) + " free points returned";
-        if (free > 0)
+        for (std::vector<double> &q : invalidFound)
+        {
+            if (manifoldCollisions_.size() >= maxManifoldCollisions)
+                break;
+            manifoldCollisions_.push_back(std::move(q));
+        }
+        timeCheck_ += since(t2);
+        freePoints_ += freeFound.size();
+        if (!freeFound.empty())
+        {
+            outcome_ = std::to_string(freeFound.size()) + " free points returned" +
+                       (traced.stoppedEarly ? " (trace stopped early)" : "");
+            return false;
+        }
+        outcome_ = traced.fine.truncated ? "trace cut short" : "empty trace";
+        if (traced.fine.truncated || traced.fine.edges.empty())
             return false;
 
         const tracing::Separation separation =
@@ -319,7 +360,7 @@ namespace ompl_infeas
         p->coefficients = Eigen::Map<const Eigen::VectorXd>(view.coefficients, view.count);
         p->gamma = view.gamma;
         p->bias = view.bias;
-        p->lambda = lambda_;
+        p->lambda = lambda;
         p->k = subdivision_;
         p->matrix = fine.matrix();
         p->offset = fine.offset();

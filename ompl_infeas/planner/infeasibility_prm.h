@@ -61,7 +61,8 @@ namespace ompl_infeas
         /// \brief The proof of the last INFEASIBLE answer, or nullptr.
         std::shared_ptr<const proof::InfeasibilityProof> getProof() const;
 
-        /// \brief Fine simplex size, in the unit cube of the joint limits.
+        /// \brief Fine simplex size, in the unit cube of the joint limits; 0 picks it per cycle
+        /// from the gap between the classes and the kernel width (docs/planner.md).
         void setLambda(double lambda);
         double getLambda() const;
         /// \brief Batch triangulation's subdivision factor k (coarse trace at lambda * k).
@@ -97,7 +98,7 @@ namespace ompl_infeas
         void report() const;
         bool validConfiguration(const double *q) const;
 
-        double lambda_{0.01};
+        double lambda_{0.01};  // 0: automatic, from the gap between the classes
         int subdivision_{4};
         double svmGamma_{0.0};
         double svmC_{1e4};
@@ -115,7 +116,10 @@ namespace ompl_infeas
         std::shared_ptr<const proof::InfeasibilityProof> proof_;
         std::function<void(const CycleReport &)> cycleCallback_;
         std::string outcome_;
-        Eigen::VectorXd offset_;
+        Eigen::VectorXd offsetFraction_;  // the lattice offset in units of the coarse simplex
+        // Automatic kernel width grows while the SVM puts start and goal on one side: a small
+        // inner class (a goal pocket with one sample) needs a narrow kernel to be enclosed.
+        double gammaBoost_{1.0};
 
         // Statistics of the last solve, for planner data and benchmarks.
         int cycles_{0};

@@ -9,6 +9,7 @@
 
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/seed_sampler.h"
+#include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/learning/unit_box.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
@@ -114,4 +115,36 @@ TEST_CASE("learning rejects empty classes and mismatched dimensions", "[learning
     CHECK_THROWS_WITH(learning::learnManifold(Eigen::MatrixXd::Ones(3, 2), Eigen::MatrixXd::Ones(3, 3)),
                       ContainsSubstring("same dimension"));
     CHECK_THROWS_WITH(learning::UnitBox(Eigen::Vector2d(0, 1), Eigen::Vector2d(1, 1)), ContainsSubstring("axis 1"));
+}
+
+TEST_CASE("the training set maps into the unit cube, thins evenly and measures the gap to sampled points only",
+          "[learning]")
+{
+    const Eigen::VectorXd lower = Eigen::Vector2d(-2.0, 0.0), width = Eigen::Vector2d(4.0, 10.0);
+    // Inner: one configuration at the cube's centre. Outer: sampled configurations 0.1 away in
+    // unit coordinates (first), then "manifold" points 0.01 away (last).
+    const std::vector<std::vector<double>> inner{{0.0, 5.0}};
+    std::vector<std::vector<double>> outer;
+    for (int k = 0; k < 100; ++k)
+    {
+        const double a = 2.0 * M_PI * k / 100.0;
+        outer.push_back({0.0 + 0.4 * std::cos(a), 5.0 + 1.0 * std::sin(a)});
+    }
+    const std::size_t sampled = outer.size();
+    outer.push_back({0.04, 5.0});
+    const learning::TrainingSet all = learning::selectTrainingSet(inner, outer, lower, width);
+    CHECK(all.inner.rows() == 1);
+    CHECK(std::abs(all.inner(0, 0) - 0.5) < 1e-12);
+    CHECK(std::abs(all.inner(0, 1) - 0.5) < 1e-12);
+    CHECK(all.outer.rows() == 101);
+    CHECK(std::abs(all.medianGap - 0.01) < 1e-9);
+    const learning::TrainingSet sampledOnly = learning::selectTrainingSet(inner, outer, lower, width, {}, sampled);
+    CHECK(sampledOnly.outer.rows() == 101);  // still trained on, only not measured
+    CHECK(std::abs(sampledOnly.medianGap - 0.1) < 1e-9);
+
+    learning::TrainingCaps caps;
+    caps.outer = 10;
+    const learning::TrainingSet thin = learning::selectTrainingSet(inner, outer, lower, width, caps, sampled);
+    CHECK(thin.outer.rows() <= 10);
+    CHECK(thin.outer.rows() >= 9);
 }

@@ -1,0 +1,83 @@
+#include "ompl_infeas/learning/training_set.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace ompl_infeas::learning
+{
+    namespace
+    {
+        Eigen::VectorXd toUnit(const std::vector<double> &q, const Eigen::VectorXd &lower, const Eigen::VectorXd &width)
+        {
+            Eigen::VectorXd u(lower.size());
+            for (Eigen::Index i = 0; i < lower.size(); ++i)
+                u(i) = (q[static_cast<std::size_t>(i)] - lower(i)) / width(i);
+            return u;
+        }
+
+        // Every stride-th index of [0, count), at most cap of them.
+        std::vector<std::size_t> evenly(std::size_t count, std::size_t cap)
+        {
+            std::vector<std::size_t> picked;
+            if (cap == 0 || count == 0)
+                return picked;
+            const std::size_t stride = std::max<std::size_t>(1, (count + cap - 1) / cap);
+            for (std::size_t k = 0; k < count; k += stride)
+                picked.push_back(k);
+            return picked;
+        }
+
+        double squaredDistanceToNearest(const Eigen::VectorXd &u, const Eigen::MatrixXd &rows)
+        {
+            double best = std::numeric_limits<double>::infinity();
+            for (Eigen::Index r = 0; r < rows.rows(); ++r)
+                best = std::min(best, (rows.row(r).transpose() - u).squaredNorm());
+            return best;
+        }
+
+        // The distance queries run against a bounded probe set: cost stays linear in the rows.
+        constexpr std::size_t probeRows = 256;
+    }  // namespace
+
+    TrainingSet selectTrainingSet(const std::vector<std::vector<double>> &inner,
+                                  const std::vector<std::vector<double>> &outer, const Eigen::VectorXd &lower,
+                                  const Eigen::VectorXd &width, const TrainingCaps &caps, std::size_t gapRows)
+    {
+        const Eigen::Index n = lower.size();
+        TrainingSet set;
+        const std::vector<std::size_t> innerPick = evenly(inner.size(), caps.inner);
+        set.inner.resize(static_cast<Eigen::Index>(innerPick.size()), n);
+        for (std::size_t r = 0; r < innerPick.size(); ++r)
+            set.inner.row(static_cast<Eigen::Index>(r)) = toUnit(inner[innerPick[r]], lower, width).transpose();
+        if (outer.empty() || inner.empty())
+        {
+            set.outer.resize(0, n);
+            return set;
+        }
+
+        const std::vector<std::size_t> outerPick = evenly(outer.size(), caps.outer);
+        set.outer.resize(static_cast<Eigen::Index>(outerPick.size()), n);
+        for (std::size_t r = 0; r < outerPick.size(); ++r)
+            set.outer.row(static_cast<Eigen::Index>(r)) = toUnit(outer[outerPick[r]], lower, width).transpose();
+
+        Eigen::Index gapCount = 0;
+        for (std::size_t k : outerPick)
+            gapCount += k < gapRows ? 1 : 0;
+        Eigen::MatrixXd gapOuter(gapCount, n);
+        for (std::size_t r = 0, g = 0; r < outerPick.size(); ++r)
+            if (outerPick[r] < gapRows)
+                gapOuter.row(static_cast<Eigen::Index>(g++)) = set.outer.row(static_cast<Eigen::Index>(r));
+        if (gapCount == 0)
+            return set;
+        const std::vector<std::size_t> probe = evenly(static_cast<std::size_t>(set.inner.rows()), probeRows);
+        std::vector<double> gaps;
+        gaps.reserve(probe.size());
+        for (std::size_t r : probe)
+            gaps.push_back(std::sqrt(squaredDistanceToNearest(set.inner.row(static_cast<Eigen::Index>(r)).transpose(), gapOuter)));
+        std::nth_element(gaps.begin(), gaps.begin() + static_cast<std::ptrdiff_t>(gaps.size() / 2), gaps.end());
+        set.medianGap = gaps[gaps.size() / 2];
+        return set;
+    }
+
+}  // namespace ompl_infeas::learning

@@ -1,0 +1,45 @@
+#ifndef OMPL_INFEAS_LEARNING_TRAINING_SET_H
+#define OMPL_INFEAS_LEARNING_TRAINING_SET_H
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+namespace ompl_infeas::learning
+{
+    /// \brief The rows the SVM trains on, in unit-cube coordinates, and the scale of the gap
+    /// between the classes.
+    struct TrainingSet
+    {
+        Eigen::MatrixXd inner;
+        Eigen::MatrixXd outer;
+        /// \brief Median over the inner rows of the distance to the nearest outer row among the
+        /// first \e gapRows outer configurations (see selectTrainingSet).
+        double medianGap{0.0};
+    };
+
+    /// \brief Caps on the training set (libsvm's cost grows with the square of the rows).
+    struct TrainingCaps
+    {
+        std::size_t inner{3000};
+        std::size_t outer{8000};
+    };
+
+    /// \brief Maps configurations into the unit cube of the bounds [lower, lower + width] and
+    /// picks the training rows: both classes thinned evenly (deterministic). Keeping the outer
+    /// samples nearest the inner class instead was tried and made the surface hug free space
+    /// (the 2-D room scene needed 26 cycles and no proof instead of 7 cycles and a proof).
+    ///
+    /// The gap is measured against the first \e gapRows outer configurations only (all when
+    /// larger than the outer class): the planner puts its sampled configurations first and the
+    /// colliding manifold points last, because those lie one simplex from the free manifold
+    /// points of the inner class and would shrink the gap to the lattice scale.
+    TrainingSet selectTrainingSet(const std::vector<std::vector<double>> &inner,
+                                  const std::vector<std::vector<double>> &outer, const Eigen::VectorXd &lower,
+                                  const Eigen::VectorXd &width, const TrainingCaps &caps = {},
+                                  std::size_t gapRows = static_cast<std::size_t>(-1));
+
+}  // namespace ompl_infeas::learning
+
+#endif
