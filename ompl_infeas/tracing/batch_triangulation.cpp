@@ -61,6 +61,18 @@ namespace ompl_infeas::tracing
         };
 
         template <int N>
+        struct VertexHash
+        {
+            std::uint64_t operator()(const coxeter::Vertex<N> &v) const
+            {
+                std::uint64_t h = 0x9e3779b97f4a7c15ULL;
+                for (int i = 0; i < N; ++i)
+                    h = mixKey(h ^ static_cast<std::uint32_t>(v.c[i]));
+                return h;
+            }
+        };
+
+        template <int N>
         CoarseSimplex<N> fromSimplex(const coxeter::Simplex<N> &s)
         {
             CoarseSimplex<N> c{};
@@ -173,7 +185,7 @@ namespace ompl_infeas::tracing
                 if (shouldStop_ && shouldStop_())
                     out.fine.truncated = true;
                 out.statistics.coarseSimplices = processed_.size();
-                out.fine.statistics.functionEvaluations = processed_.size() * local_.points.size();
+                out.fine.statistics.functionEvaluations = evaluations_;
                 // A cut-short surface is a set of points to check, not a proof: leave it in the
                 // order found (sorting tens of millions of edges would delay the stop by seconds).
                 if (!out.fine.truncated)
@@ -229,8 +241,9 @@ namespace ompl_infeas::tracing
                         return;
                     const std::size_t last = std::min(simplices.size(), first + batchSize);
                     ++out.statistics.batches;
+                    evaluateVertices(simplices, first, last);
                     std::vector<std::vector<FineCrossing<N>>> found(threads_);
-                    // A coarse simplex is a lot of work (every template point evaluated): small grain.
+                    // A coarse simplex is a lot of work (every template edge tested): small grain.
                     parallelFor(
                         last - first, threads_,
                         [&](std::size_t begin, std::size_t end, std::size_t slice) {
@@ -262,11 +275,40 @@ namespace ompl_infeas::tracing
                 out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
             }
 
+            // M at every fine vertex of the batch's simplices, into the cache. Almost every
+            // template point lies on the boundary of its coarse simplex (all of them for k <= N),
+            // so neighbouring simplices share most vertices: each is evaluated once per run.
+            void evaluateVertices(const std::vector<CoarseSimplex<N>> &simplices, std::size_t first, std::size_t last)
+            {
+                const std::size_t points = local_.points.size();
+                std::vector<coxeter::Vertex<N>> missing;
+                KeyTable<std::uint8_t, coxeter::Vertex<N>, VertexHash<N>> queued(points * (last - first) / 4 + 16);
+                for (std::size_t s = first; s < last; ++s)
+                    for (std::size_t p = 0; p < points; ++p)
+                    {
+                        const coxeter::Vertex<N> v = toFine<N>(local_.points[p], simplices[s].base, simplices[s].order, local_.k);
+                        if (values_.find(v) == nullptr && queued.insert(v, 1))
+                            missing.push_back(v);
+                    }
+                std::vector<double> values(missing.size());
+                parallelFor(
+                    missing.size(), threads_,
+                    [&](std::size_t begin, std::size_t end, std::size_t) {
+                        std::vector<double> coordinates((end - begin) * N);
+                        for (std::size_t i = begin; i < end; ++i)
+                            coxeter::cartesian<N>(map_, missing[i], coordinates.data() + (i - begin) * N);
+                        function_.values(coordinates.data(), end - begin, values.data() + begin);
+                    },
+                    256);
+                for (std::size_t i = 0; i < missing.size(); ++i)
+                    values_.insert(missing[i], values[i]);
+                evaluations_ += missing.size();
+            }
+
             void subdivideSlice(const std::vector<CoarseSimplex<N>> &simplices, std::size_t begin, std::size_t end,
                                 std::vector<FineCrossing<N>> &found) const
             {
                 const std::size_t points = local_.points.size();
-                std::vector<double> coordinates(points * N);
                 std::vector<double> values(points);
                 std::vector<coxeter::Vertex<N>> vertices(points);
                 for (std::size_t s = begin; s < end; ++s)
@@ -277,9 +319,8 @@ namespace ompl_infeas::tracing
                     for (std::size_t p = 0; p < points; ++p)
                     {
                         vertices[p] = toFine<N>(local_.points[p], c.base, c.order, local_.k);
-                        coxeter::cartesian<N>(map_, vertices[p], coordinates.data() + p * N);
+                        values[p] = *values_.find(vertices[p]);  // filled by evaluateVertices
                     }
-                    function_.values(coordinates.data(), points, values.data());
                     for (const auto &e : local_.edges)
                     {
                         const double f0 = values[e.from], f1 = values[e.to];
@@ -288,8 +329,9 @@ namespace ompl_infeas::tracing
                         FineCrossing<N> x{};
                         x.key = coxeter::packEdgeKeyOrThrow<N>(
                             coxeter::Edge<N>{vertices[e.from], toFineMask<N>(e.mask, c.order)});
-                        const double *x0 = coordinates.data() + e.from * N;
-                        const double *x1 = coordinates.data() + e.to * N;
+                        double x0[N], x1[N];
+                        coxeter::cartesian<N>(map_, vertices[e.from], x0);
+                        coxeter::cartesian<N>(map_, vertices[e.to], x1);
                         crossingPoint<N>(x0, x1, f0, f1, x.point);
                         x.outsideBox = bounds_.reachesOutside(x0, x1);
                         x.beyondMargin = bounds_.beyondMargin(x0, x1);
@@ -355,6 +397,8 @@ namespace ompl_infeas::tracing
             BoundsTest<N> bounds_;
             KeyTable<std::uint8_t, CoarseSimplex<N>, CoarseSimplexHash<N>> processed_;
             KeyTable<std::uint8_t> kept_;  // fine edges found: 1, or 2 when beyond the margin
+            KeyTable<double, coxeter::Vertex<N>, VertexHash<N>> values_;  // M at fine vertices
+            std::size_t evaluations_{0};
         };
 
         template <int N>
