@@ -15,6 +15,8 @@
 #include <fcl/narrowphase/collision.h>
 
 #include "fcl_conversions.h"
+#include "ompl_infeas/cuda/collision_checker.h"
+#include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas::scene;
@@ -177,6 +179,32 @@ int main(int argc, char **argv)
         row(what, "ours double, 1 thread", count, tOne, tFcl);
         row(what, "ours double, all threads", count, tAll, tFcl);
         row(what, "ours float, 1 thread", count, tFloat, tFcl);
+        if (ompl_infeas::cuda::available())
+        {
+            // The GPU needs millions of configurations to fill: the set, repeated.
+            const std::size_t copies = quick ? 1 : 50, big = count * copies;
+            std::vector<double> many(big * n);
+            for (std::size_t c = 0; c < copies; ++c)
+                std::copy(set->begin(), set->end(), many.begin() + static_cast<std::ptrdiff_t>(c * count * n));
+            std::vector<std::uint8_t> gpuVerdicts(big);
+            ompl_infeas::cuda::DeviceCollisionChecker gpu(*scene);
+            gpu.checkBatch(many.data(), big, gpuVerdicts.data());  // warm-up
+            std::vector<double> kernel;
+            const double tWall = medianSeconds(repeats, [&] {
+                gpu.checkBatch(many.data(), big, gpuVerdicts.data());
+                kernel.push_back(gpu.lastKernelMilliseconds() / 1000.0);
+            });
+            std::sort(kernel.begin(), kernel.end());
+            const double tKernel = kernel[kernel.size() / 2];
+            std::size_t gpuMismatches = 0;
+            for (std::size_t k = 0; k < big; ++k)
+                gpuMismatches += gpuVerdicts[k] != ours[k % count];
+            row(what, "CUDA double, kernel (CUDA events)", big, tKernel, tFcl * copies);
+            row(what, "CUDA double, with transfers", big, tWall, tFcl * copies);
+            if (gpuMismatches > 0)
+                std::printf("| %s | CUDA verdicts differ from the CPU's: %zu | | | |\n", what, gpuMismatches);
+            agree = agree && gpuMismatches == 0;
+        }
         if (mismatches + floatMismatches > 0)
             std::printf("| %s | verdicts differ from FCL: %zu (double), %zu (float vs double) | | | |\n", what,
                         mismatches, floatMismatches);

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "ompl_infeas/core/parallel_for.h"
+#include "ompl_infeas/scene/limits.h"
 
 namespace ompl_infeas::scene
 {
@@ -27,6 +28,8 @@ namespace ompl_infeas::scene
     bool SceneChecker::collides(const double *q, CollisionWitness<double> *witness) const
     {
         const Robot &r = scene_->robot;
+        if (insideLimits(r.lower.data(), r.upper.data(), q, dimension()))
+            return configurationCollides(view_, q, witness);
         double excess = 0.0;
         for (int i = 0; i < dimension(); ++i)
         {
@@ -35,13 +38,9 @@ namespace ompl_infeas::scene
                                           : q[i] > r.upper[i] ? q[i] - r.upper[i]
                                                               : std::numeric_limits<double>::infinity());
         }
-        if (excess > 0.0)
-        {
-            if (witness != nullptr)
-                *witness = {kOutsideLimits, kOutsideLimits, -excess};
-            return true;
-        }
-        return configurationCollides(view_, q, witness);
+        if (witness != nullptr)
+            *witness = {kOutsideLimits, kOutsideLimits, -excess};
+        return true;
     }
 
     void SceneChecker::checkBatch(const double *configurations, std::size_t count, std::uint8_t *collides,

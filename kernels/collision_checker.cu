@@ -1,0 +1,150 @@
+// The fused collision kernel: one thread per configuration runs the shared limits test, forward
+// kinematics and sphere-primitive tests (scene/kinematic_chain.h) and writes one byte. Sphere
+// centres stay in registers and local memory; only the verdicts go back to the host.
+#include "ompl_infeas/cuda/collision_checker.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "cuda_check.h"
+#include "device_buffer.h"
+#include "ompl_infeas/scene/kinematic_chain.h"
+#include "ompl_infeas/scene/limits.h"
+
+namespace ompl_infeas::cuda
+{
+    namespace
+    {
+        __global__ void checkConfigurationsKernel(scene::SceneView<double> view, const double *lower,
+                                                  const double *upper, int dimension, const double *configurations,
+                                                  std::size_t count, std::uint8_t *collides)
+        {
+            const std::size_t stride = static_cast<std::size_t>(gridDim.x) * blockDim.x;
+            for (std::size_t i = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x; i < count;
+                 i += stride)
+            {
+                const double *q = configurations + i * static_cast<std::size_t>(dimension);
+                collides[i] = !scene::insideLimits(lower, upper, q, dimension) || scene::configurationCollides(view, q)
+                                  ? 1
+                                  : 0;
+            }
+        }
+
+        template <class T>
+        detail::DeviceBuffer<T> uploaded(const std::vector<T> &host)
+        {
+            detail::DeviceBuffer<T> buffer(host.size());
+            if (!host.empty())
+                buffer.upload(host.data(), host.size());
+            return buffer;
+        }
+
+        constexpr int kBlock = 128;
+        constexpr std::size_t kStartCapacity = std::size_t{1} << 22;
+    }  // namespace
+
+    struct DeviceCollisionChecker::Impl
+    {
+        int dimension{0};
+        scene::SceneView<double> view{};
+        detail::DeviceBuffer<scene::ChainLink<double>> links;
+        detail::DeviceBuffer<scene::RobotSphere<double>> spheres;
+        detail::DeviceBuffer<scene::Obstacle<double>> obstacles;
+        detail::DeviceBuffer<int> selfPairs;
+        detail::DeviceBuffer<double> lower, upper;
+        std::size_t capacity{kStartCapacity};
+        double kernelMilliseconds{0.0};
+    };
+
+    DeviceCollisionChecker::DeviceCollisionChecker(const scene::Scene &scene, int device) : impl_(new Impl)
+    {
+        int count = 0;
+        OMPL_INFEAS_CUDA_CHECK(cudaGetDeviceCount(&count));
+        if (device < 0 || device >= count)
+            throw CudaError(101, "DeviceCollisionChecker: device " + std::to_string(device) + " does not exist (" +
+                                     std::to_string(count) + " usable)");
+        OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
+        Impl &d = *impl_;
+        d.dimension = scene.dimension();
+        d.links = uploaded(scene.robot.links);
+        d.spheres = uploaded(scene.robot.spheres);
+        d.obstacles = uploaded(scene.obstacles);
+        d.selfPairs = uploaded(scene.robot.selfPairs);
+        d.lower = uploaded(scene.robot.lower);
+        d.upper = uploaded(scene.robot.upper);
+        d.view = scene.view();  // counts and base from the host view, pointers to device copies
+        d.view.links = d.links.data();
+        d.view.spheres = d.spheres.data();
+        d.view.obstacles = d.obstacles.data();
+        d.view.selfPairs = d.selfPairs.data();
+    }
+
+    DeviceCollisionChecker::~DeviceCollisionChecker() = default;
+
+    void DeviceCollisionChecker::checkBatch(const double *configurations, std::size_t count, std::uint8_t *collides)
+    {
+        Impl &d = *impl_;
+        d.kernelMilliseconds = 0.0;
+        const auto n = static_cast<std::size_t>(d.dimension);
+        cudaEvent_t begin = nullptr, end = nullptr;
+        OMPL_INFEAS_CUDA_CHECK(cudaEventCreate(&begin));
+        OMPL_INFEAS_CUDA_CHECK(cudaEventCreate(&end));
+        struct Events
+        {
+            cudaEvent_t a, b;
+            ~Events()
+            {
+                (void)cudaEventDestroy(a);
+                (void)cudaEventDestroy(b);
+            }
+        } events{begin, end};
+        std::size_t done = 0;
+        while (done < count)
+        {
+            const std::size_t chunk = std::min(d.capacity, count - done);
+            detail::DeviceBuffer<double> in;
+            detail::DeviceBuffer<std::uint8_t> out;
+            try
+            {
+                in = detail::DeviceBuffer<double>(chunk * n);
+                out = detail::DeviceBuffer<std::uint8_t>(chunk);
+            }
+            catch (const CudaError &e)
+            {
+                if (!e.outOfMemory() || d.capacity <= static_cast<std::size_t>(kBlock))
+                    throw;
+                d.capacity /= 2;  // a smaller batch, then try again
+                continue;
+            }
+            in.upload(configurations + done * n, chunk * n);
+            const std::size_t blocks = (chunk + kBlock - 1) / kBlock;
+            const int grid = static_cast<int>(std::min<std::size_t>(blocks, 1u << 20));
+            OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(begin));
+            checkConfigurationsKernel<<<grid, kBlock>>>(d.view, d.lower.data(), d.upper.data(), d.dimension,
+                                                        in.data(), chunk, out.data());
+            OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkConfigurationsKernel");
+            OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(end));
+            OMPL_INFEAS_CUDA_CHECK(cudaEventSynchronize(end));
+            float ms = 0.0f;
+            OMPL_INFEAS_CUDA_CHECK(cudaEventElapsedTime(&ms, begin, end));
+            d.kernelMilliseconds += ms;
+            out.download(collides + done, chunk);
+            done += chunk;
+        }
+    }
+
+    int DeviceCollisionChecker::dimension() const
+    {
+        return impl_->dimension;
+    }
+
+    double DeviceCollisionChecker::lastKernelMilliseconds() const
+    {
+        return impl_->kernelMilliseconds;
+    }
+
+    std::size_t DeviceCollisionChecker::batchCapacity() const
+    {
+        return impl_->capacity;
+    }
+}  // namespace ompl_infeas::cuda
