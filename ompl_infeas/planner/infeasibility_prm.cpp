@@ -11,10 +11,14 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "ompl_infeas/core/parallel_for.h"
+#include "ompl_infeas/cuda/collision_checker.h"
+#include "ompl_infeas/cuda/cuda_error.h"
+#include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/roadmap_access.h"
+#include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "ompl_infeas/tracing/separation.h"
 
@@ -87,8 +91,17 @@ namespace ompl_infeas
             throw ompl::Exception(getName(), "needs a RealVectorStateSpace (the joint-limit box); got " +
                                                  si_->getStateSpace()->getName());
         space->getBounds().check();
-        if (backend_ == "cuda")
-            throw ompl::Exception(getName(), "backend 'cuda': GPU tracing is not built yet; use 'cpu' or 'auto'");
+        if (backend_ == "cuda" && !cuda::available())
+            throw ompl::Exception(getName(), "backend 'cuda': no usable CUDA device (" +
+                                                 cuda::queryDevices().whyNone + "); use 'cpu' or 'auto'");
+        // A scene's own checker checks many points at once (and on the GPU); any other checker
+        // is called point by point on all threads.
+        const auto *sceneValidity =
+            dynamic_cast<const scene::SceneValidityChecker *>(si_->getStateValidityChecker().get());
+        sceneChecker_ = sceneValidity != nullptr ? sceneValidity->checker() : nullptr;
+        deviceChecker_.reset();
+        if (sceneChecker_ && backend_ != "cpu" && cuda::available())
+            deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene());
         if (prm_)
             return;
         // PRM runs on a space of its own with the same dimension, bounds and names (states are
@@ -279,19 +292,7 @@ namespace ompl_infeas
         double checkSeconds = 0.0;
         auto checkBatch = [&](const double *points, std::size_t count) {
             const auto checkStart = Clock::now();
-            std::vector<std::uint8_t> valid(count, 0);
-            parallelFor(
-                count, workers,
-                [&](std::size_t begin, std::size_t end, std::size_t) {
-                    std::vector<double> q(n);
-                    for (std::size_t k = begin; k < end; ++k)
-                    {
-                        for (int i = 0; i < n; ++i)
-                            q[i] = cycle.lower(i) + points[k * n + i] * cycle.width(i);
-                        valid[k] = validConfiguration(q.data()) ? 1 : 0;
-                    }
-                },
-                64);
+            std::vector<std::uint8_t> valid = checkPoints(points, count, cycle.lower, cycle.width, workers);
             for (std::size_t k = 0; k < count; ++k)
             {
                 std::vector<double> q(n);
@@ -386,6 +387,61 @@ namespace ompl_infeas
         proof_ = p;
         outcome_ = "proof";
         return true;
+    }
+
+    std::vector<std::uint8_t> InfeasibilityPRM::checkPoints(const double *unitPoints, std::size_t count,
+                                                             const Eigen::VectorXd &lower, const Eigen::VectorXd &width,
+                                                             unsigned workers)
+    {
+        const auto n = static_cast<std::size_t>(lower.size());
+        std::vector<std::uint8_t> valid(count, 0);
+        if (sceneChecker_)
+        {
+            std::vector<double> q(count * n);
+            for (std::size_t k = 0; k < count; ++k)
+                for (std::size_t i = 0; i < n; ++i)
+                    q[k * n + i] = lower(i) + unitPoints[k * n + i] * width(i);
+            std::vector<std::uint8_t> collides(count, 1);
+            bool done = false;
+            if (deviceChecker_)
+            {
+                try
+                {
+                    deviceChecker_->checkBatch(q.data(), count, collides.data());
+                    done = true;
+                }
+                catch (const cuda::CudaError &e)
+                {
+                    // The CPU checker gives the same verdicts; the solve goes on without the GPU.
+                    OMPL_ERROR("%s: GPU collision checks failed, continuing on the CPU: %s", getName().c_str(), e.what());
+                    deviceChecker_.reset();
+                }
+            }
+            if (!done)
+                sceneChecker_->checkBatch(q.data(), count, collides.data(), nullptr, workers);
+            // The planner's bounds, not only the scene's limits (a user may have narrowed them).
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                bool inside = collides[k] == 0;
+                for (std::size_t i = 0; i < n && inside; ++i)
+                    inside = unitPoints[k * n + i] >= 0.0 && unitPoints[k * n + i] <= 1.0;
+                valid[k] = inside ? 1 : 0;
+            }
+            return valid;
+        }
+        parallelFor(
+            count, workers,
+            [&](std::size_t begin, std::size_t end, std::size_t) {
+                std::vector<double> q(n);
+                for (std::size_t k = begin; k < end; ++k)
+                {
+                    for (std::size_t i = 0; i < n; ++i)
+                        q[i] = lower(i) + unitPoints[k * n + i] * width(i);
+                    valid[k] = validConfiguration(q.data()) ? 1 : 0;
+                }
+            },
+            64);
+        return valid;
     }
 
     bool InfeasibilityPRM::validConfiguration(const double *q) const

@@ -1,6 +1,7 @@
 #ifndef OMPL_INFEAS_PLANNER_INFEASIBILITY_PRM_H
 #define OMPL_INFEAS_PLANNER_INFEASIBILITY_PRM_H
 
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <string>
@@ -17,6 +18,14 @@ namespace ompl_infeas
         class RoadmapPRM;
         class RecordingValidityChecker;
     }  // namespace detail
+    namespace scene
+    {
+        class SceneChecker;
+    }  // namespace scene
+    namespace cuda
+    {
+        class DeviceCollisionChecker;
+    }  // namespace cuda
 
     /// \brief A PRM that either finds a path or proves that none exists.
     ///
@@ -79,7 +88,10 @@ namespace ompl_infeas
         /// \brief Seconds of roadmap growth per cycle.
         void setRoadmapSlice(double seconds);
         double getRoadmapSlice() const;
-        /// \brief "auto", "cpu" or "cuda" (tracing on the GPU arrives with the CUDA backend).
+        /// \brief "auto", "cpu" or "cuda". For problems built from a scene (scene::makeSimpleSetup),
+        /// intersection points are checked in batches by the scene's checker: on the GPU with
+        /// "cuda" (an error at setup without a usable device) or "auto" (when one is usable),
+        /// else on all CPU threads. Tracing runs on the CPU (the GPU tracer is not built yet).
         void setBackend(const std::string &backend);
         std::string getBackend() const;
         /// \brief Memory cap for batch triangulation, MiB (0: no cap).
@@ -97,6 +109,10 @@ namespace ompl_infeas
         bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
         void report() const;
         bool validConfiguration(const double *q) const;
+        // valid[k] = 1 when unit-cube point k maps to a valid configuration (bounds included).
+        std::vector<std::uint8_t> checkPoints(const double *unitPoints, std::size_t count,
+                                              const Eigen::VectorXd &lower, const Eigen::VectorXd &width,
+                                              unsigned workers);
 
         double lambda_{0.01};  // 0: automatic, from the gap between the classes
         int subdivision_{4};
@@ -116,6 +132,8 @@ namespace ompl_infeas
         std::shared_ptr<const proof::InfeasibilityProof> proof_;
         std::function<void(const CycleReport &)> cycleCallback_;
         std::string outcome_;
+        std::shared_ptr<const scene::SceneChecker> sceneChecker_;
+        std::unique_ptr<cuda::DeviceCollisionChecker> deviceChecker_;
         Eigen::VectorXd offsetFraction_;  // the lattice offset in units of the coarse simplex
         // Automatic kernel width grows while the SVM puts start and goal on one side: a small
         // inner class (a goal pocket with one sample) needs a narrow kernel to be enclosed.

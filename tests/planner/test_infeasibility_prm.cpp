@@ -13,6 +13,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -162,6 +163,18 @@ TEST_CASE("invalid start or goal, a non-RealVector space, clear and solve again,
         CHECK_THROWS_WITH(planner->setBackend("fpga"), Catch::Matchers::ContainsSubstring("expected auto, cpu or cuda"));
         CHECK(planner->params().setParam("seeds_per_cycle", "12"));
         CHECK(planner->getSeedsPerCycle() == 12);
+    }
+    {
+        // backend "cuda" needs a usable device at setup; "cpu" and "auto" never do.
+        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_open_goal.yaml");
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        CHECK(planner->params().setParam("backend", "cuda"));
+        if (cuda::available())
+            CHECK_NOTHROW(planner->setup());
+        else
+            CHECK_THROWS_WITH(planner->setup(), Catch::Matchers::ContainsSubstring("no usable CUDA device"));
+        CHECK(planner->params().setParam("backend", "cpu"));
+        CHECK_NOTHROW(planner->setup());
     }
     {
         auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_open_goal.yaml");
