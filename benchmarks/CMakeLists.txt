@@ -29,7 +29,13 @@ if(OMPL_INFEAS_BUILD_TESTS)
       $<TARGET_FILE:ompl_benchmark> ${PROJECT_SOURCE_DIR}/scenes/point2d_open_goal.yaml --runs 2 --time 10 --planners InfeasibilityPRM,RRTConnect --log open.log
       rm -f bench.db
       ${PROJECT_SOURCE_DIR}/scripts/benchmark-db bench.db enclosed.log open.log
-      python3 ${PROJECT_SOURCE_DIR}/tests/bench/check_benchmark_db.py bench.db point2d_enclosed_goal point2d_open_goal"
+      python3 ${PROJECT_SOURCE_DIR}/tests/bench/check_benchmark_db.py bench.db point2d_enclosed_goal point2d_open_goal
+      rm -f bench.svg bench.png
+      ${PROJECT_SOURCE_DIR}/scripts/benchmark-plot bench.db bench.svg
+      ${PROJECT_SOURCE_DIR}/scripts/benchmark-plot bench.db bench.png
+      grep -q 'point2d_enclosed_goal: answers' bench.svg
+      grep -q 'verified proof' bench.svg
+      test \$(stat -c %s bench.png) -gt 10000"
     WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
   set_tests_properties("bench: OMPL benchmark log to database" PROPERTIES LABELS bench TIMEOUT 600)
 endif()

@@ -17,6 +17,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 
@@ -26,6 +27,9 @@ namespace og = ompl::geometric;
 int main(int argc, char **argv)
 {
     std::string sceneFile, log, planners = "InfeasibilityPRM,PRM,LazyPRM,SPARS,RRTConnect";
+    // The GPU backend joins the default list where a device is usable.
+    if (ompl_infeas::cuda::available())
+        planners = "InfeasibilityPRM,InfeasibilityPRM_cuda,PRM,LazyPRM,SPARS,RRTConnect";
     unsigned runs = 10;
     double seconds = 30.0, memory = 4096.0;
     for (int i = 1; i < argc; ++i)
@@ -47,7 +51,7 @@ int main(int argc, char **argv)
         else
         {
             std::cerr << "usage: ompl_benchmark SCENE [--runs N] [--time S] [--memory MB] [--log FILE] "
-                         "[--planners InfeasibilityPRM,PRM,LazyPRM,SPARS,RRTConnect]\n";
+                         "[--planners InfeasibilityPRM,InfeasibilityPRM_cuda,PRM,LazyPRM,SPARS,RRTConnect]\n";
             return 2;
         }
     }
@@ -67,8 +71,21 @@ int main(int argc, char **argv)
         std::stringstream list(planners);
         for (std::string name; std::getline(list, name, ',');)
         {
-            if (name == "InfeasibilityPRM")
-                benchmark.addPlanner(std::make_shared<ompl_infeas::InfeasibilityPRM>(si));
+            if (name == "InfeasibilityPRM" || name == "InfeasibilityPRM_cuda")
+            {
+                // Two names, two backends: Planner Arena tells planners apart by name.
+                auto ours = std::make_shared<ompl_infeas::InfeasibilityPRM>(si);
+                const bool gpu = name == "InfeasibilityPRM_cuda";
+                ours->setBackend(gpu ? "cuda" : "cpu");
+                ours->setName(name);
+                if (gpu && !ompl_infeas::cuda::available())
+                {
+                    std::cerr << "ompl_benchmark: InfeasibilityPRM_cuda needs a usable CUDA device ("
+                              << ompl_infeas::cuda::queryDevices().whyNone << ")\n";
+                    return 2;
+                }
+                benchmark.addPlanner(ours);
+            }
             else if (name == "PRM")
                 benchmark.addPlanner(std::make_shared<og::PRM>(si));
             else if (name == "LazyPRM")
