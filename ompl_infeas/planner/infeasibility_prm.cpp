@@ -323,6 +323,10 @@ namespace ompl_infeas
         double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
         for (const std::vector<double> &q : freeFound)
         {
+            // Each milestone is connected by PRM (motion checks at the scene's fine step): 2,000
+            // of them in 6-D took seconds, so the termination condition is polled here too.
+            if (ptc())
+                break;
             std::copy(q.begin(), q.end(), values);
             prm_->addFreeMilestone(state);
         }

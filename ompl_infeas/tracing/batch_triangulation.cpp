@@ -241,7 +241,11 @@ namespace ompl_infeas::tracing
                         return;
                     const std::size_t last = std::min(simplices.size(), first + batchSize);
                     ++out.statistics.batches;
-                    evaluateVertices(simplices, first, last);
+                    if (!evaluateVertices(simplices, first, last))
+                    {
+                        out.fine.truncated = true;
+                        return;
+                    }
                     std::vector<std::vector<FineCrossing<N>>> found(threads_);
                     // A coarse simplex is a lot of work (every template edge tested): small grain.
                     parallelFor(
@@ -278,7 +282,7 @@ namespace ompl_infeas::tracing
             // M at every fine vertex of the batch's simplices, into the cache. Almost every
             // template point lies on the boundary of its coarse simplex (all of them for k <= N),
             // so neighbouring simplices share most vertices: each is evaluated once per run.
-            void evaluateVertices(const std::vector<CoarseSimplex<N>> &simplices, std::size_t first, std::size_t last)
+            bool evaluateVertices(const std::vector<CoarseSimplex<N>> &simplices, std::size_t first, std::size_t last)
             {
                 const std::size_t points = local_.points.size();
                 std::vector<coxeter::Vertex<N>> missing;
@@ -291,18 +295,31 @@ namespace ompl_infeas::tracing
                             missing.push_back(v);
                     }
                 std::vector<double> values(missing.size());
+                std::atomic<bool> stopped{false};
                 parallelFor(
                     missing.size(), threads_,
                     [&](std::size_t begin, std::size_t end, std::size_t) {
-                        std::vector<double> coordinates((end - begin) * N);
-                        for (std::size_t i = begin; i < end; ++i)
-                            coxeter::cartesian<N>(map_, missing[i], coordinates.data() + (i - begin) * N);
-                        function_.values(coordinates.data(), end - begin, values.data() + begin);
+                        std::vector<double> coordinates(256 * N);
+                        for (std::size_t piece = begin; piece < end; piece += 256)
+                        {
+                            if (stopped || (shouldStop_ && shouldStop_()))
+                            {
+                                stopped = true;
+                                return;
+                            }
+                            const std::size_t last = std::min(end, piece + 256);
+                            for (std::size_t i = piece; i < last; ++i)
+                                coxeter::cartesian<N>(map_, missing[i], coordinates.data() + (i - piece) * N);
+                            function_.values(coordinates.data(), last - piece, values.data() + piece);
+                        }
                     },
                     256);
+                if (stopped)
+                    return false;  // values missing: the caller sees the stop and ends the run
                 for (std::size_t i = 0; i < missing.size(); ++i)
                     values_.insert(missing[i], values[i]);
                 evaluations_ += missing.size();
+                return true;
             }
 
             void subdivideSlice(const std::vector<CoarseSimplex<N>> &simplices, std::size_t begin, std::size_t end,

@@ -4,6 +4,7 @@
 #include <atomic>
 #include <chrono>
 #include <cmath>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -32,10 +33,43 @@ namespace ompl_infeas::tracing
             return coxeter::packEdgeKeyOrThrow<N>(Edge<N>{v, 0});
         }
 
-        void sortUnique(std::vector<EdgeKey> &keys)
+        // Drops repeated keys. A BFS level can hold tens of millions of candidates, and one sort
+        // or one hash table over all of them took over a second with no chance to stop; so the
+        // keys are split by hash into buckets, each sorted and deduplicated on its own (in
+        // parallel, polling \e stop between buckets). The result is ordered by bucket, then key:
+        // the same for any thread count. Returns false, leaving \e keys unspecified, if stopped.
+        bool dedupe(std::vector<EdgeKey> &keys, unsigned threads, const std::function<bool()> &stop)
         {
-            std::sort(keys.begin(), keys.end());
-            keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
+            constexpr std::size_t buckets = 256, pollEvery = std::size_t{1} << 16;
+            std::vector<std::vector<EdgeKey>> parts(buckets);
+            for (std::size_t i = 0; i < keys.size(); ++i)
+            {
+                if ((i & (pollEvery - 1)) == 0 && stop && stop())
+                    return false;
+                parts[coxeter::hashEdgeKey(keys[i]) >> 56].push_back(keys[i]);
+            }
+            std::atomic<bool> stopped{false};
+            parallelFor(
+                buckets, threads,
+                [&](std::size_t begin, std::size_t end, std::size_t) {
+                    for (std::size_t b = begin; b < end; ++b)
+                    {
+                        if (stopped || (stop && stop()))
+                        {
+                            stopped = true;
+                            return;
+                        }
+                        std::sort(parts[b].begin(), parts[b].end());
+                        parts[b].erase(std::unique(parts[b].begin(), parts[b].end()), parts[b].end());
+                    }
+                },
+                1);
+            if (stopped)
+                return false;
+            keys.clear();
+            for (const auto &part : parts)
+                keys.insert(keys.end(), part.begin(), part.end());
+            return true;
         }
 
         template <class T>
@@ -109,7 +143,8 @@ namespace ompl_infeas::tracing
                     frontier = test(next);
                 }
                 result_.truncated = result_.truncated || stopped_;
-                sortByKey(result_.edges, result_.points, N);
+                if (!result_.truncated)  // a cut-short trace is discarded: do not spend time sorting it
+                    sortByKey(result_.edges, result_.points, N);
                 result_.statistics.seconds =
                     std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
                 return std::move(result_);
@@ -166,17 +201,29 @@ namespace ompl_infeas::tracing
                     }
                 });
                 std::vector<EdgeKey> vertices = concatenate(missing);
-                sortUnique(vertices);
-                std::vector<double> values(vertices.size());
-                if (stopped_)
+                if (stopped_ || !dedupe(vertices, threads_, options_.shouldStop))
+                {
+                    stopped_ = true;
                     return;
+                }
+                std::vector<double> values(vertices.size());
+                // In pieces, polling the stop: one level's vertices of a many-centre RBF took
+                // seconds, past a planner's termination condition.
                 parallelFor(vertices.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t) {
-                    std::vector<double> coordinates((end - begin) * N);
-                    for (std::size_t k = begin; k < end; ++k)
-                        coxeter::cartesian<N>(map_, coxeter::unpackEdgeKey<N>(vertices[k]).base,
-                                              coordinates.data() + (k - begin) * N);
-                    function_.values(coordinates.data(), end - begin, values.data() + begin);
+                    std::vector<double> coordinates(256 * N);
+                    for (std::size_t piece = begin; piece < end; piece += 256)
+                    {
+                        if (stopRequested(0))
+                            return;
+                        const std::size_t last = std::min(end, piece + 256);
+                        for (std::size_t k = piece; k < last; ++k)
+                            coxeter::cartesian<N>(map_, coxeter::unpackEdgeKey<N>(vertices[k]).base,
+                                                  coordinates.data() + (k - piece) * N);
+                        function_.values(coordinates.data(), last - piece, values.data() + piece);
+                    }
                 });
+                if (stopped_)
+                    return;  // some values were never computed: cache none of them
                 vertexValues_.reserve(vertexValues_.size() + vertices.size());
                 for (std::size_t k = 0; k < vertices.size(); ++k)
                     vertexValues_.insert(vertices[k], values[k]);
@@ -221,7 +268,11 @@ namespace ompl_infeas::tracing
             {
                 if (stopped_)
                     return {};
-                sortUnique(candidates);
+                if (!dedupe(candidates, threads_, options_.shouldStop))
+                {
+                    stopped_ = true;
+                    return {};
+                }
                 evaluateVertices(candidates);
                 if (stopped_)
                     return {};
