@@ -33,56 +33,68 @@ namespace ompl_infeas::tracing
             return coxeter::packEdgeKeyOrThrow<N>(Edge<N>{v, 0});
         }
 
-        // Drops repeated keys. A BFS level can hold tens of millions of candidates, and one sort
-        // or one hash table over all of them took over a second with no chance to stop; so the
-        // keys are split by hash into buckets, each sorted and deduplicated on its own (in
-        // parallel, polling \e stop between buckets). The result is ordered by bucket, then key:
-        // the same for any thread count. Returns false, leaving \e keys unspecified, if stopped.
-        bool dedupe(std::vector<EdgeKey> &keys, unsigned threads, const std::function<bool()> &stop)
+        // The distinct keys of all \e parts, into \e out. A BFS level can hold tens of millions
+        // of candidates, and one sort, one hash table or even one concatenation of all of them
+        // took over a second with no chance to stop; so each part is split by hash into buckets
+        // (in parallel), then each bucket is gathered, sorted and deduplicated on its own,
+        // polling \e stop throughout. The result is ordered by bucket, then key: the same for
+        // any thread count. Returns false, leaving \e out unspecified, if stopped.
+        bool dedupe(std::vector<std::vector<EdgeKey>> &parts, std::vector<EdgeKey> &out, unsigned threads,
+                    const std::function<bool()> &stop)
         {
             constexpr std::size_t buckets = 256, pollEvery = std::size_t{1} << 16;
-            std::vector<std::vector<EdgeKey>> parts(buckets);
-            for (std::size_t i = 0; i < keys.size(); ++i)
-            {
-                if ((i & (pollEvery - 1)) == 0 && stop && stop())
-                    return false;
-                parts[coxeter::hashEdgeKey(keys[i]) >> 56].push_back(keys[i]);
-            }
             std::atomic<bool> stopped{false};
+            auto halt = [&] {
+                if (!stopped && stop && stop())
+                    stopped = true;
+                return stopped.load();
+            };
+            std::vector<std::vector<std::vector<EdgeKey>>> split(parts.size(), std::vector<std::vector<EdgeKey>>(buckets));
             parallelFor(
-                buckets, threads,
+                parts.size(), threads,
                 [&](std::size_t begin, std::size_t end, std::size_t) {
-                    for (std::size_t b = begin; b < end; ++b)
+                    for (std::size_t p = begin; p < end; ++p)
                     {
-                        if (stopped || (stop && stop()))
+                        for (std::size_t i = 0; i < parts[p].size(); ++i)
                         {
-                            stopped = true;
-                            return;
+                            if ((i & (pollEvery - 1)) == 0 && halt())
+                                return;
+                            split[p][coxeter::hashEdgeKey(parts[p][i]) >> 56].push_back(parts[p][i]);
                         }
-                        std::sort(parts[b].begin(), parts[b].end());
-                        parts[b].erase(std::unique(parts[b].begin(), parts[b].end()), parts[b].end());
+                        std::vector<EdgeKey>().swap(parts[p]);
                     }
                 },
                 1);
             if (stopped)
                 return false;
-            keys.clear();
-            for (const auto &part : parts)
-                keys.insert(keys.end(), part.begin(), part.end());
-            return true;
-        }
-
-        template <class T>
-        std::vector<T> concatenate(std::vector<std::vector<T>> &parts)
-        {
+            std::vector<std::vector<EdgeKey>> bucket(buckets);
+            parallelFor(
+                buckets, threads,
+                [&](std::size_t begin, std::size_t end, std::size_t) {
+                    for (std::size_t b = begin; b < end; ++b)
+                    {
+                        if (halt())
+                            return;
+                        for (auto &part : split)
+                        {
+                            bucket[b].insert(bucket[b].end(), part[b].begin(), part[b].end());
+                            std::vector<EdgeKey>().swap(part[b]);
+                        }
+                        std::sort(bucket[b].begin(), bucket[b].end());
+                        bucket[b].erase(std::unique(bucket[b].begin(), bucket[b].end()), bucket[b].end());
+                    }
+                },
+                1);
+            if (stopped)
+                return false;
             std::size_t total = 0;
-            for (const auto &p : parts)
-                total += p.size();
-            std::vector<T> out;
+            for (const auto &b : bucket)
+                total += b.size();
+            out.clear();
             out.reserve(total);
-            for (auto &p : parts)
-                out.insert(out.end(), p.begin(), p.end());
-            return out;
+            for (const auto &b : bucket)
+                out.insert(out.end(), b.begin(), b.end());
+            return true;
         }
 
         /// One intersecting edge found while testing a level.
@@ -130,7 +142,8 @@ namespace ompl_infeas::tracing
                             candidates.push_back(k);
                     });
                 }
-                std::vector<EdgeKey> frontier = test(candidates);
+                std::vector<std::vector<EdgeKey>> initial{std::move(candidates)};
+                std::vector<EdgeKey> frontier = test(initial);
                 while (!frontier.empty() && !result_.truncated)
                 {
                     if (options_.shouldStop && options_.shouldStop())
@@ -139,7 +152,7 @@ namespace ompl_infeas::tracing
                         break;
                     }
                     ++result_.statistics.levels;
-                    std::vector<EdgeKey> next = expand(frontier);
+                    std::vector<std::vector<EdgeKey>> next = expand(frontier);
                     frontier = test(next);
                 }
                 result_.truncated = result_.truncated || stopped_;
@@ -162,7 +175,7 @@ namespace ompl_infeas::tracing
             }
 
             // The untested edges of the 2-simplex cofaces of the frontier, possibly repeated.
-            std::vector<EdgeKey> expand(const std::vector<EdgeKey> &frontier) const
+            std::vector<std::vector<EdgeKey>> expand(const std::vector<EdgeKey> &frontier) const
             {
                 std::vector<std::vector<EdgeKey>> found(threads_);
                 parallelFor(frontier.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
@@ -181,7 +194,7 @@ namespace ompl_infeas::tracing
                         });
                     }
                 });
-                return concatenate(found);
+                return found;
             }
 
             // Evaluates M once at each vertex of the candidates that has no cached value.
@@ -189,7 +202,7 @@ namespace ompl_infeas::tracing
             {
                 std::vector<std::vector<EdgeKey>> missing(threads_);
                 parallelFor(candidates.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
-                    for (std::size_t c = begin; c < end; ++c)
+                    for (std::size_t c = begin; c < end && !stopRequested(c - begin); ++c)
                     {
                         const Edge<N> e = coxeter::unpackEdgeKey<N>(candidates[c]);
                         for (const Vertex<N> &v : {e.base, coxeter::edgeEnd<N>(e)})
@@ -200,8 +213,8 @@ namespace ompl_infeas::tracing
                         }
                     }
                 });
-                std::vector<EdgeKey> vertices = concatenate(missing);
-                if (stopped_ || !dedupe(vertices, threads_, options_.shouldStop))
+                std::vector<EdgeKey> vertices;
+                if (stopped_ || !dedupe(missing, vertices, threads_, options_.shouldStop))
                 {
                     stopped_ = true;
                     return;
@@ -263,12 +276,14 @@ namespace ompl_infeas::tracing
                 }
             }
 
-            // Tests the candidates, records the crossings, returns the edges to expand next.
-            std::vector<EdgeKey> test(std::vector<EdgeKey> &candidates)
+            // Tests the distinct candidates of \e parts, records the crossings, returns the edges to
+            // expand next.
+            std::vector<EdgeKey> test(std::vector<std::vector<EdgeKey>> &parts)
             {
                 if (stopped_)
                     return {};
-                if (!dedupe(candidates, threads_, options_.shouldStop))
+                std::vector<EdgeKey> candidates;
+                if (!dedupe(parts, candidates, threads_, options_.shouldStop))
                 {
                     stopped_ = true;
                     return {};
@@ -278,7 +293,7 @@ namespace ompl_infeas::tracing
                     return {};
                 std::vector<std::vector<Crossing<N>>> crossings(threads_);
                 parallelFor(candidates.size(), threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
-                    for (std::size_t c = begin; c < end; ++c)
+                    for (std::size_t c = begin; c < end && !stopRequested(c - begin); ++c)
                     {
                         const Edge<N> e = coxeter::unpackEdgeKey<N>(candidates[c]);
                         const Vertex<N> w = coxeter::edgeEnd<N>(e);
@@ -299,6 +314,8 @@ namespace ompl_infeas::tracing
                         crossings[slice].push_back(x);
                     }
                 });
+                if (stopped_)
+                    return {};  // partial: the trace is cut short and discarded
                 tested_.reserve(tested_.size() + candidates.size());
                 for (const EdgeKey &k : candidates)
                     tested_.insert(k, 1);
