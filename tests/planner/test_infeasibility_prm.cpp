@@ -83,7 +83,9 @@ TEST_CASE("the point robot's open twin gets a path, never INFEASIBLE", "[planner
 
 TEST_CASE("the planar arm's post is proven infeasible, and the proof verifies", "[planner]")
 {
-    const Run run = plan("planar3_post.yaml", 300.0, 2);
+    // A correctness test, not a timing one: on 2 cores the time to proof of this scene ranged
+    // from about 100 s to over 300 s (a fresh-clone run on 2026-12-13 timed out at 300 s).
+    const Run run = plan("planar3_post.yaml", 600.0, 2);
     REQUIRE(run.status == ob::PlannerStatus::INFEASIBLE);
     REQUIRE(run.proof);
     const proof::ProofVerdict verdict = proof::verifyProof(*run.proof, validity(run.setup));
