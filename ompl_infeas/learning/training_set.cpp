@@ -16,18 +16,6 @@ namespace ompl_infeas::learning
             return u;
         }
 
-        // Every stride-th index of [0, count), at most cap of them.
-        std::vector<std::size_t> evenly(std::size_t count, std::size_t cap)
-        {
-            std::vector<std::size_t> picked;
-            if (cap == 0 || count == 0)
-                return picked;
-            const std::size_t stride = std::max<std::size_t>(1, (count + cap - 1) / cap);
-            for (std::size_t k = 0; k < count; k += stride)
-                picked.push_back(k);
-            return picked;
-        }
-
         double squaredDistanceToNearest(const Eigen::VectorXd &u, const Eigen::MatrixXd &rows)
         {
             double best = std::numeric_limits<double>::infinity();
@@ -40,13 +28,24 @@ namespace ompl_infeas::learning
         constexpr std::size_t probeRows = 256;
     }  // namespace
 
+    std::vector<std::size_t> evenlySpaced(std::size_t count, std::size_t cap)
+    {
+        std::vector<std::size_t> picked;
+        if (cap == 0 || count == 0)
+            return picked;
+        const std::size_t stride = std::max<std::size_t>(1, (count + cap - 1) / cap);
+        for (std::size_t k = 0; k < count; k += stride)
+            picked.push_back(k);
+        return picked;
+    }
+
     TrainingSet selectTrainingSet(const std::vector<std::vector<double>> &inner,
                                   const std::vector<std::vector<double>> &outer, const Eigen::VectorXd &lower,
                                   const Eigen::VectorXd &width, const TrainingCaps &caps, std::size_t gapRows)
     {
         const Eigen::Index n = lower.size();
         TrainingSet set;
-        const std::vector<std::size_t> innerPick = evenly(inner.size(), caps.inner);
+        const std::vector<std::size_t> innerPick = evenlySpaced(inner.size(), caps.inner);
         set.inner.resize(static_cast<Eigen::Index>(innerPick.size()), n);
         for (std::size_t r = 0; r < innerPick.size(); ++r)
             set.inner.row(static_cast<Eigen::Index>(r)) = toUnit(inner[innerPick[r]], lower, width).transpose();
@@ -56,7 +55,7 @@ namespace ompl_infeas::learning
             return set;
         }
 
-        const std::vector<std::size_t> outerPick = evenly(outer.size(), caps.outer);
+        const std::vector<std::size_t> outerPick = evenlySpaced(outer.size(), caps.outer);
         set.outer.resize(static_cast<Eigen::Index>(outerPick.size()), n);
         for (std::size_t r = 0; r < outerPick.size(); ++r)
             set.outer.row(static_cast<Eigen::Index>(r)) = toUnit(outer[outerPick[r]], lower, width).transpose();
@@ -70,7 +69,7 @@ namespace ompl_infeas::learning
                 gapOuter.row(static_cast<Eigen::Index>(g++)) = set.outer.row(static_cast<Eigen::Index>(r));
         if (gapCount == 0)
             return set;
-        const std::vector<std::size_t> probe = evenly(static_cast<std::size_t>(set.inner.rows()), probeRows);
+        const std::vector<std::size_t> probe = evenlySpaced(static_cast<std::size_t>(set.inner.rows()), probeRows);
         std::vector<double> gaps;
         gaps.reserve(probe.size());
         for (std::size_t r : probe)

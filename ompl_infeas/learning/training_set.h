@@ -26,6 +26,10 @@ namespace ompl_infeas::learning
         std::size_t outer{8000};
     };
 
+    /// \brief Every stride-th index of [0, count), at most \e cap of them, spread over the whole
+    /// range (the thinning used for training rows and seed starts).
+    std::vector<std::size_t> evenlySpaced(std::size_t count, std::size_t cap);
+
     /// \brief Maps configurations into the unit cube of the bounds [lower, lower + width] and
     /// picks the training rows: both classes thinned evenly (deterministic). Keeping the outer
     /// samples nearest the inner class instead was tried and made the surface hug free space

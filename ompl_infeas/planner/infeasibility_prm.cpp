@@ -34,15 +34,13 @@ namespace ompl_infeas
             return std::chrono::duration<double>(Clock::now() - t).count();
         }
 
-        // Every stride-th row, at most cap of them (deterministic, spread over the whole set).
+        // The rows of evenlySpaced: seeds start from all over a class.
         Eigen::MatrixXd everyStride(const Eigen::MatrixXd &rows, std::size_t cap)
         {
-            const auto count = static_cast<std::size_t>(rows.rows());
-            const std::size_t stride = std::max<std::size_t>(1, (count + cap - 1) / std::max<std::size_t>(cap, 1));
-            Eigen::MatrixXd out(static_cast<Eigen::Index>((count + stride - 1) / stride), rows.cols());
-            Eigen::Index r = 0;
-            for (std::size_t k = 0; k < count; k += stride, ++r)
-                out.row(r) = rows.row(static_cast<Eigen::Index>(k));
+            const std::vector<std::size_t> picked = learning::evenlySpaced(static_cast<std::size_t>(rows.rows()), cap);
+            Eigen::MatrixXd out(static_cast<Eigen::Index>(picked.size()), rows.cols());
+            for (std::size_t r = 0; r < picked.size(); ++r)
+                out.row(static_cast<Eigen::Index>(r)) = rows.row(static_cast<Eigen::Index>(picked[r]));
             return out;
         }
 
@@ -292,12 +290,15 @@ namespace ompl_infeas
         double checkSeconds = 0.0;
         auto checkBatch = [&](const double *points, std::size_t count) {
             const auto checkStart = Clock::now();
-            std::vector<std::uint8_t> valid = checkPoints(points, count, cycle.lower, cycle.width, workers);
+            std::vector<double> configurations(count * n);
+            for (std::size_t k = 0; k < count; ++k)
+                for (int i = 0; i < n; ++i)
+                    configurations[k * n + i] = cycle.lower(i) + points[k * n + i] * cycle.width(i);
+            const std::vector<std::uint8_t> valid = checkPoints(points, configurations.data(), count, workers);
             for (std::size_t k = 0; k < count; ++k)
             {
-                std::vector<double> q(n);
-                for (int i = 0; i < n; ++i)
-                    q[i] = cycle.lower(i) + points[k * n + i] * cycle.width(i);
+                std::vector<double> q(configurations.begin() + static_cast<std::ptrdiff_t>(k * n),
+                                      configurations.begin() + static_cast<std::ptrdiff_t>((k + 1) * n));
                 if (valid[k] != 0)
                 {
                     if (freeFound.size() < maxFreeMilestones)
@@ -393,25 +394,21 @@ namespace ompl_infeas
         return true;
     }
 
-    std::vector<std::uint8_t> InfeasibilityPRM::checkPoints(const double *unitPoints, std::size_t count,
-                                                             const Eigen::VectorXd &lower, const Eigen::VectorXd &width,
-                                                             unsigned workers)
+    std::vector<std::uint8_t> InfeasibilityPRM::checkPoints(const double *unitPoints, const double *configurations,
+                                                             std::size_t count, unsigned workers)
     {
-        const auto n = static_cast<std::size_t>(lower.size());
+        const std::size_t n = si_->getStateDimension();
         std::vector<std::uint8_t> valid(count, 0);
         if (sceneChecker_)
         {
-            std::vector<double> q(count * n);
-            for (std::size_t k = 0; k < count; ++k)
-                for (std::size_t i = 0; i < n; ++i)
-                    q[k * n + i] = lower(i) + unitPoints[k * n + i] * width(i);
+            const double *q = configurations;
             std::vector<std::uint8_t> collides(count, 1);
             bool done = false;
             if (deviceChecker_)
             {
                 try
                 {
-                    deviceChecker_->checkBatch(q.data(), count, collides.data());
+                    deviceChecker_->checkBatch(q, count, collides.data());
                     done = true;
                 }
                 catch (const cuda::CudaError &e)
@@ -422,7 +419,7 @@ namespace ompl_infeas
                 }
             }
             if (!done)
-                sceneChecker_->checkBatch(q.data(), count, collides.data(), nullptr, workers);
+                sceneChecker_->checkBatch(q, count, collides.data(), nullptr, workers);
             // The planner's bounds, not only the scene's limits (a user may have narrowed them).
             for (std::size_t k = 0; k < count; ++k)
             {
@@ -436,13 +433,8 @@ namespace ompl_infeas
         parallelFor(
             count, workers,
             [&](std::size_t begin, std::size_t end, std::size_t) {
-                std::vector<double> q(n);
                 for (std::size_t k = begin; k < end; ++k)
-                {
-                    for (std::size_t i = 0; i < n; ++i)
-                        q[i] = lower(i) + unitPoints[k * n + i] * width(i);
-                    valid[k] = validConfiguration(q.data()) ? 1 : 0;
-                }
+                    valid[k] = validConfiguration(configurations + k * n) ? 1 : 0;
             },
             64);
         return valid;

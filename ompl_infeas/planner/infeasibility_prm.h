@@ -109,10 +109,9 @@ namespace ompl_infeas
         bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
         void report() const;
         bool validConfiguration(const double *q) const;
-        // valid[k] = 1 when unit-cube point k maps to a valid configuration (bounds included).
-        std::vector<std::uint8_t> checkPoints(const double *unitPoints, std::size_t count,
-                                              const Eigen::VectorXd &lower, const Eigen::VectorXd &width,
-                                              unsigned workers);
+        // valid[k] = 1 when configuration k (unit-cube point k, mapped) is valid, bounds included.
+        std::vector<std::uint8_t> checkPoints(const double *unitPoints, const double *configurations,
+                                              std::size_t count, unsigned workers);
 
         double lambda_{0.01};  // 0: automatic, from the gap between the classes
         int subdivision_{4};
