@@ -24,14 +24,14 @@ if(NOT urdfdom_VERSION)
   endif()
 endif()
 find_package(NLoptCxx REQUIRED)
-find_package(libsvm REQUIRED)
 
-# GUDHI (the tracer's oracle) and FCL (the collision checks' oracle and baseline) serve the
-# tests and benchmarks only; the library does not link them.
+# GUDHI (the tracer's oracle), FCL (the collision checks' oracle and baseline) and libsvm (the
+# SVM solver's reference) serve the tests and benchmarks only; the library does not link them.
 if(OMPL_INFEAS_BUILD_TESTS)
   find_package(Catch2 3 REQUIRED CONFIG)
 endif()
 if(OMPL_INFEAS_BUILD_TESTS OR OMPL_INFEAS_BUILD_BENCHMARKS)
   find_package(GUDHI REQUIRED)
   find_package(fcl 0.7 REQUIRED CONFIG)
+  find_package(libsvm REQUIRED)
 endif()

@@ -33,5 +33,4 @@ install(FILES
   "${PROJECT_BINARY_DIR}/ompl_infeasConfigVersion.cmake"
   "${PROJECT_SOURCE_DIR}/cmake/ompl_infeasOmplTarget.cmake"
   "${PROJECT_SOURCE_DIR}/cmake/FindNLoptCxx.cmake"
-  "${PROJECT_SOURCE_DIR}/cmake/Findlibsvm.cmake"
   DESTINATION ${OMPL_INFEAS_CMAKE_DIR})

@@ -32,6 +32,8 @@ add_library(ompl_infeas
   scene/scene_checker.cpp
   scene/ompl_setup.cpp
   scene/motion_resolution.cpp
+  learning/kernel_row_cache.cpp
+  learning/smo_solver.cpp
   learning/manifold_learner.cpp
   learning/training_set.cpp
   learning/seed_sampler.cpp
@@ -46,4 +48,4 @@ set_target_properties(ompl_infeas PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(ompl_infeas
   PUBLIC ompl_infeas_headers ompl::ompl Eigen3::Eigen Boost::boost Threads::Threads
-  PRIVATE ompl_infeas_warnings NLopt::nlopt_cxx libsvm::libsvm yaml-cpp urdfdom::urdfdom_model)
+  PRIVATE ompl_infeas_warnings NLopt::nlopt_cxx yaml-cpp urdfdom::urdfdom_model)

@@ -46,7 +46,8 @@ target_compile_definitions(scene_tests PRIVATE
   OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
   OMPL_INFEAS_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data")
 
-ompl_infeas_add_catch_test(learning_tests SOURCES learning/test_learning.cpp)
+ompl_infeas_add_catch_test(learning_tests SOURCES learning/test_learning.cpp learning/test_smo_solver.cpp
+  LIBS libsvm::libsvm)
 target_compile_definitions(learning_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp)

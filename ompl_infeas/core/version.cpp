@@ -6,7 +6,6 @@
 #include <boost/version.hpp>
 #include <nlopt.hpp>
 #include <ompl/config.h>
-#include <svm.h>
 
 #include "ompl_infeas/core/config.h"
 #include "ompl_infeas/cuda/devices.h"
@@ -55,7 +54,6 @@ namespace ompl_infeas
         out << "ompl_infeas " << OMPL_INFEAS_VERSION << "\n"
             << "OMPL " << OMPL_VERSION << " (PlannerStatus::INFEASIBLE available)\n"
             << "NLopt " << nloptMajor << "." << nloptMinor << "." << nloptBugfix << "\n"
-            << "libsvm " << libsvm_version / 100 << "." << libsvm_version % 100 << "\n"
             << "Eigen " << EIGEN_WORLD_VERSION << "." << EIGEN_MAJOR_VERSION << "." << EIGEN_MINOR_VERSION << "\n"
             << "Boost " << BOOST_VERSION / 100000 << "." << BOOST_VERSION / 100 % 1000 << "." << BOOST_VERSION % 100
             << "\n"

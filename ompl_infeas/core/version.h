@@ -8,7 +8,7 @@ namespace ompl_infeas
     /// \brief This library's version, "major.minor.patch".
     const char *version();
 
-    /// \brief Several lines naming this library, the libraries it runs with (OMPL, NLopt, libsvm,
+    /// \brief Several lines naming this library, the libraries it runs with (OMPL, NLopt,
     /// Eigen, Boost, yaml-cpp, urdfdom) and the CUDA backend: compiled in or not, runtime and
     /// driver versions, and the devices visible now. Never throws for a missing GPU.
     std::string buildReport();

@@ -236,8 +236,12 @@ namespace ompl_infeas
         svm.gamma = svmGamma_;
         svm.gammaFactor = gammaBoost_;
         svm.C = svmC_;
+        svm.shouldStop = [&ptc] { return ptc(); };
         const learning::LearnedManifold learned = learning::learnManifold(training.inner, training.outer, svm);
         timeLearn_ += since(t);
+        outcome_ = "stopped while learning";
+        if (learned.stopped)
+            return false;
         supportVectors_ = static_cast<std::size_t>(learned.function.supportVectorCount());
         const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
         const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);

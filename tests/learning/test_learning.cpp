@@ -67,7 +67,7 @@ TEST_CASE("the learned manifold is positive on the inner class and separates sta
     const Eigen::VectorXd start = d.box.toUnit(Eigen::Map<const Eigen::VectorXd>(d.scene->start.data(), 2));
     CHECK(m.function.value(goal) > 0.0);
     CHECK(m.function.value(start) < 0.0);
-    // The sign convention holds whichever class libsvm sees first.
+    // The sign convention holds whichever class comes first.
     const learning::LearnedManifold swapped = learning::learnManifold(d.inner.bottomRows(d.inner.rows() - 1),
                                                                       d.outer, {});
     CHECK(swapped.function.value(goal) > 0.0);

@@ -27,7 +27,6 @@ TEST_CASE("buildReport names the libraries it runs with", "[core][version]")
     CHECK_THAT(report, ContainsSubstring(std::string("ompl_infeas ") + OMPL_INFEAS_VERSION));
     CHECK_THAT(report, ContainsSubstring(std::string("OMPL ") + OMPL_VERSION));
     CHECK_THAT(report, ContainsSubstring("NLopt 2."));
-    CHECK_THAT(report, ContainsSubstring("libsvm 3."));
     CHECK_THAT(report, ContainsSubstring("CUDA backend: "));
 }
 

@@ -1,0 +1,70 @@
+#include "ompl_infeas/learning/kernel_row_cache.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace ompl_infeas::learning
+{
+    KernelRowCache::KernelRowCache(const double *points, std::size_t count, int dimension, double gamma,
+                                   double megabytes)
+      : points_(points), count_(count), dimension_(dimension), gamma_(gamma), rowSlot_(count, -1)
+    {
+        const double rowBytes = static_cast<double>(std::max<std::size_t>(count, 1)) * sizeof(float);
+        const auto budget = static_cast<std::size_t>(std::max(0.0, megabytes) * 1024.0 * 1024.0 / rowBytes);
+        maxSlots_ = std::clamp<std::size_t>(budget, 2, std::max<std::size_t>(count, 2));
+    }
+
+    const float *KernelRowCache::row(std::size_t s, const std::vector<std::size_t> &active, std::uint64_t generation)
+    {
+        ++clock_;
+        std::int64_t slot = rowSlot_[s];
+        if (slot < 0)
+        {
+            if (slots_.size() < maxSlots_)
+            {
+                // Slots are allocated as rows arrive (uninitialised: only computed entries are
+                // read), so a small problem never pays for the whole budget.
+                slots_.push_back(std::unique_ptr<float[]>(new float[count_]));
+                slotRow_.push_back(-1);
+                lastUse_.push_back(0);
+                generation_.push_back(0);
+                slot = static_cast<std::int64_t>(slots_.size() - 1);
+            }
+            else
+            {
+                // Evicting by a scan is O(slots) <= O(count), no more than computing the row.
+                slot = static_cast<std::int64_t>(std::min_element(lastUse_.begin(), lastUse_.end()) -
+                                                 lastUse_.begin());
+                rowSlot_[static_cast<std::size_t>(slotRow_[slot])] = -1;
+            }
+            slotRow_[slot] = static_cast<std::int64_t>(s);
+            rowSlot_[s] = slot;
+            generation_[slot] = generation + 1;  // forces the computation below
+        }
+        float *out = slots_[static_cast<std::size_t>(slot)].get();
+        if (generation_[slot] != generation)
+        {
+            compute(s, active, out);
+            generation_[slot] = generation;
+            ++misses_;
+        }
+        lastUse_[slot] = clock_;
+        return out;
+    }
+
+    void KernelRowCache::compute(std::size_t s, const std::vector<std::size_t> &active, float *out) const
+    {
+        const double *xs = points_ + s * dimension_;
+        for (const std::size_t t : active)
+        {
+            const double *xt = points_ + t * dimension_;
+            double d2 = 0.0;
+            for (int i = 0; i < dimension_; ++i)
+            {
+                const double d = xs[i] - xt[i];
+                d2 += d * d;
+            }
+            out[t] = static_cast<float>(std::exp(-gamma_ * d2));
+        }
+    }
+}  // namespace ompl_infeas::learning
