@@ -7,6 +7,7 @@ list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
 include(Options)
 include(CudaSetup)
 include(Dependencies)
+include(Viewer)
 
 add_subdirectory(ompl_infeas)
 if(OMPL_INFEAS_HAVE_CUDA)

@@ -24,6 +24,9 @@ if(NOT urdfdom_VERSION)
   endif()
 endif()
 find_package(NLoptCxx REQUIRED)
+# Cairo draws the pictures (SVG and PNG from one drawing code); Debian: libcairo2-dev.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(cairo REQUIRED IMPORTED_TARGET cairo)
 
 # GUDHI (the tracer's oracle), FCL (the collision checks' oracle and baseline) and libsvm (the
 # SVM solver's reference) serve the tests and benchmarks only; the library does not link them.

@@ -39,7 +39,14 @@ add_library(ompl_infeas
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp
-  planner/infeasibility_prm.cpp)
+  planner/infeasibility_prm.cpp
+  render/canvas.cpp
+  render/zero_set.cpp
+  render/picture.cpp
+  render/cspace_picture.cpp
+  render/workspace_picture.cpp
+  render/viewer_page.cpp
+  render/viewer_html.cpp)
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp cuda/collision_checker_unavailable.cpp)
@@ -48,4 +55,4 @@ set_target_properties(ompl_infeas PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
 target_link_libraries(ompl_infeas
   PUBLIC ompl_infeas_headers ompl::ompl Eigen3::Eigen Boost::boost Threads::Threads
-  PRIVATE ompl_infeas_warnings NLopt::nlopt_cxx yaml-cpp urdfdom::urdfdom_model)
+  PRIVATE ompl_infeas_warnings NLopt::nlopt_cxx yaml-cpp urdfdom::urdfdom_model PkgConfig::cairo)

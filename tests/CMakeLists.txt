@@ -50,6 +50,12 @@ ompl_infeas_add_catch_test(learning_tests SOURCES learning/test_learning.cpp lea
   LIBS libsvm::libsvm)
 target_compile_definitions(learning_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
+# Pictures (PNG pixels read back with Cairo) and the viewer's data, with a saved proof of the
+# point robot's enclosed goal (`ompl_infeas prove ... --seed 1 --proof`; it verifies).
+ompl_infeas_add_catch_test(render_tests SOURCES render/test_render.cpp LIBS PkgConfig::cairo)
+target_compile_definitions(render_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
+
 ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp)
 target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
@@ -75,4 +81,14 @@ if(ompl_DIR MATCHES "^(.*)/share/ompl/cmake$")
   add_test(NAME "setup: OMPL cache check rejects partial caches"
     COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/setup/check_ompl_cache.sh" "${PROJECT_SOURCE_DIR}" "${CMAKE_MATCH_1}")
   set_tests_properties("setup: OMPL cache check rejects partial caches" PROPERTIES LABELS setup SKIP_RETURN_CODE 4)
+endif()
+
+# The HTML viewer opened from disk in headless Chromium (needs the vendored three.js).
+if(OMPL_INFEAS_HAVE_VIEWER)
+  add_test(NAME "render: the HTML viewer renders in Chromium"
+    COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/render/check_viewer.sh" $<TARGET_FILE:ompl_infeas_cli>
+            "${PROJECT_SOURCE_DIR}/scenes/point2d_enclosed_goal.yaml"
+            "${CMAKE_CURRENT_SOURCE_DIR}/data/point2d_enclosed_goal.proof" "${CMAKE_CURRENT_BINARY_DIR}/viewer")
+  set_tests_properties("render: the HTML viewer renders in Chromium" PROPERTIES LABELS render SKIP_RETURN_CODE 4
+    TIMEOUT 180)
 endif()

@@ -1,5 +1,6 @@
 // ompl_infeas: the command-line tool. prove finds a path or proves none exists; verify re-checks
-// a saved proof; info describes a scene; --version reports the build and the GPU it sees.
+// a saved proof; info describes a scene; render draws it (and a proof); --version reports the
+// build and the GPU it sees.
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -12,9 +13,11 @@ namespace
 {
     void printUsage(std::ostream &out)
     {
-        out << "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N] [--quiet]\n"
+        out << "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
+               "                         [--render FILE.svg|.png|.html] [--quiet]\n"
                "       ompl_infeas verify SCENE PROOF\n"
                "       ompl_infeas info SCENE\n"
+               "       ompl_infeas render SCENE [--proof FILE] [--out FILE.svg|.png|.html] [--view auto|cspace|workspace]\n"
                "       ompl_infeas --version   this build, its libraries and the CUDA devices it sees\n"
                "       ompl_infeas --help      this text\n"
                "prove exits 0 (path found), 10 (proven infeasible), 20 (time limit), 2 (bad input);\n"
@@ -42,6 +45,8 @@ int main(int argc, char **argv)
         return ompl_infeas::cli::verify(rest);
     if (command == "info")
         return ompl_infeas::cli::info(rest);
+    if (command == "render")
+        return ompl_infeas::cli::render(rest);
     if (!command.empty())
         std::cerr << "ompl_infeas: unknown command '" << command << "'\n";
     printUsage(std::cerr);

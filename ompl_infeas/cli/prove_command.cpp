@@ -7,7 +7,11 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+
 #include "commands.h"
+#include "render_output.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -19,7 +23,7 @@ namespace ompl_infeas::cli
     {
         const char *kUsage =
             "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
-            "                            [--lambda L] [--subdivision K] [--quiet]\n"
+            "                            [--lambda L] [--subdivision K] [--render FILE.svg|.png|.html] [--quiet]\n"
             "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
 
         int bad(const std::string &message)
@@ -27,11 +31,60 @@ namespace ompl_infeas::cli
             std::cerr << "ompl_infeas prove: " << message << "\n" << kUsage;
             return kBadInput;
         }
+
+        // The roadmap as PlannerData sees it (milestones and edges, in configuration coordinates).
+        render::Roadmap roadmapOf(const InfeasibilityPRM &planner, const ompl::base::SpaceInformationPtr &si)
+        {
+            ompl::base::PlannerData data(si);
+            planner.getPlannerData(data);
+            render::Roadmap roadmap;
+            const unsigned n = si->getStateDimension();
+            for (unsigned v = 0; v < data.numVertices(); ++v)
+            {
+                const auto *state = data.getVertex(v).getState()->as<ompl::base::RealVectorStateSpace::StateType>();
+                roadmap.vertices.emplace_back(state->values, state->values + n);
+            }
+            for (unsigned v = 0; v < data.numVertices(); ++v)
+            {
+                std::vector<unsigned> out;
+                data.getEdges(v, out);
+                for (const unsigned w : out)
+                    if (v < w || !data.edgeExists(w, v))
+                        roadmap.edges.emplace_back(v, w);
+            }
+            return roadmap;
+        }
+
+        // Draws the scene after a solve: the roadmap, and the proof when there is one. A picture
+        // that cannot be written is reported but does not change the solve's exit code.
+        void drawOutcome(const ompl::geometric::SimpleSetup &setup, const InfeasibilityPRM &planner,
+                         const std::string &file)
+        {
+            const auto *checker = dynamic_cast<const scene::SceneValidityChecker *>(
+                setup.getSpaceInformation()->getStateValidityChecker().get());
+            if (checker == nullptr)
+                return;
+            const render::Roadmap roadmap = roadmapOf(planner, setup.getSpaceInformation());
+            render::PictureInput input;
+            input.scene = &checker->checker()->scene();
+            input.roadmap = &roadmap;
+            const auto proof = planner.getProof();
+            input.proof = proof.get();
+            try
+            {
+                writeRenderOutput(input, file, render::View::Automatic);
+                std::printf("picture written to %s\n", file.c_str());
+            }
+            catch (const std::exception &e)
+            {
+                std::cerr << "ompl_infeas prove: " << e.what() << "\n";
+            }
+        }
     }  // namespace
 
     int prove(const std::vector<std::string> &args)
     {
-        std::string sceneFile, proofFile, backend = "auto";
+        std::string sceneFile, proofFile, renderFile, backend = "auto";
         double seconds = 60.0, seed = -1, lambda = -1, subdivision = -1;
         bool quiet = false;
         for (std::size_t i = 0; i < args.size(); ++i)
@@ -72,6 +125,12 @@ namespace ompl_infeas::cli
                     return bad("--proof expects a file name");
                 proofFile = args[++i];
             }
+            else if (a == "--render")
+            {
+                if (i + 1 >= args.size())
+                    return bad("--render expects a file name ending in .svg, .png or .html");
+                renderFile = args[++i];
+            }
             else if (a == "--quiet")
                 quiet = true;
             else if (!a.empty() && a[0] == '-')
@@ -106,6 +165,8 @@ namespace ompl_infeas::cli
             setup->setPlanner(planner);
             const ompl::base::PlannerStatus status = setup->solve(seconds);
             const double elapsed = setup->getLastPlanComputationTime();
+            if (!renderFile.empty())
+                drawOutcome(*setup, *planner, renderFile);
             if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
             {
                 std::printf("path found: %zu states, length %.4f, %.2f s\n",

@@ -21,8 +21,8 @@ ompl_infeas_add_cli_test(info ARGS "info|${scenes}/planar3_post.yaml" EXIT 0
 ompl_infeas_add_cli_test(prove-feasible ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|30|--quiet" EXIT 0
   OUTPUT "path found")
 ompl_infeas_add_cli_test(prove-infeasible
-  ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--proof|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof" EXIT 10
-  OUTPUT "cycle +1:.*proven infeasible.*proof written")
+  ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--proof|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof|--render|${CMAKE_CURRENT_BINARY_DIR}/enclosed.png"
+  EXIT 10 OUTPUT "cycle +1:.*picture written to .*enclosed.png.*proven infeasible.*proof written")
 ompl_infeas_add_cli_test(verify-valid ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof"
   EXIT 0 OUTPUT "verdict: VALID")
 ompl_infeas_add_cli_test(verify-other-scene ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof"
@@ -34,3 +34,21 @@ ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goa
   OUTPUT "--time expects a positive number")
 ompl_infeas_add_cli_test(verify-bad-file ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${scenes}/point2d_open_goal.yaml"
   EXIT 2 OUTPUT "not an ompl_infeas proof file")
+
+# render: pictures and the viewer, and its errors.
+ompl_infeas_add_cli_test(render-svg ARGS "render|${scenes}/planar3_post.yaml|--out|${CMAKE_CURRENT_BINARY_DIR}/planar3.svg"
+  EXIT 0 OUTPUT "wrote .*planar3.svg")
+ompl_infeas_add_cli_test(render-proof
+  ARGS "render|${scenes}/point2d_enclosed_goal.yaml|--proof|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|--view|workspace|--out|${CMAKE_CURRENT_BINARY_DIR}/enclosed_workspace.png"
+  EXIT 0 OUTPUT "wrote .*enclosed_workspace.png")
+ompl_infeas_add_cli_test(render-bad-view ARGS "render|${scenes}/planar3_post.yaml|--view|sideways" EXIT 2
+  OUTPUT "--view expects auto, cspace or workspace, not 'sideways'")
+ompl_infeas_add_cli_test(render-cspace-6dof ARGS "render|${scenes}/ur5_6dof_cup.yaml|--view|cspace|--out|${CMAKE_CURRENT_BINARY_DIR}/ur5.png"
+  EXIT 2 OUTPUT "needs 2 or 3 DoF; ur5_6dof_cup has 6")
+ompl_infeas_add_cli_test(render-bad-proof ARGS "render|${scenes}/point2d_enclosed_goal.yaml|--proof|${scenes}/point2d_open_goal.yaml"
+  EXIT 2 OUTPUT "not an ompl_infeas proof file")
+ompl_infeas_add_cli_test(render-bad-extension ARGS "render|${scenes}/planar3_post.yaml|--out|${CMAKE_CURRENT_BINARY_DIR}/x.gif"
+  EXIT 2 OUTPUT "x.gif: expected a file name ending in .svg or .png")
+ompl_infeas_add_cli_test(render-proof-other-scene
+  ARGS "render|${scenes}/planar3_post.yaml|--proof|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|--out|${CMAKE_CURRENT_BINARY_DIR}/y.png"
+  EXIT 2 OUTPUT "the proof is for 2 DoF, the scene has 3")

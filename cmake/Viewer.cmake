@@ -1,0 +1,20 @@
+# The HTML viewer's three.js: scripts/fetch-three puts it in the cache and scripts/build passes
+# its path here. It is copied into the build tree's share/ompl_infeas (where the tool looks,
+# beside bin/) and installed there; without it the viewer reports how to get it.
+set(OMPL_INFEAS_THREE_JS "" CACHE FILEPATH "three.min.js for the HTML viewer (scripts/fetch-three prints it)")
+set(OMPL_INFEAS_HAVE_VIEWER OFF)
+if(OMPL_INFEAS_THREE_JS)
+  if(NOT EXISTS "${OMPL_INFEAS_THREE_JS}")
+    message(FATAL_ERROR "OMPL_INFEAS_THREE_JS: ${OMPL_INFEAS_THREE_JS} does not exist (run scripts/fetch-three)")
+  endif()
+  get_filename_component(_three_root "${OMPL_INFEAS_THREE_JS}" DIRECTORY)
+  get_filename_component(_three_root "${_three_root}" DIRECTORY)
+  set(_share "${PROJECT_BINARY_DIR}/share/ompl_infeas")
+  configure_file("${OMPL_INFEAS_THREE_JS}" "${_share}/three.min.js" COPYONLY)
+  configure_file("${_three_root}/LICENSE" "${_share}/three.js-LICENSE" COPYONLY)
+  install(FILES "${_share}/three.min.js" "${_share}/three.js-LICENSE" DESTINATION ${CMAKE_INSTALL_DATADIR}/ompl_infeas)
+  set(OMPL_INFEAS_HAVE_VIEWER ON)
+  message(STATUS "ompl_infeas: HTML viewer with ${OMPL_INFEAS_THREE_JS}")
+else()
+  message(STATUS "ompl_infeas: no three.js given (OMPL_INFEAS_THREE_JS): the HTML viewer is unavailable")
+endif()

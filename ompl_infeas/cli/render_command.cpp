@@ -1,0 +1,76 @@
+#include <cstdio>
+#include <iostream>
+
+#include "commands.h"
+#include "render_output.h"
+#include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/render/canvas.h"
+
+namespace ompl_infeas::cli
+{
+    namespace
+    {
+        const char *kUsage =
+            "usage: ompl_infeas render SCENE [--proof FILE] [--out FILE.svg|.png|.html] [--view auto|cspace|workspace]\n"
+            "  .svg/.png: 2-3 DoF the configuration space, more the workspace from three sides;\n"
+            "  .html: a 3-D viewer of the robot scene (works opened from disk)\n"
+            "exit: 0 written, 2 bad input\n";
+
+        int bad(const std::string &message)
+        {
+            std::cerr << "ompl_infeas render: " << message << "\n" << kUsage;
+            return kBadInput;
+        }
+    }  // namespace
+
+    int render(const std::vector<std::string> &args)
+    {
+        std::string sceneFile, proofFile, out;
+        render::View view = render::View::Automatic;
+        for (std::size_t i = 0; i < args.size(); ++i)
+        {
+            const std::string &a = args[i];
+            if (a == "--proof" || a == "--out" || a == "--view")
+            {
+                if (i + 1 >= args.size())
+                    return bad(a + " expects a value");
+                const std::string &v = args[++i];
+                if (a == "--proof")
+                    proofFile = v;
+                else if (a == "--out")
+                    out = v;
+                else if (!render::parseView(v, view))
+                    return bad("--view expects auto, cspace or workspace, not '" + v + "'");
+            }
+            else if (!a.empty() && a[0] == '-')
+                return bad("unknown option '" + a + "'");
+            else if (sceneFile.empty())
+                sceneFile = a;
+            else
+                return bad("more than one scene file given");
+        }
+        if (sceneFile.empty())
+            return bad("no scene file given");
+        try
+        {
+            const scene::Scene s = scene::loadScene(sceneFile);
+            proof::InfeasibilityProof p;
+            render::PictureInput input;
+            input.scene = &s;
+            if (!proofFile.empty())
+            {
+                p = proof::loadProof(proofFile);
+                input.proof = &p;
+            }
+            if (out.empty())
+                out = s.name + ".svg";
+            writeRenderOutput(input, out, view);
+            std::printf("wrote %s\n", out.c_str());
+            return 0;
+        }
+        catch (const std::exception &e)
+        {
+            return bad(e.what());
+        }
+    }
+}  // namespace ompl_infeas::cli
