@@ -95,6 +95,7 @@ TEST_CASE("the planar arm's post is proven infeasible, and the proof verifies", 
 TEST_CASE("a generic OMPL problem: a 4-D hypercube shell around the goal is proven infeasible", "[planner]")
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(4);  // this test case runs in its own process (see plan above)
     auto space = std::make_shared<ob::RealVectorStateSpace>(4);
     space->setBounds(-1.0, 1.0);
     og::SimpleSetup setup(space);
@@ -119,7 +120,8 @@ TEST_CASE("a generic OMPL problem: a 4-D hypercube shell around the goal is prov
     CHECK(planner->params().setParam("subdivision", "3"));
     CHECK(planner->getLambda() == 0.03);
     setup.setPlanner(planner);
-    REQUIRE(setup.solve(300.0) == ob::PlannerStatus::INFEASIBLE);
+    // 80-200 s on 2 idle cores; a CI run on a loaded machine needed more than 300 s.
+    REQUIRE(setup.solve(600.0) == ob::PlannerStatus::INFEASIBLE);
     const auto proof = planner->getProof();
     REQUIRE(proof);
     const proof::ProofVerdict verdict = proof::verifyProof(*proof, [si = setup.getSpaceInformation()](const double *q) {
