@@ -21,6 +21,7 @@ ompl_infeas_add_benchmark(tracer_bench QUICK LIBS GUDHI::GUDHI)
 ompl_infeas_add_benchmark(collision_bench QUICK LIBS fcl)
 ompl_infeas_add_benchmark(ompl_benchmark)
 ompl_infeas_add_benchmark(svm_bench QUICK LIBS libsvm::libsvm)
+ompl_infeas_add_benchmark(rbf_bench QUICK)
 
 if(OMPL_INFEAS_BUILD_TESTS)
   # The harness end to end: logs from a tiny benchmark, the SQLite database, a query (seconds).

@@ -19,7 +19,8 @@ endfunction()
 ompl_infeas_add_catch_test(unit_tests SOURCES
   unit/test_key_hash.cpp
   unit/test_version.cpp
-  unit/test_implicit_functions.cpp)
+  unit/test_implicit_functions.cpp
+  unit/test_portable_exp.cpp)
 
 # The Coxeter triangulation against GUDHI, the oracle.
 ompl_infeas_add_catch_test(coxeter_tests SOURCES
@@ -65,11 +66,11 @@ target_compile_definitions(soak_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_S
 
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
-  ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp
+  ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
     LIBS ompl_infeas_kernels)
   target_include_directories(cuda_tests PRIVATE "${PROJECT_SOURCE_DIR}/kernels")
 else()
-  ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp)
+  ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp)
 endif()
 target_compile_definitions(cuda_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "ompl_infeas/core/host_device.h"
+#include "ompl_infeas/core/portable_exp.h"
 
 namespace ompl_infeas::manifold
 {
@@ -63,7 +64,7 @@ namespace ompl_infeas::manifold
         for (int s = 0; s < f.count; ++s)
         {
             const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
-            sum += f.coefficients[s] * exp(-f.gamma * squaredDistance(q, x, f.dimension));
+            sum += f.coefficients[s] * portableExp(-f.gamma * squaredDistance(q, x, f.dimension));
         }
         return sum;
     }
@@ -77,7 +78,7 @@ namespace ompl_infeas::manifold
         for (int s = 0; s < f.count; ++s)
         {
             const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
-            const double term = f.coefficients[s] * exp(-f.gamma * squaredDistance(q, x, f.dimension));
+            const double term = f.coefficients[s] * portableExp(-f.gamma * squaredDistance(q, x, f.dimension));
             sum += term;
             for (int i = 0; i < f.dimension; ++i)
                 gradient[i] += -2.0 * f.gamma * term * (q[i] - x[i]);

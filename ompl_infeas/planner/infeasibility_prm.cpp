@@ -14,6 +14,7 @@
 #include "ompl_infeas/cuda/collision_checker.h"
 #include "ompl_infeas/cuda/cuda_error.h"
 #include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/rbf_evaluator.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
@@ -100,6 +101,8 @@ namespace ompl_infeas
         deviceChecker_.reset();
         if (sceneChecker_ && backend_ != "cpu" && cuda::available())
             deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene());
+        // Values at fine vertices on the GPU for any problem, generic checkers included.
+        useDeviceTracing_ = backend_ != "cpu" && cuda::available();
         if (prm_)
             return;
         // PRM runs on a space of its own with the same dimension, bounds and names (states are
@@ -315,8 +318,40 @@ namespace ompl_infeas
             return freeFound.size() >= maxFreeMilestones;
         };
         batch.afterBatch = checkBatch;
-        const tracing::BatchTriangulation traced =
-            tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
+        // With the CUDA backend the values at fine vertices (most of the triangulation's time)
+        // come from the device; they equal the CPU's, so the trace is the same. A CUDA error
+        // ends the GPU's part for this planner and the cycle's trace is redone on the CPU.
+        std::unique_ptr<cuda::DeviceRbfEvaluator> deviceFunction;
+        if (useDeviceTracing_)
+        {
+            try
+            {
+                deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(learned.function.view());
+                batch.evaluateValues = [&deviceFunction](const double *points, std::size_t count, double *out) {
+                    deviceFunction->values(points, count, out);
+                };
+            }
+            catch (const cuda::CudaError &e)
+            {
+                OMPL_ERROR("%s: GPU evaluation unavailable, tracing on the CPU: %s", getName().c_str(), e.what());
+                useDeviceTracing_ = false;
+            }
+        }
+        tracing::BatchTriangulation traced;
+        try
+        {
+            traced = tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
+        }
+        catch (const cuda::CudaError &e)
+        {
+            OMPL_ERROR("%s: GPU evaluation failed, tracing again on the CPU: %s", getName().c_str(), e.what());
+            useDeviceTracing_ = false;
+            freeFound.clear();
+            invalidFound.clear();
+            checkSeconds = 0.0;
+            batch.evaluateValues = nullptr;
+            traced = tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
+        }
         timeTriangulate_ += since(t) - checkSeconds;
         timeCheck_ += checkSeconds;
         tracedEdges_ = traced.fine.edges.size();

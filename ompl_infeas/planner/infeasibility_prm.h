@@ -133,6 +133,9 @@ namespace ompl_infeas
         std::string outcome_;
         std::shared_ptr<const scene::SceneChecker> sceneChecker_;
         std::unique_ptr<cuda::DeviceCollisionChecker> deviceChecker_;
+        /// Values at fine vertices on the GPU (backend cuda or auto with a device; off after a
+        /// CUDA error).
+        bool useDeviceTracing_{false};
         Eigen::VectorXd offsetFraction_;  // the lattice offset in units of the coarse simplex
         // Automatic kernel width grows while the SVM puts start and goal on one side: a small
         // inner class (a goal pocket with one sample) needs a narrow kernel to be enclosed.

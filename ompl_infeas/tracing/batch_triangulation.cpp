@@ -295,6 +295,25 @@ namespace ompl_infeas::tracing
                             missing.push_back(v);
                     }
                 std::vector<double> values(missing.size());
+                if (options_.evaluateValues)
+                {
+                    // One call for the whole batch: a device evaluator wants many points at once.
+                    if (shouldStop_ && shouldStop_())
+                        return false;
+                    std::vector<double> coordinates(missing.size() * N);
+                    parallelFor(
+                        missing.size(), threads_,
+                        [&](std::size_t begin, std::size_t end, std::size_t) {
+                            for (std::size_t i = begin; i < end; ++i)
+                                coxeter::cartesian<N>(map_, missing[i], coordinates.data() + i * N);
+                        },
+                        1024);
+                    options_.evaluateValues(coordinates.data(), missing.size(), values.data());
+                    for (std::size_t i = 0; i < missing.size(); ++i)
+                        values_.insert(missing[i], values[i]);
+                    evaluations_ += missing.size();
+                    return true;
+                }
                 std::atomic<bool> stopped{false};
                 parallelFor(
                     missing.size(), threads_,

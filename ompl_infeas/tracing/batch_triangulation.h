@@ -28,6 +28,11 @@ namespace ompl_infeas::tracing
         /// early (BatchTriangulation::stoppedEarly): a caller that checks points as they come
         /// stops as soon as it has seen enough free points, since such a surface proves nothing.
         std::function<bool(const double *points, std::size_t count)> afterBatch;
+        /// \brief Evaluates the function at \e count points (row-major) into \e values in one
+        /// call, instead of the function's own values() on the worker threads: the CUDA
+        /// backend's evaluator, which must return the same values. It may throw; the
+        /// triangulation then ends and the exception reaches the caller.
+        std::function<void(const double *points, std::size_t count, double *values)> evaluateValues;
     };
 
     /// \brief Counts of what batch triangulation did.

@@ -1,6 +1,7 @@
 // Batch triangulation: coarse trace, N-simplex cofaces, local subdivision into the fine lattice.
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
 
 #include <catch2/catch_template_test_macros.hpp>
 #include <catch2/catch_test_macros.hpp>
@@ -186,4 +187,33 @@ TEST_CASE("batch triangulation does not depend on the batch size or the thread c
             CHECK(got.fine.edges == reference.fine.edges);
             CHECK(got.fine.points == reference.fine.points);
         }
+}
+
+TEST_CASE("an external evaluator of the vertex values gives the same surface, and its errors reach the caller",
+          "[batch]")
+{
+    constexpr int N = 3;
+    const manifold::RbfFunction rbf = lumpyRbf(N, 200, 61);
+    const Eigen::MatrixXd seeds = raySeeds(rbf, 3, 6.0, 62);
+    const auto fine = CoxeterTriangulation::coxeter(N, 0.05, Eigen::VectorXd::Constant(N, -0.02));
+    tracing::BatchOptions options;
+    options.k = 3;
+    options.batchSize = 50;
+    const auto reference = tracing::batchTriangulate(rbf, fine, seeds, box(N, 100.0), {}, options);
+    REQUIRE(reference.fine.edges.size() > 1000);
+    // The hook the CUDA backend uses, here with the CPU's own values: one call per batch.
+    std::size_t calls = 0, evaluated = 0;
+    options.evaluateValues = [&](const double *points, std::size_t count, double *values) {
+        ++calls;
+        evaluated += count;
+        rbf.values(points, count, values);
+    };
+    const auto got = tracing::batchTriangulate(rbf, fine, seeds, box(N, 100.0), {}, options);
+    CHECK(calls >= got.statistics.batches - got.statistics.closureRounds);
+    CHECK(evaluated > 0);
+    CHECK(got.fine.edges == reference.fine.edges);
+    CHECK(got.fine.points == reference.fine.points);
+    options.evaluateValues = [](const double *, std::size_t, double *) { throw std::runtime_error("device lost"); };
+    CHECK_THROWS_WITH(tracing::batchTriangulate(rbf, fine, seeds, box(N, 100.0), {}, options),
+                      ContainsSubstring("device lost"));
 }

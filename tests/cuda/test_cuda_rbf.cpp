@@ -1,0 +1,142 @@
+// The GPU's values of the learned manifold against the CPU's, bit for bit; batch triangulation
+// with the GPU's values against the CPU's; and the planner's CUDA backend end to end.
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <catch2/catch_test_macros.hpp>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_infeas/cuda/cuda_error.h"
+#include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/rbf_evaluator.h"
+#include "ompl_infeas/manifold/implicit_function.h"
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+#include "ompl_infeas/scene/scene_checker.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
+
+using namespace ompl_infeas;
+
+namespace
+{
+    std::string sceneFile(const std::string &name)
+    {
+        const char *dir = std::getenv("OMPL_INFEAS_SCENES");
+        return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
+    }
+
+    // An RBF of the planner's kind: many support vectors of both signs in the unit cube.
+    manifold::RbfFunction randomRbf(int n, int count, unsigned seed)
+    {
+        std::mt19937 rng(seed);
+        std::uniform_real_distribution<double> u(0.0, 1.0), a(-50.0, 50.0);
+        Eigen::MatrixXd sv(count, n);
+        Eigen::VectorXd coefficients(count);
+        for (int s = 0; s < count; ++s)
+        {
+            for (int i = 0; i < n; ++i)
+                sv(s, i) = u(rng);
+            coefficients(s) = a(rng);
+        }
+        return manifold::RbfFunction(sv, coefficients, 6.0, 0.37);
+    }
+
+    bool bitwiseEqual(double a, double b)
+    {
+        return std::memcmp(&a, &b, sizeof a) == 0;
+    }
+}  // namespace
+
+TEST_CASE("the GPU's values of an RBF manifold equal the CPU's bit for bit", "[cuda][rbf]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    for (const int n : {2, 3, 5, 6})
+    {
+        const manifold::RbfFunction f = randomRbf(n, 700, 11u + n);
+        cuda::DeviceRbfEvaluator gpu(f.view());
+        CHECK(gpu.dimension() == n);
+        const std::size_t count = 200003;
+        std::mt19937 rng(std::random_device{}());
+        std::uniform_real_distribution<double> u(-0.1, 1.1);
+        std::vector<double> points(count * n);
+        for (double &x : points)
+            x = u(rng);
+        std::vector<double> expected(count), got(count, std::nan(""));
+        f.values(points.data(), count, expected.data());
+        gpu.values(points.data(), count, got.data());
+        std::size_t mismatches = 0, signs = 0;
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            mismatches += bitwiseEqual(expected[k], got[k]) ? 0 : 1;
+            signs += (expected[k] > 0.0) != (got[k] > 0.0) ? 1 : 0;
+        }
+        INFO("n = " << n << ": " << mismatches << " values differ, " << signs << " in sign");
+        CHECK(mismatches == 0);
+        CHECK(gpu.lastKernelMilliseconds() > 0.0);
+    }
+}
+
+TEST_CASE("batch triangulation with the GPU's values traces the CPU's surface", "[cuda][rbf]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    // A smooth closed RBF surface in 3-D: one positive bump inside a negative bias.
+    Eigen::MatrixXd sv(2, 3);
+    sv << 0.5, 0.5, 0.5, 0.55, 0.45, 0.5;
+    Eigen::VectorXd coefficients(2);
+    coefficients << 1.0, 0.5;
+    const manifold::RbfFunction f(sv, coefficients, 8.0, -0.6);
+    const auto fine = coxeter::CoxeterTriangulation::coxeter(3, 0.02, Eigen::Vector3d(0.0011, 0.0023, 0.0007));
+    const tracing::BoundsBox unit{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
+    Eigen::MatrixXd seeds(1, 3);
+    // On the surface along x: solve f = 0 by bisection from the centre outwards.
+    double lo = 0.5, hi = 1.0;
+    for (int i = 0; i < 80; ++i)
+    {
+        const double mid = 0.5 * (lo + hi);
+        (f.value(Eigen::Vector3d(mid, 0.5, 0.5)) > 0.0 ? lo : hi) = mid;
+    }
+    seeds.row(0) = Eigen::RowVector3d(lo, 0.5, 0.5);
+    tracing::BatchOptions options;
+    options.k = 3;
+    options.batchSize = 64;
+    const tracing::BatchTriangulation cpu = tracing::batchTriangulate(f, fine, seeds, unit, {}, options);
+    cuda::DeviceRbfEvaluator gpu(f.view());
+    std::size_t calls = 0;
+    options.evaluateValues = [&](const double *points, std::size_t count, double *values) {
+        ++calls;
+        gpu.values(points, count, values);
+    };
+    const tracing::BatchTriangulation traced = tracing::batchTriangulate(f, fine, seeds, unit, {}, options);
+    REQUIRE(cpu.fine.edges.size() > 1000);
+    CHECK(calls > 0);
+    CHECK(traced.fine.edges == cpu.fine.edges);
+    CHECK(traced.fine.points == cpu.fine.points);
+}
+
+TEST_CASE("the planner's CUDA backend proves the point robot's enclosed goal", "[cuda][rbf][planner]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);
+    auto setup = scene::makeSimpleSetup(sceneFile("point2d_enclosed_goal.yaml"));
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    planner->setBackend("cuda");
+    setup->setPlanner(planner);
+    REQUIRE(setup->solve(120.0) == ompl::base::PlannerStatus::INFEASIBLE);
+    const auto proof = planner->getProof();
+    REQUIRE(proof);
+    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile("point2d_enclosed_goal.yaml")));
+    const scene::SceneChecker checker(scene);
+    const proof::ProofVerdict verdict =
+        proof::verifyProof(*proof, [&checker](const double *q) { return !checker.collides(q); });
+    CHECK(verdict.valid);
+}
