@@ -14,6 +14,7 @@
 
 #include <fcl/narrowphase/collision.h>
 
+#include "bench_timing.h"
 #include "fcl_conversions.h"
 #include "ompl_infeas/cuda/collision_checker.h"
 #include "ompl_infeas/cuda/devices.h"
@@ -21,24 +22,10 @@
 
 using namespace ompl_infeas::scene;
 
+using bench_timing::medianSeconds;
+
 namespace
 {
-    template <class F>
-    double medianSeconds(int repeats, F &&f)
-    {
-        std::vector<double> t;
-        for (int r = 0; r < repeats + 1; ++r)  // the first run is a warm-up
-        {
-            const auto start = std::chrono::steady_clock::now();
-            f();
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (r > 0)
-                t.push_back(s);
-        }
-        std::sort(t.begin(), t.end());
-        return t[t.size() / 2];
-    }
-
     class FclChecker
     {
     public:

@@ -10,6 +10,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_timing.h"
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/rbf_evaluator.h"
@@ -17,24 +18,10 @@
 
 using namespace ompl_infeas;
 
+using bench_timing::medianSeconds;
+
 namespace
 {
-    template <class F>
-    double medianSeconds(int repeats, F &&f)
-    {
-        std::vector<double> t;
-        for (int r = 0; r < repeats + 1; ++r)  // the first run is a warm-up
-        {
-            const auto start = std::chrono::steady_clock::now();
-            f();
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (r > 0)
-                t.push_back(s);
-        }
-        std::sort(t.begin(), t.end());
-        return t[t.size() / 2];
-    }
-
     double median(std::vector<double> v)
     {
         std::sort(v.begin(), v.end());

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_timing.h"
 #include "libsvm_reference.h"
 #include "ompl_infeas/learning/smo_solver.h"
 #include "ompl_infeas/manifold/implicit_function.h"
@@ -17,24 +18,10 @@
 
 using namespace ompl_infeas;
 
+using bench_timing::medianSeconds;
+
 namespace
 {
-    template <class F>
-    double medianSeconds(int repeats, F &&f)
-    {
-        std::vector<double> t;
-        for (int r = 0; r < repeats + 1; ++r)  // the first run is a warm-up
-        {
-            const auto start = std::chrono::steady_clock::now();
-            f();
-            const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-            if (r > 0)
-                t.push_back(s);
-        }
-        std::sort(t.begin(), t.end());
-        return t[t.size() / 2];
-    }
-
     double scaleGamma(const Eigen::MatrixXd &x)
     {
         const double variance = (x.array() - x.mean()).square().mean();

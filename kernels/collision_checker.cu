@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <vector>
 
+#include "batched_launch.h"
 #include "cuda_check.h"
 #include "device_buffer.h"
 #include "ompl_infeas/scene/kinematic_chain.h"
@@ -84,53 +85,13 @@ namespace ompl_infeas::cuda
     void DeviceCollisionChecker::checkBatch(const double *configurations, std::size_t count, std::uint8_t *collides)
     {
         Impl &d = *impl_;
-        d.kernelMilliseconds = 0.0;
-        const auto n = static_cast<std::size_t>(d.dimension);
-        cudaEvent_t begin = nullptr, end = nullptr;
-        OMPL_INFEAS_CUDA_CHECK(cudaEventCreate(&begin));
-        OMPL_INFEAS_CUDA_CHECK(cudaEventCreate(&end));
-        struct Events
-        {
-            cudaEvent_t a, b;
-            ~Events()
-            {
-                (void)cudaEventDestroy(a);
-                (void)cudaEventDestroy(b);
-            }
-        } events{begin, end};
-        std::size_t done = 0;
-        while (done < count)
-        {
-            const std::size_t chunk = std::min(d.capacity, count - done);
-            detail::DeviceBuffer<double> in;
-            detail::DeviceBuffer<std::uint8_t> out;
-            try
-            {
-                in = detail::DeviceBuffer<double>(chunk * n);
-                out = detail::DeviceBuffer<std::uint8_t>(chunk);
-            }
-            catch (const CudaError &e)
-            {
-                if (!e.outOfMemory() || d.capacity <= static_cast<std::size_t>(kBlock))
-                    throw;
-                d.capacity /= 2;  // a smaller batch, then try again
-                continue;
-            }
-            in.upload(configurations + done * n, chunk * n);
-            const std::size_t blocks = (chunk + kBlock - 1) / kBlock;
-            const int grid = static_cast<int>(std::min<std::size_t>(blocks, 1u << 20));
-            OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(begin));
-            checkConfigurationsKernel<<<grid, kBlock>>>(d.view, d.lower.data(), d.upper.data(), d.dimension,
-                                                        in.data(), chunk, out.data());
-            OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkConfigurationsKernel");
-            OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(end));
-            OMPL_INFEAS_CUDA_CHECK(cudaEventSynchronize(end));
-            float ms = 0.0f;
-            OMPL_INFEAS_CUDA_CHECK(cudaEventElapsedTime(&ms, begin, end));
-            d.kernelMilliseconds += ms;
-            out.download(collides + done, chunk);
-            done += chunk;
-        }
+        d.kernelMilliseconds = detail::runInBatches(
+            configurations, static_cast<std::size_t>(d.dimension), collides, count, d.capacity, kBlock,
+            [&d](const double *in, std::size_t items, std::uint8_t *out, int grid) {
+                checkConfigurationsKernel<<<grid, kBlock>>>(d.view, d.lower.data(), d.upper.data(), d.dimension, in,
+                                                            items, out);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkConfigurationsKernel");
+            });
     }
 
     int DeviceCollisionChecker::dimension() const

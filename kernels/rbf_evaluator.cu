@@ -2,10 +2,10 @@
 // summing the support vectors in the CPU's order, so the values are the CPU's bit for bit.
 #include "ompl_infeas/cuda/rbf_evaluator.h"
 
-#include <algorithm>
 #include <mutex>
 #include <vector>
 
+#include "batched_launch.h"
 #include "cuda_check.h"
 #include "device_buffer.h"
 
@@ -63,51 +63,12 @@ namespace ompl_infeas::cuda
     {
         Impl &d = *impl_;
         const std::lock_guard<std::mutex> lock(d.mutex);
-        d.kernelMilliseconds = 0.0;
-        const auto n = static_cast<std::size_t>(d.view.dimension);
-        cudaEvent_t begin = nullptr, end = nullptr;
-        OMPL_INFEAS_CUDA_CHECK(cudaEventCreate(&begin));
-        OMPL_INFEAS_CUDA_CHECK(cudaEventCreate(&end));
-        struct Events
-        {
-            cudaEvent_t a, b;
-            ~Events()
-            {
-                (void)cudaEventDestroy(a);
-                (void)cudaEventDestroy(b);
-            }
-        } events{begin, end};
-        std::size_t done = 0;
-        while (done < count)
-        {
-            const std::size_t chunk = std::min(d.capacity, count - done);
-            detail::DeviceBuffer<double> in, out;
-            try
-            {
-                in = detail::DeviceBuffer<double>(chunk * n);
-                out = detail::DeviceBuffer<double>(chunk);
-            }
-            catch (const CudaError &e)
-            {
-                if (!e.outOfMemory() || d.capacity <= static_cast<std::size_t>(kBlock))
-                    throw;
-                d.capacity /= 2;
-                continue;
-            }
-            in.upload(points + done * n, chunk * n);
-            const std::size_t blocks = (chunk + kBlock - 1) / kBlock;
-            const int grid = static_cast<int>(std::min<std::size_t>(blocks, 1u << 20));
-            OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(begin));
-            rbfValuesKernel<<<grid, kBlock>>>(d.view, in.data(), chunk, out.data());
-            OMPL_INFEAS_CUDA_CHECK_LAUNCH("rbfValuesKernel");
-            OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(end));
-            OMPL_INFEAS_CUDA_CHECK(cudaEventSynchronize(end));
-            float ms = 0.0f;
-            OMPL_INFEAS_CUDA_CHECK(cudaEventElapsedTime(&ms, begin, end));
-            d.kernelMilliseconds += ms;
-            out.download(values + done, chunk);
-            done += chunk;
-        }
+        d.kernelMilliseconds = detail::runInBatches(
+            points, static_cast<std::size_t>(d.view.dimension), values, count, d.capacity, kBlock,
+            [&d](const double *in, std::size_t items, double *out, int grid) {
+                rbfValuesKernel<<<grid, kBlock>>>(d.view, in, items, out);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("rbfValuesKernel");
+            });
     }
 
     int DeviceRbfEvaluator::dimension() const
