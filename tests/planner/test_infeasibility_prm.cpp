@@ -83,9 +83,9 @@ TEST_CASE("the point robot's open twin gets a path, never INFEASIBLE", "[planner
 
 TEST_CASE("the planar arm's post is proven infeasible, and the proof verifies", "[planner]")
 {
-    // A correctness test, not a timing one: on 2 cores the time to proof of this scene ranged
-    // from about 100 s to over 300 s (a fresh-clone run on 2026-12-13 timed out at 300 s).
-    const Run run = plan("planar3_post.yaml", 600.0, 2);
+    // A correctness test, not a timing one: on 2 cores, beside the 4-D test, the time to proof of
+    // this scene ranged from about 100 s to 490 s in fresh-clone runs (SVM training dominates).
+    const Run run = plan("planar3_post.yaml", 900.0, 2);
     REQUIRE(run.status == ob::PlannerStatus::INFEASIBLE);
     REQUIRE(run.proof);
     const proof::ProofVerdict verdict = proof::verifyProof(*run.proof, validity(run.setup));
@@ -120,8 +120,8 @@ TEST_CASE("a generic OMPL problem: a 4-D hypercube shell around the goal is prov
     CHECK(planner->params().setParam("subdivision", "3"));
     CHECK(planner->getLambda() == 0.03);
     setup.setPlanner(planner);
-    // 80-200 s on 2 idle cores; a CI run on a loaded machine needed more than 300 s.
-    REQUIRE(setup.solve(600.0) == ob::PlannerStatus::INFEASIBLE);
+    // 80-350 s in fresh-clone runs on 2 cores; one on a loaded machine needed more than 300 s.
+    REQUIRE(setup.solve(900.0) == ob::PlannerStatus::INFEASIBLE);
     const auto proof = planner->getProof();
     REQUIRE(proof);
     const proof::ProofVerdict verdict = proof::verifyProof(*proof, [si = setup.getSpaceInformation()](const double *q) {
