@@ -1,0 +1,55 @@
+// How soon solve() returns after its termination condition fires: InfeasibilityPRM on shipped
+// scenes, stopped at random moments of a solve (so that every stage gets hit: roadmap, learning,
+// seeds, tracing, checking), reporting the overrun (return time minus stop time) per scene.
+// The planner's target is 0.2 s (the planner issue); this measures it, it does not assert it.
+//   ptc_latency [--quick] [RUNS]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <random>
+#include <string>
+#include <vector>
+
+#include <ompl/base/PlannerTerminationCondition.h>
+#include <ompl/util/Console.h>
+
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+
+int main(int argc, char **argv)
+{
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    const int runs = quick ? 1 : (argc > 1 ? std::max(1, std::atoi(argv[1])) : 20);
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const std::vector<std::string> scenes =
+        quick ? std::vector<std::string>{"point2d_enclosed_goal.yaml"}
+              : std::vector<std::string>{"planar3_post.yaml", "packbot_5dof_crate.yaml", "ur5_6dof_cup.yaml",
+                                         "lwa4d_6dof_shelf.yaml"};
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> stopAt(quick ? 0.2 : 0.5, quick ? 1.0 : 8.0);
+    std::printf("%-26s %5s | %9s %9s %9s | %s\n", "scene", "runs", "median s", "p90 s", "max s", "over 0.2 s");
+    for (const std::string &name : scenes)
+    {
+        std::vector<double> overrun;
+        for (int r = 0; r < runs; ++r)
+        {
+            auto setup = ompl_infeas::scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + name);
+            setup->setPlanner(std::make_shared<ompl_infeas::InfeasibilityPRM>(setup->getSpaceInformation()));
+            setup->setup();
+            const double limit = stopAt(rng);
+            const auto begin = std::chrono::steady_clock::now();
+            setup->solve(ompl::base::timedPlannerTerminationCondition(limit));
+            const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+            overrun.push_back(std::max(0.0, elapsed - limit));
+        }
+        std::sort(overrun.begin(), overrun.end());
+        const auto over = std::count_if(overrun.begin(), overrun.end(), [](double o) { return o > 0.2; });
+        std::printf("%-26s %5d | %9.3f %9.3f %9.3f | %ld\n", name.c_str(), runs, overrun[overrun.size() / 2],
+                    overrun[std::min(overrun.size() - 1, overrun.size() * 9 / 10)], overrun.back(),
+                    static_cast<long>(over));
+    }
+    return 0;
+}
