@@ -385,7 +385,9 @@ namespace ompl_infeas::tracing
                 parallelFor(edges.size() - firstNew, threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
                     for (std::size_t i = firstNew + begin; i < firstNew + end; ++i)
                     {
-                        if (((i - begin) & 255) == 0 && shouldStop_ && shouldStop_())
+                        // Every edge: in 6-D one edge's triangle cofaces and their full cofaces
+                        // are thousands of lookups, and 256 edges between polls took 0.3-0.8 s.
+                        if (shouldStop_ && shouldStop_())
                             return;  // the next round's check marks the result truncated
                         if (*kept_.find(edges[i]) == 2)  // beyond the bounds margin: not followed
                             continue;
