@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ompl_infeas/manifold/function_views.h"
+
 namespace ompl_infeas::learning
 {
     KernelRowCache::KernelRowCache(const double *points, std::size_t count, int dimension, double gamma,
@@ -52,19 +54,15 @@ namespace ompl_infeas::learning
         return out;
     }
 
+    float KernelRowCache::value(std::size_t s, std::size_t t) const
+    {
+        return static_cast<float>(
+            std::exp(-gamma_ * manifold::squaredDistance(points_ + s * dimension_, points_ + t * dimension_, dimension_)));
+    }
+
     void KernelRowCache::compute(std::size_t s, const std::vector<std::size_t> &active, float *out) const
     {
-        const double *xs = points_ + s * dimension_;
         for (const std::size_t t : active)
-        {
-            const double *xt = points_ + t * dimension_;
-            double d2 = 0.0;
-            for (int i = 0; i < dimension_; ++i)
-            {
-                const double d = xs[i] - xt[i];
-                d2 += d * d;
-            }
-            out[t] = static_cast<float>(std::exp(-gamma_ * d2));
-        }
+            out[t] = value(s, t);
     }
 }  // namespace ompl_infeas::learning

@@ -23,6 +23,9 @@ namespace ompl_infeas::learning
         /// the cache.
         KernelRowCache(const double *points, std::size_t count, int dimension, double gamma, double megabytes);
 
+        /// \brief K(s, t) as the rows hold it (rounded to float), computed afresh.
+        float value(std::size_t s, std::size_t t) const;
+
         /// \brief K(s, t), valid for every t in \e active.
         const float *row(std::size_t s, const std::vector<std::size_t> &active, std::uint64_t generation);
 

@@ -82,15 +82,7 @@ namespace ompl_infeas::learning
                     continue;
                 double sum = 0.0;
                 for (const std::size_t s : support)
-                {
-                    double d2 = 0.0;
-                    for (int k = 0; k < n; ++k)
-                    {
-                        const double d = rows(static_cast<Eigen::Index>(s), k) - rows(static_cast<Eigen::Index>(t), k);
-                        d2 += d * d;
-                    }
-                    sum += labels[s] * a[s] * static_cast<double>(static_cast<float>(std::exp(-settings.gamma * d2)));
-                }
+                    sum += labels[s] * a[s] * static_cast<double>(kernel.value(s, t));
                 m[t] = labels[t] - sum;
             }
             active.resize(l);

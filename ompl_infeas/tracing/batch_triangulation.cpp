@@ -295,25 +295,34 @@ namespace ompl_infeas::tracing
                             missing.push_back(v);
                     }
                 std::vector<double> values(missing.size());
-                if (options_.evaluateValues)
-                {
-                    // One call for the whole batch: a device evaluator wants many points at once.
-                    if (shouldStop_ && shouldStop_())
-                        return false;
-                    std::vector<double> coordinates(missing.size() * N);
-                    parallelFor(
-                        missing.size(), threads_,
-                        [&](std::size_t begin, std::size_t end, std::size_t) {
-                            for (std::size_t i = begin; i < end; ++i)
-                                coxeter::cartesian<N>(map_, missing[i], coordinates.data() + i * N);
-                        },
-                        1024);
-                    options_.evaluateValues(coordinates.data(), missing.size(), values.data());
-                    for (std::size_t i = 0; i < missing.size(); ++i)
-                        values_.insert(missing[i], values[i]);
-                    evaluations_ += missing.size();
-                    return true;
-                }
+                if (!(options_.evaluateValues ? evaluateAtOnce(missing, values) : evaluateOnThreads(missing, values)))
+                    return false;  // values missing: the caller sees the stop and ends the run
+                for (std::size_t i = 0; i < missing.size(); ++i)
+                    values_.insert(missing[i], values[i]);
+                evaluations_ += missing.size();
+                return true;
+            }
+
+            // One call for the whole batch: a device evaluator wants many points at once.
+            bool evaluateAtOnce(const std::vector<coxeter::Vertex<N>> &missing, std::vector<double> &values) const
+            {
+                if (shouldStop_ && shouldStop_())
+                    return false;
+                std::vector<double> coordinates(missing.size() * N);
+                parallelFor(
+                    missing.size(), threads_,
+                    [&](std::size_t begin, std::size_t end, std::size_t) {
+                        for (std::size_t i = begin; i < end; ++i)
+                            coxeter::cartesian<N>(map_, missing[i], coordinates.data() + i * N);
+                    },
+                    1024);
+                options_.evaluateValues(coordinates.data(), missing.size(), values.data());
+                return true;
+            }
+
+            // The function's own values() on the worker threads, 256 points at a time, polling.
+            bool evaluateOnThreads(const std::vector<coxeter::Vertex<N>> &missing, std::vector<double> &values) const
+            {
                 std::atomic<bool> stopped{false};
                 parallelFor(
                     missing.size(), threads_,
@@ -333,12 +342,7 @@ namespace ompl_infeas::tracing
                         }
                     },
                     256);
-                if (stopped)
-                    return false;  // values missing: the caller sees the stop and ends the run
-                for (std::size_t i = 0; i < missing.size(); ++i)
-                    values_.insert(missing[i], values[i]);
-                evaluations_ += missing.size();
-                return true;
+                return !stopped;
             }
 
             void subdivideSlice(const std::vector<CoarseSimplex<N>> &simplices, std::size_t begin, std::size_t end,
