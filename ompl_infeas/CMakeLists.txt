@@ -36,6 +36,8 @@ add_library(ompl_infeas
   learning/smo_solver.cpp
   learning/manifold_learner.cpp
   learning/training_set.cpp
+  learning/unit_cloud.cpp
+  learning/medial_labels.cpp
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp

@@ -2,6 +2,8 @@
 #include <iostream>
 #include <memory>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -23,7 +25,10 @@ namespace ompl_infeas::cli
     {
         const char *kUsage =
             "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
-            "                            [--lambda L] [--subdivision K] [--render FILE.svg|.png|.html] [--quiet]\n"
+            "                            [--lambda L] [--subdivision K] [--set PARAMETER=VALUE]...\n"
+            "                            [--render FILE.svg|.png|.html] [--quiet]\n"
+            "--set: any planner parameter by name, as MoveIt sets them (e.g. svm_gamma=2000,\n"
+            "       colliding_labels=nearest); docs/planner.md lists them\n"
             "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
 
         int bad(const std::string &message)
@@ -87,6 +92,7 @@ namespace ompl_infeas::cli
         std::string sceneFile, proofFile, renderFile, backend = "auto";
         double seconds = 60.0, seed = -1, lambda = -1, subdivision = -1;
         bool quiet = false;
+        std::vector<std::pair<std::string, std::string>> settings;
         for (std::size_t i = 0; i < args.size(); ++i)
         {
             const std::string &a = args[i];
@@ -131,6 +137,14 @@ namespace ompl_infeas::cli
                     return bad("--render expects a file name ending in .svg, .png or .html");
                 renderFile = args[++i];
             }
+            else if (a == "--set")
+            {
+                const std::string setting = i + 1 < args.size() ? args[++i] : std::string();
+                const std::size_t equals = setting.find('=');
+                if (equals == std::string::npos || equals == 0)
+                    return bad("--set expects PARAMETER=VALUE, got '" + setting + "'");
+                settings.emplace_back(setting.substr(0, equals), setting.substr(equals + 1));
+            }
             else if (a == "--quiet")
                 quiet = true;
             else if (!a.empty() && a[0] == '-')
@@ -154,11 +168,30 @@ namespace ompl_infeas::cli
                 planner->setLambda(lambda);
             if (subdivision >= 1)
                 planner->setSubdivision(static_cast<int>(subdivision));
+            for (const auto &[name, text] : settings)
+            {
+                if (!planner->params().hasParam(name))
+                    return bad("--set: the planner has no parameter '" + name + "'");
+                // OMPL's setParam reports a rejected value by returning false or by throwing.
+                bool accepted = false;
+                std::string why;
+                try
+                {
+                    accepted = planner->params().setParam(name, text);
+                }
+                catch (const std::exception &e)
+                {
+                    why = std::string(": ") + e.what();
+                }
+                if (!accepted)
+                    return bad("--set: parameter '" + name + "' rejected the value '" + text + "'" + why);
+            }
             if (!quiet)
                 planner->setCycleCallback([](const CycleReport &r) {
-                    std::printf("cycle %3d: %6zu samples (%zu colliding), %5zu support vectors, %7zu edges, %6zu free "
-                                "points | roadmap %.2fs learn %.2fs seeds %.2fs triangulate %.2fs check %.2fs | %s\n",
-                                r.cycle, r.milestones, r.invalidSamples, r.supportVectors, r.tracedEdges, r.freePoints,
+                    std::printf("cycle %3d: %6zu samples (%zu colliding), inner %s %zu, %5zu support vectors, %7zu edges, "
+                                "%6zu free points | roadmap %.2fs learn %.2fs seeds %.2fs triangulate %.2fs check %.2fs | %s\n",
+                                r.cycle, r.milestones, r.invalidSamples, r.innerSide.empty() ? "-" : r.innerSide.c_str(),
+                                r.innerMilestones, r.supportVectors, r.tracedEdges, r.freePoints,
                                 r.roadmap, r.learn, r.seeds, r.triangulate, r.check, r.outcome.c_str());
                     std::fflush(stdout);
                 });

@@ -24,6 +24,12 @@ namespace ompl_infeas::learning
     {
         std::size_t inner{3000};
         std::size_t outer{8000};
+        /// \brief Thin a class over its cap by keeping its rows nearest the other class (all of
+        /// whose rows count), and \e farShare of the cap evenly spread over the rest, instead of
+        /// thinning evenly. Meant for medially labelled classes (nearerToInner), whose rows near
+        /// the boundary all lie in the obstacle band.
+        bool nearestFirst{false};
+        double farShare{0.1};
     };
 
     /// \brief Every stride-th index of [0, count), at most \e cap of them, spread over the whole

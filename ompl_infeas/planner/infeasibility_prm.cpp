@@ -16,6 +16,7 @@
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/rbf_evaluator.h"
 #include "ompl_infeas/learning/manifold_learner.h"
+#include "ompl_infeas/learning/medial_labels.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/roadmap_access.h"
@@ -73,6 +74,8 @@ namespace ompl_infeas
         declareParam<double>("roadmap_slice", this, &InfeasibilityPRM::setRoadmapSlice,
                              &InfeasibilityPRM::getRoadmapSlice, "0.01:0.05:60.");
         declareParam<std::string>("backend", this, &InfeasibilityPRM::setBackend, &InfeasibilityPRM::getBackend);
+        declareParam<std::string>("colliding_labels", this, &InfeasibilityPRM::setCollidingLabels,
+                                  &InfeasibilityPRM::getCollidingLabels);
         declareParam<double>("memory_cap_mb", this, &InfeasibilityPRM::setMemoryCap, &InfeasibilityPRM::getMemoryCap,
                              "0.:64.:1000000.");
         declareParam<double>("refine_tolerance", this, &InfeasibilityPRM::setRefineTolerance,
@@ -139,7 +142,8 @@ namespace ompl_infeas
         proof_.reset();
         cycles_ = 0;
         gammaBoost_ = 1.0;
-        supportVectors_ = tracedEdges_ = freePoints_ = 0;
+        supportVectors_ = tracedEdges_ = freePoints_ = innerMilestones_ = 0;
+        innerSide_.clear();
         timeRoadmap_ = timeLearn_ = timeSeeds_ = timeTriangulate_ = timeCheck_ = timeToProof_ = 0;
     }
 
@@ -223,18 +227,39 @@ namespace ompl_infeas
         const bool innerIsStart = startSide.size() <= goalSide.size();
         std::vector<std::vector<double>> &inner = innerIsStart ? startSide : goalSide;
         std::vector<std::vector<double>> &outer = rest;
+        innerSide_ = innerIsStart ? "start" : "goal";
+        innerMilestones_ = inner.size();
         const auto &other = innerIsStart ? goalSide : startSide;
         outer.insert(outer.end(), other.begin(), other.end());
         const auto invalid = recorder_->invalidStates();
-        outer.insert(outer.end(), invalid.begin(), invalid.end());
-        const std::size_t sampledOuter = outer.size();  // the colliding manifold points go last
-        outer.insert(outer.end(), manifoldCollisions_.begin(), manifoldCollisions_.end());
+        auto t = Clock::now();  // labelling and thinning count as learning
+        std::size_t sampledOuter = 0;  // the colliding manifold points go last
+        if (collidingLabels_ == "nearest")
+        {
+            // Each colliding sample joins the class of its nearest free sample (medial_labels.h).
+            const std::vector<std::uint8_t> sampledToInner = learning::nearerToInner(invalid, inner, outer, cycle.lower, cycle.width);
+            const std::vector<std::uint8_t> manifoldToInner =
+                learning::nearerToInner(manifoldCollisions_, inner, outer, cycle.lower, cycle.width);
+            for (std::size_t k = 0; k < invalid.size(); ++k)
+                (sampledToInner[k] != 0 ? inner : outer).push_back(invalid[k]);
+            sampledOuter = outer.size();
+            for (std::size_t k = 0; k < manifoldCollisions_.size(); ++k)
+                (manifoldToInner[k] != 0 ? inner : outer).push_back(manifoldCollisions_[k]);
+        }
+        else
+        {
+            outer.insert(outer.end(), invalid.begin(), invalid.end());
+            sampledOuter = outer.size();
+            outer.insert(outer.end(), manifoldCollisions_.begin(), manifoldCollisions_.end());
+        }
         outcome_ = "no classes yet";
         if (inner.empty() || outer.empty())
             return false;
 
-        auto t = Clock::now();
-        const learning::TrainingSet training = learning::selectTrainingSet(inner, outer, cycle.lower, cycle.width, {}, sampledOuter);
+        learning::TrainingCaps caps;
+        caps.nearestFirst = collidingLabels_ == "nearest";
+        const learning::TrainingSet training =
+            learning::selectTrainingSet(inner, outer, cycle.lower, cycle.width, caps, sampledOuter);
         learning::SvmOptions svm;
         svm.gamma = svmGamma_;
         svm.gammaFactor = gammaBoost_;
@@ -503,6 +528,8 @@ namespace ompl_infeas
         r.milestones = prm_ ? prm_->milestoneCount() : 0;
         r.invalidSamples = recorder_ ? recorder_->invalidStates().size() : 0;
         r.supportVectors = supportVectors_;
+        r.innerSide = innerSide_;
+        r.innerMilestones = innerMilestones_;
         r.tracedEdges = tracedEdges_;
         r.freePoints = freePoints_;
         r.roadmap = timeRoadmap_;
@@ -590,6 +617,16 @@ namespace ompl_infeas
     std::string InfeasibilityPRM::getBackend() const
     {
         return backend_;
+    }
+    void InfeasibilityPRM::setCollidingLabels(const std::string &labels)
+    {
+        if (labels != "outer" && labels != "nearest")
+            throw ompl::Exception(getName(), "colliding_labels '" + labels + "': expected outer or nearest");
+        collidingLabels_ = labels;
+    }
+    std::string InfeasibilityPRM::getCollidingLabels() const
+    {
+        return collidingLabels_;
     }
     void InfeasibilityPRM::setMemoryCap(double megabytes)
     {

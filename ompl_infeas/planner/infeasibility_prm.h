@@ -47,6 +47,10 @@ namespace ompl_infeas
     {
         int cycle{0};
         std::size_t milestones{0}, invalidSamples{0}, supportVectors{0}, tracedEdges{0}, freePoints{0};
+        /// \brief The inner class of the last training: "start" or "goal" (the smaller roadmap
+        /// component; empty before the first training), and its milestones (before thinning).
+        std::string innerSide;
+        std::size_t innerMilestones{0};
         double roadmap{0}, learn{0}, seeds{0}, triangulate{0}, check{0};
         /// \brief How the cycle ended: "no classes yet", "start and goal on one side", "no seeds",
         /// "trace cut short", "free points returned", "not separated", "proof", ...
@@ -91,9 +95,17 @@ namespace ompl_infeas
         /// \brief "auto", "cpu" or "cuda". For problems built from a scene (scene::makeSimpleSetup),
         /// intersection points are checked in batches by the scene's checker: on the GPU with
         /// "cuda" (an error at setup without a usable device) or "auto" (when one is usable),
-        /// else on all CPU threads. Tracing runs on the CPU (the GPU tracer is not built yet).
+        /// else on all CPU threads. The values of M at batch triangulation's fine vertices come
+        /// from the GPU with "cuda" or "auto" too (for any problem); the rest of tracing runs on
+        /// the CPU.
         void setBackend(const std::string &backend);
         std::string getBackend() const;
+        /// \brief The class of the colliding samples (sampled and traced): "nearest" (the
+        /// default: the class of the nearest free sample, which puts the surface mid-way through
+        /// the obstacle band; learning/medial_labels.h) or "outer" (the paper's choice). Setting
+        /// it affects the next cycle.
+        void setCollidingLabels(const std::string &labels);
+        std::string getCollidingLabels() const;
         /// \brief Memory cap for batch triangulation, MiB (0: no cap).
         void setMemoryCap(double megabytes);
         double getMemoryCap() const;
@@ -120,6 +132,7 @@ namespace ompl_infeas
         int seedsPerCycle_{40};
         double roadmapSlice_{0.25};
         std::string backend_{"auto"};
+        std::string collidingLabels_{"nearest"};
         double memoryCapMb_{0.0};
         double refineTolerance_{0.0};
         int threads_{0};
@@ -143,7 +156,8 @@ namespace ompl_infeas
 
         // Statistics of the last solve, for planner data and benchmarks.
         int cycles_{0};
-        std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0};
+        std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0}, innerMilestones_{0};
+        std::string innerSide_;
         double timeRoadmap_{0}, timeLearn_{0}, timeSeeds_{0}, timeTriangulate_{0}, timeCheck_{0}, timeToProof_{0};
     };
 }  // namespace ompl_infeas

@@ -52,3 +52,12 @@ ompl_infeas_add_cli_test(render-bad-extension ARGS "render|${scenes}/planar3_pos
 ompl_infeas_add_cli_test(render-proof-other-scene
   ARGS "render|${scenes}/planar3_post.yaml|--proof|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|--out|${CMAKE_CURRENT_BINARY_DIR}/y.png"
   EXIT 2 OUTPUT "the proof is for 2 DoF, the scene has 3")
+
+# prove --set: planner parameters by name; unknown names and rejected values are bad input.
+ompl_infeas_add_cli_test(prove-set-unknown ARGS "prove|${scenes}/point2d_open_goal.yaml|--set|no_such=1" EXIT 2
+  OUTPUT "no parameter 'no_such'")
+ompl_infeas_add_cli_test(prove-set-rejected ARGS "prove|${scenes}/point2d_open_goal.yaml|--set|colliding_labels=both" EXIT 2
+  OUTPUT "rejected the value 'both'.*expected outer or nearest")
+ompl_infeas_add_cli_test(prove-set-outer
+  ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--seed|3|--set|colliding_labels=outer|--set|svm_c=1e4"
+  EXIT 10 OUTPUT "proven infeasible")

@@ -8,8 +8,10 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include "ompl_infeas/learning/manifold_learner.h"
+#include "ompl_infeas/learning/medial_labels.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
+#include "ompl_infeas/learning/unit_cloud.h"
 #include "ompl_infeas/learning/unit_box.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
@@ -147,4 +149,94 @@ TEST_CASE("the training set maps into the unit cube, thins evenly and measures t
     const learning::TrainingSet thin = learning::selectTrainingSet(inner, outer, lower, width, caps, sampled);
     CHECK(thin.outer.rows() <= 10);
     CHECK(thin.outer.rows() >= 9);
+}
+
+TEST_CASE("colliding samples join the class of their nearest free sample", "[learning]")
+{
+    const Eigen::VectorXd lower = Eigen::Vector2d(0.0, -1.0), width = Eigen::Vector2d(1.0, 2.0);
+    // Inner free at x = 0.1, outer free at x = 0.9 (y = 0) and at (0.6, 0.4).
+    const std::vector<std::vector<double>> inner{{0.1, 0.0}}, outer{{0.9, 0.0}, {0.6, 0.4}};
+    // x = 0.3 is nearer the inner sample, 0.7 the outer one, 0.5 the outer one at (0.6, 0.4).
+    // (0.1, 0.6) is nearer (0.6, 0.4) in configuration units (0.54 against 0.6) but nearer the
+    // inner sample in the unit cube, where y counts half (0.3 against 0.51): distances are the
+    // unit cube's, the SVM's feature space.
+    const std::vector<std::vector<double>> colliding{{0.3, 0.0}, {0.7, 0.0}, {0.5, 0.0}, {0.1, 0.6}};
+    const std::vector<std::uint8_t> toInner = learning::nearerToInner(colliding, inner, outer, lower, width);
+    REQUIRE(toInner.size() == 4);
+    CHECK(toInner[0] == 1);
+    CHECK(toInner[1] == 0);
+    CHECK(toInner[2] == 0);
+    CHECK(toInner[3] == 1);
+    // No inner sample: every colliding one stays outer; no outer sample: all go inner.
+    CHECK(learning::nearerToInner(colliding, {}, outer, lower, width) == std::vector<std::uint8_t>(4, 0));
+    CHECK(learning::nearerToInner(colliding, inner, {}, lower, width) == std::vector<std::uint8_t>(4, 1));
+    CHECK(learning::nearerToInner({}, inner, outer, lower, width).empty());
+}
+
+TEST_CASE("nearest-first thinning keeps the rows nearest the other class and spreads the rest", "[learning]")
+{
+    const Eigen::VectorXd lower = Eigen::VectorXd::Zero(1), width = Eigen::VectorXd::Ones(1);
+    const std::vector<std::vector<double>> inner{{0.0}};
+    std::vector<std::vector<double>> outer;
+    for (int k = 1; k <= 100; ++k)
+        outer.push_back({0.01 * k});  // distance to the inner row grows with k
+    learning::TrainingCaps caps;
+    caps.outer = 20;
+    caps.nearestFirst = true;
+    caps.farShare = 0.25;
+    const learning::TrainingSet set = learning::selectTrainingSet(inner, outer, lower, width, caps);
+    REQUIRE(set.outer.rows() == 20);
+    // The 15 nearest (0.01 .. 0.15), then 5 spread over the other 85, in input order.
+    for (int r = 0; r < 15; ++r)
+        CHECK(std::abs(set.outer(r, 0) - 0.01 * (r + 1)) < 1e-12);
+    CHECK(set.outer(15, 0) > 0.15);
+    CHECK(set.outer(19, 0) > 0.8);
+    for (int r = 16; r < 20; ++r)
+        CHECK(set.outer(r, 0) > set.outer(r - 1, 0));
+    // Under the cap nothing is dropped; evenly spaced thinning is unchanged by the option's absence.
+    caps.outer = 200;
+    CHECK(learning::selectTrainingSet(inner, outer, lower, width, caps).outer.rows() == 100);
+    caps.outer = 20;
+    caps.nearestFirst = false;
+    CHECK(learning::selectTrainingSet(inner, outer, lower, width, caps).outer(1, 0) > 0.05);
+}
+
+TEST_CASE("the unit cloud's nearest distances equal a brute-force search", "[learning]")
+{
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> uniform(-3.0, 3.0);
+    for (int n : {1, 2, 5, 6})
+    {
+        const Eigen::VectorXd lower = Eigen::VectorXd::Constant(n, -3.0), width = Eigen::VectorXd::Constant(n, 6.0);
+        std::vector<std::vector<double>> rows(2000, std::vector<double>(static_cast<std::size_t>(n)));
+        for (auto &r : rows)
+            for (double &v : r)
+                v = uniform(rng);
+        rows.push_back(rows.front());  // duplicates and a cluster of equal rows
+        for (int k = 0; k < 40; ++k)
+            rows.push_back(rows[1]);
+        const learning::UnitCloud cloud(rows, lower, width);
+        REQUIRE(cloud.size() == rows.size());
+        for (int probe = 0; probe < 300; ++probe)
+        {
+            std::vector<double> q(static_cast<std::size_t>(n));
+            for (int i = 0; i < n; ++i)
+                q[static_cast<std::size_t>(i)] = (uniform(rng) + 3.0) / 6.0;
+            if (probe == 0)
+                q.assign(cloud.row(1), cloud.row(1) + n);  // exactly on a row
+            double best = 1e300;
+            for (std::size_t r = 0; r < cloud.size(); ++r)
+            {
+                double sum = 0.0;
+                for (int i = 0; i < n; ++i)
+                    sum += (cloud.row(r)[i] - q[static_cast<std::size_t>(i)]) * (cloud.row(r)[i] - q[static_cast<std::size_t>(i)]);
+                best = std::min(best, sum);
+            }
+            INFO("n " << n << " probe " << probe);
+            CHECK(cloud.nearestDistance(q.data()) == std::sqrt(best));
+        }
+    }
+    const learning::UnitCloud empty({}, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2));
+    const double q[2] = {0.5, 0.5};
+    CHECK(std::isinf(empty.nearestDistance(q)));
 }

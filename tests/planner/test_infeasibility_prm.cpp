@@ -33,13 +33,15 @@ namespace
 
     // OMPL seeds its generators once per process; later runs in a test continue the stream, so
     // each gets different samples (catch_discover_tests runs each test case in its own process).
-    Run plan(const std::string &scene, double seconds, unsigned seed)
+    Run plan(const std::string &scene, double seconds, unsigned seed, const std::string &collidingLabels = "")
     {
         ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
         static const bool seeded = (ompl::RNG::setSeed(seed), true);
         (void)seeded;
         auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/" + scene);
         auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        if (!collidingLabels.empty())
+            REQUIRE(planner->params().setParam("colliding_labels", collidingLabels));
         setup->setPlanner(planner);
         const ob::PlannerStatus status = setup->solve(seconds);
         return {status, planner->getProof(), setup};
@@ -68,6 +70,25 @@ TEST_CASE("the point robot's enclosed goal is proven infeasible, and the proof v
     CHECK(verdict.level == "vertices");
     CHECK(verdict.pointsInvalid == run.proof->edges.size());
     CHECK(run.proof->crossings % 2 == 1);
+}
+
+TEST_CASE("with the paper's labels (colliding samples outer) the enclosed goal is proven too", "[planner]")
+{
+    const Run run = plan("point2d_enclosed_goal.yaml", 60.0, 1, "outer");
+    REQUIRE(run.status == ob::PlannerStatus::INFEASIBLE);
+    REQUIRE(run.proof);
+    CHECK(proof::verifyProof(*run.proof, validity(run.setup)).valid);
+}
+
+TEST_CASE("colliding_labels is settable by name and rejects other values", "[planner]")
+{
+    auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    CHECK(planner->getCollidingLabels() == "nearest");
+    CHECK(planner->params().setParam("colliding_labels", "outer"));
+    CHECK(planner->getCollidingLabels() == "outer");
+    CHECK_THROWS_WITH(planner->setCollidingLabels("inner"), Catch::Matchers::ContainsSubstring("expected outer or nearest"));
+    CHECK(planner->getCollidingLabels() == "outer");
 }
 
 TEST_CASE("the point robot's open twin gets a path, never INFEASIBLE", "[planner]")
