@@ -100,7 +100,7 @@ namespace ompl_infeas
         /// the CPU.
         void setBackend(const std::string &backend);
         std::string getBackend() const;
-        /// \brief The class of the colliding samples (sampled and traced): "nearest" (the
+        /// \brief The class of the colliding samples (sampled and traced), default "outer" (the 4-D generic shell test did not prove in 900 s with "nearest"): "nearest" (the
         /// default: the class of the nearest free sample, which puts the surface mid-way through
         /// the obstacle band; learning/medial_labels.h) or "outer" (the paper's choice). Setting
         /// it affects the next cycle.
@@ -132,7 +132,7 @@ namespace ompl_infeas
         int seedsPerCycle_{40};
         double roadmapSlice_{0.25};
         std::string backend_{"auto"};
-        std::string collidingLabels_{"nearest"};
+        std::string collidingLabels_{"outer"};
         double memoryCapMb_{0.0};
         double refineTolerance_{0.0};
         int threads_{0};

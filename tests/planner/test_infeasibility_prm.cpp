@@ -84,7 +84,8 @@ TEST_CASE("colliding_labels is settable by name and rejects other values", "[pla
 {
     auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
     auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-    CHECK(planner->getCollidingLabels() == "nearest");
+    CHECK(planner->getCollidingLabels() == "outer");
+    CHECK(planner->params().setParam("colliding_labels", "nearest"));
     CHECK(planner->params().setParam("colliding_labels", "outer"));
     CHECK(planner->getCollidingLabels() == "outer");
     CHECK_THROWS_WITH(planner->setCollidingLabels("inner"), Catch::Matchers::ContainsSubstring("expected outer or nearest"));
