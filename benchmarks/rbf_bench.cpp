@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "bench_timing.h"
+#include "random_rbf.h"
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/rbf_evaluator.h"
@@ -38,16 +39,8 @@ int main(int argc, char **argv)
     // of them (it needs millions in flight to fill).
     const std::size_t count = quick ? 20000 : 2000000, cpuCount = count / 10;
     std::mt19937 rng(9);
-    std::uniform_real_distribution<double> u(0.0, 1.0), a(-50.0, 50.0);
-    Eigen::MatrixXd sv(supportVectors, n);
-    Eigen::VectorXd coefficients(supportVectors);
-    for (int s = 0; s < supportVectors; ++s)
-    {
-        for (int i = 0; i < n; ++i)
-            sv(s, i) = u(rng);
-        coefficients(s) = a(rng);
-    }
-    const manifold::RbfFunction f(sv, coefficients, 6.0, 0.1);
+    const manifold::RbfFunction f = test_support::randomRbf(rng, n, supportVectors, 0.1);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
     std::vector<double> points(count * n);
     for (double &x : points)
         x = u(rng);

@@ -59,12 +59,7 @@ namespace ompl_infeas::cuda
 
     DeviceCollisionChecker::DeviceCollisionChecker(const scene::Scene &scene, int device) : impl_(new Impl)
     {
-        int count = 0;
-        OMPL_INFEAS_CUDA_CHECK(cudaGetDeviceCount(&count));
-        if (device < 0 || device >= count)
-            throw CudaError(101, "DeviceCollisionChecker: device " + std::to_string(device) + " does not exist (" +
-                                     std::to_string(count) + " usable)");
-        OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
+        detail::selectDevice(device, "DeviceCollisionChecker");
         Impl &d = *impl_;
         d.dimension = scene.dimension();
         d.links = uploaded(scene.robot.links);

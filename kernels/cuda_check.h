@@ -27,4 +27,19 @@ namespace ompl_infeas::cuda::detail
 #define OMPL_INFEAS_CUDA_CHECK_LAUNCH(name) \
     ::ompl_infeas::cuda::detail::check(cudaGetLastError(), "launch of " name, __FILE__, __LINE__)
 
+namespace ompl_infeas::cuda::detail
+{
+    /// Makes \e device current for the calling thread; a device that does not exist is a
+    /// CudaError naming \e who and the usable count.
+    inline void selectDevice(int device, const char *who)
+    {
+        int count = 0;
+        OMPL_INFEAS_CUDA_CHECK(cudaGetDeviceCount(&count));
+        if (device < 0 || device >= count)
+            throw CudaError(101, std::string(who) + ": device " + std::to_string(device) + " does not exist (" +
+                                     std::to_string(count) + " usable)");
+        OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
+    }
+}  // namespace ompl_infeas::cuda::detail
+
 #endif

@@ -37,12 +37,7 @@ namespace ompl_infeas::cuda
 
     DeviceRbfEvaluator::DeviceRbfEvaluator(const manifold::RbfView &host, int device) : impl_(new Impl)
     {
-        int count = 0;
-        OMPL_INFEAS_CUDA_CHECK(cudaGetDeviceCount(&count));
-        if (device < 0 || device >= count)
-            throw CudaError(101, "DeviceRbfEvaluator: device " + std::to_string(device) + " does not exist (" +
-                                     std::to_string(count) + " usable)");
-        OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
+        detail::selectDevice(device, "DeviceRbfEvaluator");
         Impl &d = *impl_;
         const auto rows = static_cast<std::size_t>(host.count);
         d.supportVectors = detail::DeviceBuffer<double>(rows * host.dimension);

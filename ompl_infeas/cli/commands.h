@@ -2,6 +2,7 @@
 #ifndef OMPL_INFEAS_CLI_COMMANDS_H
 #define OMPL_INFEAS_CLI_COMMANDS_H
 
+#include <iostream>
 #include <string>
 #include <vector>
 
@@ -12,6 +13,13 @@ namespace ompl_infeas::cli
     constexpr int kBadInput = 2;
     constexpr int kInfeasible = 10;
     constexpr int kTimeLimit = 20;
+
+    /// Writes "ompl_infeas COMMAND: MESSAGE" and the command's usage to stderr; returns kBadInput.
+    inline int badInput(const char *command, const std::string &message, const char *usage)
+    {
+        std::cerr << "ompl_infeas " << command << ": " << message << "\n" << usage;
+        return kBadInput;
+    }
 
     int prove(const std::vector<std::string> &args);
     int verify(const std::vector<std::string> &args);

@@ -33,8 +33,7 @@ namespace ompl_infeas::cli
 
         int bad(const std::string &message)
         {
-            std::cerr << "ompl_infeas prove: " << message << "\n" << kUsage;
-            return kBadInput;
+            return badInput("prove", message, kUsage);
         }
 
         // The roadmap as PlannerData sees it (milestones and edges, in configuration coordinates).

@@ -18,8 +18,7 @@ namespace ompl_infeas::cli
 
         int bad(const std::string &message)
         {
-            std::cerr << "ompl_infeas render: " << message << "\n" << kUsage;
-            return kBadInput;
+            return badInput("render", message, kUsage);
         }
     }  // namespace
 

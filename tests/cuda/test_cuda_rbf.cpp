@@ -20,6 +20,7 @@
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
+#include "random_rbf.h"
 
 using namespace ompl_infeas;
 
@@ -31,20 +32,10 @@ namespace
         return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
     }
 
-    // An RBF of the planner's kind: many support vectors of both signs in the unit cube.
     manifold::RbfFunction randomRbf(int n, int count, unsigned seed)
     {
         std::mt19937 rng(seed);
-        std::uniform_real_distribution<double> u(0.0, 1.0), a(-50.0, 50.0);
-        Eigen::MatrixXd sv(count, n);
-        Eigen::VectorXd coefficients(count);
-        for (int s = 0; s < count; ++s)
-        {
-            for (int i = 0; i < n; ++i)
-                sv(s, i) = u(rng);
-            coefficients(s) = a(rng);
-        }
-        return manifold::RbfFunction(sv, coefficients, 6.0, 0.37);
+        return test_support::randomRbf(rng, n, count, 0.37);
     }
 
     bool bitwiseEqual(double a, double b)
