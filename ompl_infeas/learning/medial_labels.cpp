@@ -1,24 +1,19 @@
 #include "ompl_infeas/learning/medial_labels.h"
 
-#include "ompl_infeas/learning/unit_cloud.h"
-
 namespace ompl_infeas::learning
 {
-    std::vector<std::uint8_t> nearerToInner(const std::vector<std::vector<double>> &colliding,
-                                            const std::vector<std::vector<double>> &innerFree,
-                                            const std::vector<std::vector<double>> &outerFree,
-                                            const Eigen::VectorXd &lower, const Eigen::VectorXd &width)
+    NearestFreeClass::NearestFreeClass(const std::vector<std::vector<double>> &innerFree,
+                                       const std::vector<std::vector<double>> &outerFree,
+                                       const Eigen::VectorXd &lower, const Eigen::VectorXd &width)
+      : inner_(innerFree, lower, width), outer_(outerFree, lower, width), lower_(lower), width_(width)
     {
-        std::vector<std::uint8_t> toInner(colliding.size(), 0);
-        if (colliding.empty() || innerFree.empty())
-            return toInner;
-        const UnitCloud inner(innerFree, lower, width), outer(outerFree, lower, width);
-        const UnitCloud queries(colliding, lower, width);
-        for (std::size_t c = 0; c < colliding.size(); ++c)
-        {
-            const double *q = queries.row(c);
-            toInner[c] = inner.nearestDistance(q) < outer.nearestDistance(q) ? 1 : 0;
-        }
-        return toInner;
+    }
+
+    bool NearestFreeClass::nearerToInner(const std::vector<double> &q) const
+    {
+        std::vector<double> unit(static_cast<std::size_t>(lower_.size()));
+        for (Eigen::Index i = 0; i < lower_.size(); ++i)
+            unit[static_cast<std::size_t>(i)] = (q[static_cast<std::size_t>(i)] - lower_(i)) / width_(i);
+        return inner_.nearestDistance(unit.data()) < outer_.nearestDistance(unit.data());
     }
 }  // namespace ompl_infeas::learning

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <utility>
 
 #include "ompl_infeas/learning/unit_cloud.h"
@@ -29,27 +30,22 @@ namespace ompl_infeas::learning
 
         // The distance queries run against a bounded probe set: cost stays linear in the rows.
         constexpr std::size_t probeRows = 256;
-    }  // namespace
 
-    namespace
-    {
-        // The indices of \e rows kept under \e cap: those nearest \e other first (see
-        // TrainingCaps::nearestFirst), in increasing index order.
-        std::vector<std::size_t> nearestFirst(const std::vector<std::vector<double>> &rows,
-                                              const std::vector<std::vector<double>> &other, std::size_t cap,
-                                              double farShare, const Eigen::VectorXd &lower, const Eigen::VectorXd &width)
+        // The indices of the rows of \e cloud kept under \e cap: those nearest \e other first
+        // (see TrainingCaps::nearestFirst), in increasing index order.
+        std::vector<std::size_t> nearestFirst(const UnitCloud &cloud, const UnitCloud &other, std::size_t cap,
+                                              double farShare)
         {
-            const UnitCloud cloud(rows, lower, width), otherCloud(other, lower, width);
-            std::vector<std::pair<double, std::size_t>> byDistance(rows.size());
-            for (std::size_t r = 0; r < rows.size(); ++r)
-                byDistance[r] = {otherCloud.nearestDistance(cloud.row(r)), r};
+            std::vector<std::pair<double, std::size_t>> byDistance(cloud.size());
+            for (std::size_t r = 0; r < cloud.size(); ++r)
+                byDistance[r] = {other.nearestDistance(cloud.row(r)), r};
             std::sort(byDistance.begin(), byDistance.end());
             const auto far = static_cast<std::size_t>(std::clamp(farShare, 0.0, 1.0) * static_cast<double>(cap));
             const std::size_t near = cap - far;
             std::vector<std::size_t> picked;
             for (std::size_t r = 0; r < near; ++r)
                 picked.push_back(byDistance[r].second);
-            for (std::size_t k : evenlySpaced(rows.size() - near, far))
+            for (std::size_t k : evenlySpaced(cloud.size() - near, far))
                 picked.push_back(byDistance[near + k].second);
             std::sort(picked.begin(), picked.end());
             return picked;
@@ -73,11 +69,17 @@ namespace ompl_infeas::learning
     {
         const Eigen::Index n = lower.size();
         TrainingSet set;
-        const bool byDistance = caps.nearestFirst && !inner.empty() && !outer.empty();
+        // Both classes indexed once, and only when one of them is thinned by distance.
+        std::optional<UnitCloud> innerCloud, outerCloud;
+        if (caps.nearestFirst && !inner.empty() && !outer.empty() &&
+            (inner.size() > caps.inner || outer.size() > caps.outer))
+        {
+            innerCloud.emplace(inner, lower, width);
+            outerCloud.emplace(outer, lower, width);
+        }
         const std::vector<std::size_t> innerPick =
-            byDistance && inner.size() > caps.inner
-                ? nearestFirst(inner, outer, caps.inner, caps.farShare, lower, width)
-                : evenlySpaced(inner.size(), caps.inner);
+            innerCloud && inner.size() > caps.inner ? nearestFirst(*innerCloud, *outerCloud, caps.inner, caps.farShare)
+                                                    : evenlySpaced(inner.size(), caps.inner);
         set.inner.resize(static_cast<Eigen::Index>(innerPick.size()), n);
         for (std::size_t r = 0; r < innerPick.size(); ++r)
             set.inner.row(static_cast<Eigen::Index>(r)) = toUnit(inner[innerPick[r]], lower, width).transpose();
@@ -88,9 +90,8 @@ namespace ompl_infeas::learning
         }
 
         const std::vector<std::size_t> outerPick =
-            byDistance && outer.size() > caps.outer
-                ? nearestFirst(outer, inner, caps.outer, caps.farShare, lower, width)
-                : evenlySpaced(outer.size(), caps.outer);
+            outerCloud && outer.size() > caps.outer ? nearestFirst(*outerCloud, *innerCloud, caps.outer, caps.farShare)
+                                                    : evenlySpaced(outer.size(), caps.outer);
         set.outer.resize(static_cast<Eigen::Index>(outerPick.size()), n);
         for (std::size_t r = 0; r < outerPick.size(); ++r)
             set.outer.row(static_cast<Eigen::Index>(r)) = toUnit(outer[outerPick[r]], lower, width).transpose();

@@ -26,7 +26,7 @@ namespace ompl_infeas::learning
         std::size_t outer{8000};
         /// \brief Thin a class over its cap by keeping its rows nearest the other class (all of
         /// whose rows count), and \e farShare of the cap evenly spread over the rest, instead of
-        /// thinning evenly. Meant for medially labelled classes (nearerToInner), whose rows near
+        /// thinning evenly. Meant for medially labelled classes (NearestFreeClass), whose rows near
         /// the boundary all lie in the obstacle band.
         bool nearestFirst{false};
         double farShare{0.1};

@@ -237,14 +237,12 @@ namespace ompl_infeas
         if (collidingLabels_ == "nearest")
         {
             // Each colliding sample joins the class of its nearest free sample (medial_labels.h).
-            const std::vector<std::uint8_t> sampledToInner = learning::nearerToInner(invalid, inner, outer, cycle.lower, cycle.width);
-            const std::vector<std::uint8_t> manifoldToInner =
-                learning::nearerToInner(manifoldCollisions_, inner, outer, cycle.lower, cycle.width);
-            for (std::size_t k = 0; k < invalid.size(); ++k)
-                (sampledToInner[k] != 0 ? inner : outer).push_back(invalid[k]);
+            const learning::NearestFreeClass freeClass(inner, outer, cycle.lower, cycle.width);
+            for (const std::vector<double> &q : invalid)
+                (freeClass.nearerToInner(q) ? inner : outer).push_back(q);
             sampledOuter = outer.size();
-            for (std::size_t k = 0; k < manifoldCollisions_.size(); ++k)
-                (manifoldToInner[k] != 0 ? inner : outer).push_back(manifoldCollisions_[k]);
+            for (const std::vector<double> &q : manifoldCollisions_)
+                (freeClass.nearerToInner(q) ? inner : outer).push_back(q);
         }
         else
         {

@@ -161,16 +161,18 @@ TEST_CASE("colliding samples join the class of their nearest free sample", "[lea
     // inner sample in the unit cube, where y counts half (0.3 against 0.51): distances are the
     // unit cube's, the SVM's feature space.
     const std::vector<std::vector<double>> colliding{{0.3, 0.0}, {0.7, 0.0}, {0.5, 0.0}, {0.1, 0.6}};
-    const std::vector<std::uint8_t> toInner = learning::nearerToInner(colliding, inner, outer, lower, width);
-    REQUIRE(toInner.size() == 4);
-    CHECK(toInner[0] == 1);
-    CHECK(toInner[1] == 0);
-    CHECK(toInner[2] == 0);
-    CHECK(toInner[3] == 1);
+    const learning::NearestFreeClass freeClass(inner, outer, lower, width);
+    CHECK(freeClass.nearerToInner(colliding[0]));
+    CHECK_FALSE(freeClass.nearerToInner(colliding[1]));
+    CHECK_FALSE(freeClass.nearerToInner(colliding[2]));
+    CHECK(freeClass.nearerToInner(colliding[3]));
     // No inner sample: every colliding one stays outer; no outer sample: all go inner.
-    CHECK(learning::nearerToInner(colliding, {}, outer, lower, width) == std::vector<std::uint8_t>(4, 0));
-    CHECK(learning::nearerToInner(colliding, inner, {}, lower, width) == std::vector<std::uint8_t>(4, 1));
-    CHECK(learning::nearerToInner({}, inner, outer, lower, width).empty());
+    const learning::NearestFreeClass noInner({}, outer, lower, width), noOuter(inner, {}, lower, width);
+    for (const auto &q : colliding)
+    {
+        CHECK_FALSE(noInner.nearerToInner(q));
+        CHECK(noOuter.nearerToInner(q));
+    }
 }
 
 TEST_CASE("nearest-first thinning keeps the rows nearest the other class and spreads the rest", "[learning]")
