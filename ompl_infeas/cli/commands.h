@@ -3,6 +3,7 @@
 #define OMPL_INFEAS_CLI_COMMANDS_H
 
 #include <iostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -19,6 +20,19 @@ namespace ompl_infeas::cli
     {
         std::cerr << "ompl_infeas " << command << ": " << message << "\n" << usage;
         return kBadInput;
+    }
+
+    /// An argument that matched none of a command's options: an unknown option, the scene file,
+    /// or one scene file too many. Returns the error message, or nothing when \e a was taken as
+    /// the scene file.
+    inline std::optional<std::string> takeSceneArgument(const std::string &a, std::string &sceneFile)
+    {
+        if (!a.empty() && a[0] == '-')
+            return "unknown option '" + a + "'";
+        if (!sceneFile.empty())
+            return std::string("more than one scene file given");
+        sceneFile = a;
+        return std::nullopt;
     }
 
     int prove(const std::vector<std::string> &args);

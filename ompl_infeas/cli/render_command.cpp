@@ -41,12 +41,8 @@ namespace ompl_infeas::cli
                 else if (!render::parseView(v, view))
                     return bad("--view expects auto, cspace or workspace, not '" + v + "'");
             }
-            else if (!a.empty() && a[0] == '-')
-                return bad("unknown option '" + a + "'");
-            else if (sceneFile.empty())
-                sceneFile = a;
-            else
-                return bad("more than one scene file given");
+            else if (const auto error = takeSceneArgument(a, sceneFile))
+                return bad(*error);
         }
         if (sceneFile.empty())
             return bad("no scene file given");
