@@ -38,6 +38,7 @@ add_library(ompl_infeas
   learning/training_set.cpp
   learning/unit_cloud.cpp
   learning/medial_labels.cpp
+  learning/pocket_samples.cpp
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp

@@ -7,6 +7,11 @@
 
 namespace ompl_infeas::learning
 {
+    namespace
+    {
+        constexpr double kFloatUnderflowExponent = 104.0;
+    }  // namespace
+
     KernelRowCache::KernelRowCache(const double *points, std::size_t count, int dimension, double gamma,
                                    double megabytes)
       : points_(points), count_(count), dimension_(dimension), gamma_(gamma), rowSlot_(count, -1)
@@ -56,8 +61,13 @@ namespace ompl_infeas::learning
 
     float KernelRowCache::value(std::size_t s, std::size_t t) const
     {
-        return static_cast<float>(
-            std::exp(-gamma_ * manifold::squaredDistance(points_ + s * dimension_, points_ + t * dimension_, dimension_)));
+        const double exponent =
+            gamma_ * manifold::squaredDistance(points_ + s * dimension_, points_ + t * dimension_, dimension_);
+        // exp(-104) < 7.0e-46, under half the smallest float denormal: the float is 0 either way,
+        // and with a narrow kernel most pairs are that far apart.
+        if (exponent > kFloatUnderflowExponent)
+            return 0.0f;
+        return static_cast<float>(std::exp(-exponent));
     }
 
     void KernelRowCache::compute(std::size_t s, const std::vector<std::size_t> &active, float *out) const

@@ -3,12 +3,60 @@
 #include <algorithm>
 #include <stdexcept>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "ompl_infeas/learning/smo_solver.h"
 
 namespace ompl_infeas::learning
 {
+    namespace
+    {
+        // Exact coordinates as a key: a training row is the same configuration mapped the same
+        // way every cycle, so equal points are equal bit for bit.
+        std::string pointKey(const double *p, Eigen::Index n)
+        {
+            return std::string(reinterpret_cast<const char *>(p), static_cast<std::size_t>(n) * sizeof(double));
+        }
+    }  // namespace
+
+    Eigen::VectorXd warmStartAlpha(const Eigen::MatrixXd &points, const std::vector<signed char> &labels,
+                                   const manifold::RbfFunction &previous, double C)
+    {
+        const Eigen::Index l = points.rows(), n = points.cols();
+        Eigen::VectorXd alpha = Eigen::VectorXd::Zero(l);
+        const manifold::RbfView view = previous.view();
+        if (view.dimension != n || view.count == 0)
+            return alpha;
+        std::unordered_map<std::string, double> coefficientOf;
+        coefficientOf.reserve(static_cast<std::size_t>(view.count));
+        for (int s = 0; s < view.count; ++s)
+            coefficientOf.emplace(pointKey(view.supportVectors + static_cast<std::ptrdiff_t>(s) * n, n),
+                                  view.coefficients[s]);
+        const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> rows = points;
+        double positive = 0.0, negative = 0.0;
+        for (Eigen::Index t = 0; t < l; ++t)
+        {
+            const auto found = coefficientOf.find(pointKey(rows.data() + t * n, n));
+            if (found == coefficientOf.end())
+                continue;
+            const signed char y = labels[static_cast<std::size_t>(t)];
+            if ((found->second > 0.0) != (y > 0))
+                continue;  // relabelled since (its component or its nearest free sample changed)
+            alpha(t) = std::min(std::abs(found->second), C);
+            coefficientOf.erase(found);  // a duplicate row starts at zero
+            (y > 0 ? positive : negative) += alpha(t);
+        }
+        // Scale the heavier class down: both sums equal, every multiplier still in [0, C].
+        const double target = std::min(positive, negative);
+        for (Eigen::Index t = 0; t < l; ++t)
+        {
+            const double sum = labels[static_cast<std::size_t>(t)] > 0 ? positive : negative;
+            alpha(t) = sum > 0.0 ? alpha(t) * (target / sum) : 0.0;
+        }
+        return alpha;
+    }
+
     LearnedManifold learnManifold(const Eigen::MatrixXd &inner, const Eigen::MatrixXd &outer,
                                   const SvmOptions &options)
     {
@@ -38,6 +86,12 @@ namespace ompl_infeas::learning
         settings.tolerance = options.tolerance;
         settings.cacheMegabytes = options.cacheMegabytes;
         settings.shouldStop = options.shouldStop;
+        Eigen::VectorXd start;
+        if (options.warmStart != nullptr)
+        {
+            start = warmStartAlpha(points, labels, *options.warmStart, options.C);
+            settings.initialAlpha = &start;
+        }
         const SmoSolution solution = solveRbfSvm(points, labels, settings);
 
         // The support vectors are the rows with a non-zero multiplier.

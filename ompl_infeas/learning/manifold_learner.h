@@ -3,6 +3,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <vector>
 
 #include <Eigen/Core>
 
@@ -28,7 +29,18 @@ namespace ompl_infeas::learning
         /// \brief Polled during training (the planner's termination condition); true ends it
         /// and the result is marked stopped.
         std::function<bool()> shouldStop;
+        /// \brief The previous cycle's manifold, if any: its support vectors that are training
+        /// rows again (same coordinates, same label) start at their old multipliers, which the
+        /// solver then only corrects (see warmStartAlpha).
+        const manifold::RbfFunction *warmStart{nullptr};
     };
+
+    /// \brief A feasible start for the dual of \e points and \e labels from \e previous: a row
+    /// equal to one of its support vectors, of the same sign, gets that vector's multiplier
+    /// (clipped to C); the class whose multipliers then outweigh the other's is scaled down
+    /// until sum y a = 0. Zero where nothing matches.
+    Eigen::VectorXd warmStartAlpha(const Eigen::MatrixXd &points, const std::vector<signed char> &labels,
+                                   const manifold::RbfFunction &previous, double C);
 
     /// \brief An RBF-SVM decision function over the unit cube, positive on the inner class.
     struct LearnedManifold

@@ -7,6 +7,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/learning/kernel_row_cache.h"
 
 namespace ompl_infeas::learning
@@ -53,10 +54,50 @@ namespace ompl_infeas::learning
 
         SmoSolution solution;
         solution.alpha = Eigen::VectorXd::Zero(static_cast<Eigen::Index>(l));
+        const bool warm = settings.initialAlpha != nullptr && settings.initialAlpha->size() > 0;
+        if (warm)
+        {
+            const Eigen::VectorXd &start = *settings.initialAlpha;
+            if (static_cast<std::size_t>(start.size()) != l)
+                throw std::invalid_argument("solveRbfSvm: initial alpha has " + std::to_string(start.size()) +
+                                            " values for " + std::to_string(l) + " points");
+            double balance = 0.0, total = 0.0;
+            for (std::size_t t = 0; t < l; ++t)
+            {
+                const double v = start(static_cast<Eigen::Index>(t));
+                if (!(v >= 0.0 && v <= settings.C))
+                    throw std::invalid_argument("solveRbfSvm: initial alpha[" + std::to_string(t) + "] = " +
+                                                std::to_string(v) + " is outside [0, C]");
+                balance += labels[t] * v;
+                total += v;
+            }
+            if (std::abs(balance) > 1e-9 * std::max(1.0, total))
+                throw std::invalid_argument("solveRbfSvm: initial alpha has sum y a = " + std::to_string(balance) +
+                                            ", expected 0");
+            solution.alpha = start;
+        }
         double *a = solution.alpha.data();
         std::vector<double> m(l);  // m_t = -y_t G_t with G = Qa - 1; a = 0 gives m_t = y_t
         for (std::size_t t = 0; t < l; ++t)
             m[t] = labels[t];
+        if (warm)
+        {
+            // m_t = y_t - sum_s y_s a_s K_st over the start's support, in double.
+            std::vector<std::size_t> support;
+            for (std::size_t s = 0; s < l; ++s)
+                if (a[s] > 0.0)
+                    support.push_back(s);
+            // As rebuildInactive does, with the cached rows' float kernel values.
+            parallelFor(l, resolveThreadCount(0), [&](std::size_t begin, std::size_t end, std::size_t) {
+                for (std::size_t t = begin; t < end; ++t)
+                {
+                    double sum = 0.0;
+                    for (const std::size_t s : support)
+                        sum += labels[s] * a[s] * static_cast<double>(kernel.value(s, t));
+                    m[t] -= sum;
+                }
+            }, 256);
+        }
 
         // Shrinking: variables at a bound that satisfy their optimality condition with a margin
         // leave the active set (most of them, with few support vectors), and their m goes stale;

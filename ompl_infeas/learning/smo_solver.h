@@ -23,6 +23,9 @@ namespace ompl_infeas::learning
         std::function<bool()> shouldStop;
         /// \brief Iterations at most; 0 means max(10^7, 100 * rows).
         std::size_t maxIterations{0};
+        /// \brief A feasible start (0 <= a_t <= C, sum y_t a_t = 0), for instance the previous
+        /// solution of a problem that changed a little; null or empty starts from a = 0.
+        const Eigen::VectorXd *initialAlpha{nullptr};
     };
 
     /// \brief The dual solution: f(x) = sum_t coefficients_t K(x_t, x) + bias, with

@@ -1,4 +1,5 @@
 // The RBF-SVM manifold and seed sampling, on the point robot's enclosed room.
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <random>
@@ -9,6 +10,7 @@
 
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/medial_labels.h"
+#include "ompl_infeas/learning/pocket_samples.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/learning/unit_cloud.h"
@@ -241,4 +243,42 @@ TEST_CASE("the unit cloud's nearest distances equal a brute-force search", "[lea
     const learning::UnitCloud empty({}, Eigen::VectorXd::Zero(2), Eigen::VectorXd::Ones(2));
     const double q[2] = {0.5, 0.5};
     CHECK(std::isinf(empty.nearestDistance(q)));
+}
+
+TEST_CASE("samples near a class lie around its rows at radii from the given range", "[learning]")
+{
+    const std::vector<std::vector<double>> rows{{1.0, 2.0, 3.0}, {1.5, 2.5, 3.5}};
+    const Eigen::VectorXd lower = Eigen::Vector3d(0.0, 0.0, 0.0), width = Eigen::Vector3d(2.0, 4.0, 8.0);
+    learning::PocketSampling sampling;
+    sampling.count = 2000;
+    sampling.minRadius = 0.01;
+    sampling.maxRadius = 0.1;
+    sampling.seed = 7;
+    const auto near = learning::samplesNearClass(rows, lower, width, sampling);
+    REQUIRE(near.size() == 2000);
+    int small = 0, large = 0;
+    for (const std::vector<double> &q : near)
+    {
+        // The unit-cube distance to the nearer row is a radius of the range.
+        double best = 1e9;
+        for (const std::vector<double> &r : rows)
+        {
+            double d2 = 0.0;
+            for (int i = 0; i < 3; ++i)
+                d2 += std::pow((q[static_cast<std::size_t>(i)] - r[static_cast<std::size_t>(i)]) / width(i), 2);
+            best = std::min(best, std::sqrt(d2));
+        }
+        CHECK(best >= 0.01 - 1e-12);
+        CHECK(best <= 0.1 + 1e-12);
+        small += best < std::sqrt(0.01 * 0.1) ? 1 : 0;  // log-uniform: half below the geometric mean
+        large += best >= std::sqrt(0.01 * 0.1) ? 1 : 0;
+    }
+    CHECK(std::abs(small - large) < 200);
+    // Deterministic for a seed, different for another; nothing without rows or count.
+    CHECK(learning::samplesNearClass(rows, lower, width, sampling) == near);
+    sampling.seed = 8;
+    CHECK(learning::samplesNearClass(rows, lower, width, sampling) != near);
+    CHECK(learning::samplesNearClass({}, lower, width, sampling).empty());
+    sampling.count = 0;
+    CHECK(learning::samplesNearClass(rows, lower, width, sampling).empty());
 }

@@ -8,6 +8,7 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 
 #include "libsvm_reference.h"
+#include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/smo_solver.h"
 #include "svm_training_data.h"
 
@@ -109,6 +110,87 @@ TEST_CASE("the SMO solver agrees with libsvm on planner-shaped problems", "[lear
         CHECK(std::abs(static_cast<double>(support) - static_cast<double>(reference.supportVectors.rows())) <=
               0.05 * static_cast<double>(reference.supportVectors.rows()) + 2);
     }
+}
+
+TEST_CASE("a warm start from the previous solution converges to the same optimum", "[learning][smo]")
+{
+    const auto d = svm_training_data::sceneData(OMPL_INFEAS_SCENE_DIR "/planar3_post.yaml", 3000, 4);
+    learning::SmoSettings settings;
+    settings.gamma = scaleGamma(d.points);
+    settings.C = 1e4;
+    const learning::SmoSolution cold = learning::solveRbfSvm(d.points, d.labels, settings);
+    REQUIRE(cold.converged);
+
+    // From its own solution the solver is optimal at once.
+    learning::SmoSettings again = settings;
+    again.initialAlpha = &cold.alpha;
+    const learning::SmoSolution same = learning::solveRbfSvm(d.points, d.labels, again);
+    CHECK(same.converged);
+    CHECK(same.iterations < cold.iterations / 20 + 10);
+
+    // The next cycle's problem: a fifth of the rows replaced by new samples. Started from the
+    // old multipliers of the rows that stay, it reaches the cold solution's decision function.
+    const auto more = svm_training_data::sceneData(OMPL_INFEAS_SCENE_DIR "/planar3_post.yaml", 3000, 5);
+    Eigen::MatrixXd next = d.points;
+    std::vector<signed char> nextLabels = d.labels;
+    for (Eigen::Index t = 0; t < next.rows(); t += 5)
+    {
+        next.row(t) = more.points.row(t);
+        nextLabels[static_cast<std::size_t>(t)] = more.labels[static_cast<std::size_t>(t)];
+    }
+    Eigen::MatrixXd sv(0, d.points.cols());
+    Eigen::VectorXd coefficients(0);
+    for (Eigen::Index t = 0; t < d.points.rows(); ++t)
+        if (cold.alpha(t) > 0.0)
+        {
+            sv.conservativeResize(sv.rows() + 1, Eigen::NoChange);
+            sv.row(sv.rows() - 1) = d.points.row(t);
+            coefficients.conservativeResize(coefficients.size() + 1);
+            coefficients(coefficients.size() - 1) = d.labels[static_cast<std::size_t>(t)] * cold.alpha(t);
+        }
+    const manifold::RbfFunction previous(sv, coefficients, settings.gamma, cold.bias);
+    const Eigen::VectorXd start = learning::warmStartAlpha(next, nextLabels, previous, settings.C);
+    double balance = 0.0;
+    int carried = 0;
+    for (Eigen::Index t = 0; t < start.size(); ++t)
+    {
+        CHECK(start(t) >= 0.0);
+        CHECK(start(t) <= settings.C);
+        balance += nextLabels[static_cast<std::size_t>(t)] * start(t);
+        carried += start(t) > 0.0 ? 1 : 0;
+    }
+    CHECK(std::abs(balance) <= 1e-9 * settings.C);
+    CHECK(carried > 0);
+    const learning::SmoSolution fresh = learning::solveRbfSvm(next, nextLabels, settings);
+    learning::SmoSettings warmSettings = settings;
+    warmSettings.initialAlpha = &start;
+    const learning::SmoSolution warm = learning::solveRbfSvm(next, nextLabels, warmSettings);
+    REQUIRE(fresh.converged);
+    REQUIRE(warm.converged);
+    INFO("iterations cold " << fresh.iterations << ", warm " << warm.iterations);
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    int agree = 0;
+    for (int k = 0; k < 1000; ++k)
+    {
+        Eigen::VectorXd x(next.cols());
+        for (Eigen::Index i = 0; i < x.size(); ++i)
+            x(i) = u(rng);
+        agree += (decision(next, nextLabels, fresh, settings.gamma, x) > 0.0) ==
+                         (decision(next, nextLabels, warm, settings.gamma, x) > 0.0)
+                     ? 1
+                     : 0;
+    }
+    CHECK(agree >= 995);
+
+    // An infeasible start is refused by name.
+    Eigen::VectorXd unbalanced = Eigen::VectorXd::Zero(next.rows());
+    unbalanced(0) = 1.0;
+    warmSettings.initialAlpha = &unbalanced;
+    CHECK_THROWS_WITH(learning::solveRbfSvm(next, nextLabels, warmSettings), ContainsSubstring("sum y a"));
+    Eigen::VectorXd wrongSize = Eigen::VectorXd::Zero(3);
+    warmSettings.initialAlpha = &wrongSize;
+    CHECK_THROWS_WITH(learning::solveRbfSvm(next, nextLabels, warmSettings), ContainsSubstring("initial alpha has 3"));
 }
 
 TEST_CASE("the SMO solver stops when asked and says so", "[learning][smo]")
