@@ -22,6 +22,7 @@ ompl_infeas_add_benchmark(collision_bench QUICK LIBS fcl)
 ompl_infeas_add_benchmark(ompl_benchmark)
 ompl_infeas_add_benchmark(svm_bench QUICK LIBS libsvm::libsvm)
 ompl_infeas_add_benchmark(rbf_bench QUICK)
+ompl_infeas_add_benchmark(subdivide_bench QUICK)
 ompl_infeas_add_benchmark(ptc_latency QUICK)
 
 if(OMPL_INFEAS_BUILD_TESTS)

@@ -4,6 +4,7 @@ add_library(ompl_infeas_kernels STATIC
   devices.cu
   collision_checker.cu
   rbf_evaluator.cu
+  subdivider.cu
   key_hash.cu)
 set_target_properties(ompl_infeas_kernels PROPERTIES
   POSITION_INDEPENDENT_CODE ON

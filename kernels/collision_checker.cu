@@ -4,6 +4,7 @@
 #include "ompl_infeas/cuda/collision_checker.h"
 
 #include <algorithm>
+#include <string>
 #include <vector>
 
 #include "batched_launch.h"
@@ -25,6 +26,26 @@ namespace ompl_infeas::cuda
                  i += stride)
             {
                 const double *q = configurations + i * static_cast<std::size_t>(dimension);
+                collides[i] = !scene::insideLimits(lower, upper, q, dimension) || scene::configurationCollides(view, q)
+                                  ? 1
+                                  : 0;
+            }
+        }
+
+        // The planner's mapping of a unit-cube point into the bounds (infeasibility_prm.cpp):
+        // the same expression, so the same configuration bit for bit.
+        __global__ void checkUnitPointsKernel(scene::SceneView<double> view, const double *lower, const double *upper,
+                                              int dimension, const double *unitPoints, std::size_t count,
+                                              const double *boxLower, const double *boxWidth, std::uint8_t *collides)
+        {
+            const std::size_t stride = static_cast<std::size_t>(gridDim.x) * blockDim.x;
+            for (std::size_t i = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x; i < count;
+                 i += stride)
+            {
+                double q[scene::kMaxLinks];  // one joint per link at most
+                const double *u = unitPoints + i * static_cast<std::size_t>(dimension);
+                for (int j = 0; j < dimension; ++j)
+                    q[j] = boxLower[j] + u[j] * boxWidth[j];
                 collides[i] = !scene::insideLimits(lower, upper, q, dimension) || scene::configurationCollides(view, q)
                                   ? 1
                                   : 0;
@@ -87,6 +108,29 @@ namespace ompl_infeas::cuda
                                                             items, out);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkConfigurationsKernel");
             });
+    }
+
+    void DeviceCollisionChecker::checkUnitPointsOnDevice(const double *deviceUnitPoints, std::size_t count,
+                                                         const double *lower, const double *width,
+                                                         std::uint8_t *deviceCollides)
+    {
+        Impl &d = *impl_;
+        if (count == 0)
+            return;
+        if (d.dimension > scene::kMaxLinks)
+            throw CudaError(1, "DeviceCollisionChecker: " + std::to_string(d.dimension) +
+                                   " joints, more than the fused check holds (" + std::to_string(scene::kMaxLinks) + ")");
+        const auto n = static_cast<std::size_t>(d.dimension);
+        detail::DeviceBuffer<double> boxLower(n), boxWidth(n);
+        boxLower.upload(lower, n);
+        boxWidth.upload(width, n);
+        const std::size_t blocks = (count + kBlock - 1) / kBlock;
+        const int grid = static_cast<int>(std::min<std::size_t>(blocks, 1u << 20));
+        checkUnitPointsKernel<<<grid, kBlock>>>(d.view, d.lower.data(), d.upper.data(), d.dimension, deviceUnitPoints,
+                                                count, boxLower.data(), boxWidth.data(), deviceCollides);
+        OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkUnitPointsKernel");
+        // The buffers above are freed on return: wait for the kernel first.
+        OMPL_INFEAS_CUDA_CHECK(cudaDeviceSynchronize());
     }
 
     int DeviceCollisionChecker::dimension() const

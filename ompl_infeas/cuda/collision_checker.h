@@ -28,6 +28,14 @@ namespace ompl_infeas::cuda
         /// an out-of-memory answer halves the batch (down to one block) before it is an error.
         void checkBatch(const double *configurations, std::size_t count, std::uint8_t *collides);
 
+        /// \brief The fused check of the CUDA backend's own kernels, device memory to device
+        /// memory: collides[k] = 1 when unit-cube point k, mapped to lower + u * width (host
+        /// arrays of dimension() values, the planner's mapping), is outside the limits or
+        /// collides. Runs on the default stream after the caller's kernels; nothing crosses the
+        /// bus. The verdicts equal checkBatch's on the mapped configurations.
+        void checkUnitPointsOnDevice(const double *deviceUnitPoints, std::size_t count, const double *lower,
+                                     const double *width, std::uint8_t *deviceCollides);
+
         int dimension() const;
         /// \brief Kernel time of the last checkBatch, from CUDA events, in milliseconds.
         double lastKernelMilliseconds() const;

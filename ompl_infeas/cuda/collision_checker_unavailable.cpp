@@ -17,6 +17,10 @@ namespace ompl_infeas::cuda
     void DeviceCollisionChecker::checkBatch(const double *, std::size_t, std::uint8_t *)
     {
     }
+    void DeviceCollisionChecker::checkUnitPointsOnDevice(const double *, std::size_t, const double *, const double *,
+                                                         std::uint8_t *)
+    {
+    }
     int DeviceCollisionChecker::dimension() const
     {
         return 0;

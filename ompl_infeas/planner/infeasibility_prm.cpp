@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -15,8 +16,11 @@
 #include "ompl_infeas/cuda/cuda_error.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/rbf_evaluator.h"
+#include "ompl_infeas/cuda/subdivider.h"
+#include "ompl_infeas/cuda/subdivision_geometry.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/medial_labels.h"
+#include "ompl_infeas/learning/pocket_samples.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/roadmap_access.h"
@@ -34,6 +38,22 @@ namespace ompl_infeas
         double since(Clock::time_point t)
         {
             return std::chrono::duration<double>(Clock::now() - t).count();
+        }
+
+        // valid[k]: point k (unit cube) does not collide and lies in the cube, the planner's
+        // bounds (checkPoints' rule, with the device's collision verdicts).
+        std::vector<std::uint8_t> insideUnitBox(const double *points, const std::uint8_t *collides, std::size_t count,
+                                                int n)
+        {
+            std::vector<std::uint8_t> valid(count, 0);
+            for (std::size_t k = 0; k < count; ++k)
+            {
+                bool inside = collides[k] == 0;
+                for (int i = 0; i < n && inside; ++i)
+                    inside = points[k * n + i] >= 0.0 && points[k * n + i] <= 1.0;
+                valid[k] = inside ? 1 : 0;
+            }
+            return valid;
         }
 
         // The rows of evenlySpaced: seeds start from all over a class.
@@ -80,6 +100,10 @@ namespace ompl_infeas
                              "0.:64.:1000000.");
         declareParam<double>("refine_tolerance", this, &InfeasibilityPRM::setRefineTolerance,
                              &InfeasibilityPRM::getRefineTolerance, "0.:1e-9:1.");
+        declareParam<int>("inner_samples", this, &InfeasibilityPRM::setInnerSamples,
+                          &InfeasibilityPRM::getInnerSamples, "0:100:100000");
+        declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
+                           &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<int>("threads", this, &InfeasibilityPRM::setThreads, &InfeasibilityPRM::getThreads, "0:1:1024");
     }
 
@@ -139,6 +163,7 @@ namespace ompl_infeas
         if (recorder_)
             recorder_->clear();
         manifoldCollisions_.clear();
+        previousManifold_.reset();
         proof_.reset();
         cycles_ = 0;
         gammaBoost_ = 1.0;
@@ -224,6 +249,23 @@ namespace ompl_infeas
         const int n = static_cast<int>(si_->getStateDimension());
         std::vector<std::vector<double>> startSide, goalSide, rest;
         prm_->components(startSide, goalSide, rest);
+        if (innerSamples_ > 0 && !ptc())
+        {
+            // The smaller component may be a pocket PRM's uniform samples rarely hit: sample
+            // around it, so that the inner class covers it before the SVM wraps it.
+            const auto t0 = Clock::now();
+            learning::PocketSampling sampling;
+            sampling.count = static_cast<std::size_t>(innerSamples_);
+            sampling.seed = rng_.uniformInt(0, std::numeric_limits<int>::max());
+            const auto near = learning::samplesNearClass(startSide.size() <= goalSide.size() ? startSide : goalSide,
+                                                         cycle.lower, cycle.width, sampling);
+            addSamples(near, cycle, ptc);
+            startSide.clear();
+            goalSide.clear();
+            rest.clear();
+            prm_->components(startSide, goalSide, rest);
+            timeRoadmap_ += since(t0);
+        }
         const bool innerIsStart = startSide.size() <= goalSide.size();
         std::vector<std::vector<double>> &inner = innerIsStart ? startSide : goalSide;
         std::vector<std::vector<double>> &outer = rest;
@@ -263,8 +305,12 @@ namespace ompl_infeas
         svm.gammaFactor = gammaBoost_;
         svm.C = svmC_;
         svm.shouldStop = [&ptc] { return ptc(); };
+        if (svmWarmStart_ && previousManifold_)
+            svm.warmStart = &*previousManifold_;
         const learning::LearnedManifold learned = learning::learnManifold(training.inner, training.outer, svm);
         timeLearn_ += since(t);
+        if (!learned.stopped)
+            previousManifold_ = learned.function;
         outcome_ = "stopped while learning";
         if (learned.stopped)
             return false;
@@ -318,13 +364,16 @@ namespace ompl_infeas
         const unsigned workers = resolveThreadCount(static_cast<unsigned>(threads_));
         std::vector<std::vector<double>> freeFound, invalidFound;
         double checkSeconds = 0.0;
-        auto checkBatch = [&](const double *points, std::size_t count) {
+        auto checkBatch = [&](const double *points, std::size_t count, const std::uint8_t *collides) {
             const auto checkStart = Clock::now();
             std::vector<double> configurations(count * n);
             for (std::size_t k = 0; k < count; ++k)
                 for (int i = 0; i < n; ++i)
                     configurations[k * n + i] = cycle.lower(i) + points[k * n + i] * cycle.width(i);
-            const std::vector<std::uint8_t> valid = checkPoints(points, configurations.data(), count, workers);
+            // Verdicts of the fused device check when the subdivider made them, else checked now.
+            const std::vector<std::uint8_t> valid = collides != nullptr ? insideUnitBox(points, collides, count, n)
+                                                                        : checkPoints(points, configurations.data(),
+                                                                                      count, workers);
             for (std::size_t k = 0; k < count; ++k)
             {
                 std::vector<double> q(configurations.begin() + static_cast<std::ptrdiff_t>(k * n),
@@ -341,23 +390,45 @@ namespace ompl_infeas
             return freeFound.size() >= maxFreeMilestones;
         };
         batch.afterBatch = checkBatch;
-        // With the CUDA backend the values at fine vertices (most of the triangulation's time)
-        // come from the device; they equal the CPU's, so the trace is the same. A CUDA error
-        // ends the GPU's part for this planner and the cycle's trace is redone on the CPU.
+        // With the CUDA backend the fine stage of batch triangulation (values at the template's
+        // points, crossing edges and points) runs on the device and finds what the CPU would,
+        // in the same order. A template too large for the device falls back to device values
+        // only; a CUDA error ends the GPU's part for this planner and the cycle's trace is
+        // redone on the CPU.
+        std::unique_ptr<cuda::DeviceSubdivider> deviceSubdivider;
         std::unique_ptr<cuda::DeviceRbfEvaluator> deviceFunction;
         if (useDeviceTracing_)
         {
             try
             {
-                deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(learned.function.view());
-                batch.evaluateValues = [&deviceFunction](const double *points, std::size_t count, double *out) {
-                    deviceFunction->values(points, count, out);
+                deviceSubdivider = std::make_unique<cuda::DeviceSubdivider>(
+                    learned.function.view(), cuda::subdivisionGeometry(fine, subdivision_, unit));
+                if (memoryCapMb_ > 0.0)
+                    deviceSubdivider->setMemoryCap(static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
+                if (deviceChecker_)
+                    deviceSubdivider->checkPointsWith(deviceChecker_.get(), cycle.lower.data(), cycle.width.data());
+                batch.batchSize = 4096;  // a device launch wants many simplices; still polled per batch
+                batch.subdivideBatch = [&deviceSubdivider](const std::int32_t *bases, const std::uint8_t *orders,
+                                                           std::size_t count, tracing::FineCrossingBatch &out) {
+                    deviceSubdivider->subdivide(bases, orders, count, out);
                 };
             }
             catch (const cuda::CudaError &e)
             {
-                OMPL_ERROR("%s: GPU evaluation unavailable, tracing on the CPU: %s", getName().c_str(), e.what());
-                useDeviceTracing_ = false;
+                OMPL_WARN("%s: GPU subdivision unavailable (%s); fine vertex values on the GPU", getName().c_str(),
+                          e.what());
+                try
+                {
+                    deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(learned.function.view());
+                    batch.evaluateValues = [&deviceFunction](const double *points, std::size_t count, double *out) {
+                        deviceFunction->values(points, count, out);
+                    };
+                }
+                catch (const cuda::CudaError &e2)
+                {
+                    OMPL_ERROR("%s: GPU evaluation unavailable, tracing on the CPU: %s", getName().c_str(), e2.what());
+                    useDeviceTracing_ = false;
+                }
             }
         }
         tracing::BatchTriangulation traced;
@@ -373,6 +444,8 @@ namespace ompl_infeas
             invalidFound.clear();
             checkSeconds = 0.0;
             batch.evaluateValues = nullptr;
+            batch.subdivideBatch = nullptr;
+            batch.batchSize = 256;
             traced = tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
         }
         timeTriangulate_ += since(t) - checkSeconds;
@@ -456,6 +529,35 @@ namespace ompl_infeas
         return true;
     }
 
+    void InfeasibilityPRM::addSamples(const std::vector<std::vector<double>> &configurations, const Cycle &cycle,
+                                      const ob::PlannerTerminationCondition &ptc)
+    {
+        const std::size_t n = si_->getStateDimension();
+        std::vector<double> flat(configurations.size() * n), unit(configurations.size() * n);
+        for (std::size_t k = 0; k < configurations.size(); ++k)
+            for (std::size_t i = 0; i < n; ++i)
+            {
+                const auto d = static_cast<Eigen::Index>(i);
+                flat[k * n + i] = configurations[k][i];
+                unit[k * n + i] = (configurations[k][i] - cycle.lower(d)) / cycle.width(d);
+            }
+        const std::vector<std::uint8_t> valid = checkPoints(unit.data(), flat.data(), configurations.size(),
+                                                            resolveThreadCount(static_cast<unsigned>(threads_)));
+        ob::State *state = si_->allocState();
+        double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
+        for (std::size_t k = 0; k < configurations.size() && !ptc(); ++k)
+        {
+            if (valid[k] != 0)
+            {
+                std::copy(configurations[k].begin(), configurations[k].end(), values);
+                prm_->addFreeMilestone(state);
+            }
+            else if (manifoldCollisions_.size() < maxManifoldCollisions)
+                manifoldCollisions_.push_back(configurations[k]);
+        }
+        si_->freeState(state);
+    }
+
     std::vector<std::uint8_t> InfeasibilityPRM::checkPoints(const double *unitPoints, const double *configurations,
                                                              std::size_t count, unsigned workers)
     {
@@ -483,14 +585,7 @@ namespace ompl_infeas
             if (!done)
                 sceneChecker_->checkBatch(q, count, collides.data(), nullptr, workers);
             // The planner's bounds, not only the scene's limits (a user may have narrowed them).
-            for (std::size_t k = 0; k < count; ++k)
-            {
-                bool inside = collides[k] == 0;
-                for (std::size_t i = 0; i < n && inside; ++i)
-                    inside = unitPoints[k * n + i] >= 0.0 && unitPoints[k * n + i] <= 1.0;
-                valid[k] = inside ? 1 : 0;
-            }
-            return valid;
+            return insideUnitBox(unitPoints, collides.data(), count, static_cast<int>(n));
         }
         parallelFor(
             count, workers,
@@ -510,6 +605,28 @@ namespace ompl_infeas
         const bool valid = si_->satisfiesBounds(state) && si_->isValid(state);
         si_->freeState(state);
         return valid;
+    }
+
+    void InfeasibilityPRM::setSvmWarmStart(bool warm)
+    {
+        svmWarmStart_ = warm;
+    }
+
+    bool InfeasibilityPRM::getSvmWarmStart() const
+    {
+        return svmWarmStart_;
+    }
+
+    void InfeasibilityPRM::setInnerSamples(int count)
+    {
+        if (count < 0)
+            throw ompl::Exception(getName(), "inner_samples must be >= 0, got " + std::to_string(count));
+        innerSamples_ = count;
+    }
+
+    int InfeasibilityPRM::getInnerSamples() const
+    {
+        return innerSamples_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

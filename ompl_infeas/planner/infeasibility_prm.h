@@ -4,10 +4,12 @@
 #include <cstdint>
 #include <functional>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
+#include <ompl/util/RandomNumbers.h>
 
 #include "ompl_infeas/proof/infeasibility_proof.h"
 
@@ -86,6 +88,11 @@ namespace ompl_infeas
         double getSvmGamma() const;
         void setSvmC(double c);
         double getSvmC() const;
+        /// \brief Start each cycle's SVM training from the previous cycle's multipliers for the
+        /// support vectors that are training rows again (default on; the solution meets the same
+        /// optimality conditions either way).
+        void setSvmWarmStart(bool warm);
+        bool getSvmWarmStart() const;
         /// \brief Seed optimisations per cycle.
         void setSeedsPerCycle(int seeds);
         int getSeedsPerCycle() const;
@@ -112,6 +119,10 @@ namespace ompl_infeas
         /// \brief Refine intersection points along their edges to |M| <= tolerance (0: off).
         void setRefineTolerance(double tolerance);
         double getRefineTolerance() const;
+        /// \brief Configurations drawn per cycle near the smaller of the start's and the goal's
+        /// components, checked, and added to the roadmap when free (0: off).
+        void setInnerSamples(int count);
+        int getInnerSamples() const;
         /// \brief Worker threads for tracing and checking (0: all).
         void setThreads(int threads);
         int getThreads() const;
@@ -121,6 +132,9 @@ namespace ompl_infeas
         bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
         void report() const;
         bool validConfiguration(const double *q) const;
+        // Checks configurations; the free ones become milestones, the others colliding samples.
+        void addSamples(const std::vector<std::vector<double>> &configurations, const Cycle &cycle,
+                        const ompl::base::PlannerTerminationCondition &ptc);
         // valid[k] = 1 when configuration k (unit-cube point k, mapped) is valid, bounds included.
         std::vector<std::uint8_t> checkPoints(const double *unitPoints, const double *configurations,
                                               std::size_t count, unsigned workers);
@@ -135,12 +149,16 @@ namespace ompl_infeas
         std::string collidingLabels_{"outer"};
         double memoryCapMb_{0.0};
         double refineTolerance_{0.0};
+        int innerSamples_{0};
+        bool svmWarmStart_{true};
         int threads_{0};
+        ompl::RNG rng_;
 
         std::shared_ptr<detail::RecordingValidityChecker> recorder_;
         ompl::base::SpaceInformationPtr recordingSi_;
         std::shared_ptr<detail::RoadmapPRM> prm_;
         std::vector<std::vector<double>> manifoldCollisions_;
+        std::optional<manifold::RbfFunction> previousManifold_;  // the last trained, for warm starts
         std::shared_ptr<const proof::InfeasibilityProof> proof_;
         std::function<void(const CycleReport &)> cycleCallback_;
         std::string outcome_;

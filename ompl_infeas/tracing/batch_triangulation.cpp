@@ -15,6 +15,7 @@
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/tracing/bounds_test.h"
 #include "ompl_infeas/tracing/crossing.h"
+#include "ompl_infeas/tracing/fine_crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
 #include "ompl_infeas/tracing/sort_by_key.h"
 #include "ompl_infeas/tracing/subdivision_template.h"
@@ -125,15 +126,6 @@ namespace ompl_infeas::tracing
         }
 
         template <int N>
-        struct FineCrossing
-        {
-            EdgeKey key;
-            double point[N];
-            bool outsideBox;    // an endpoint outside the bounds
-            bool beyondMargin;  // both endpoints more than one coarse simplex outside
-        };
-
-        template <int N>
         class BatchRun
         {
         public:
@@ -145,7 +137,7 @@ namespace ompl_infeas::tracing
               , threads_(resolveThreadCount(options.threads))
               , local_(makeSubdivisionTemplate<N>(options.k))
               , map_(fine.latticeMap<N>())
-              , bounds_(bounds, coarseMap(map_, options.k))
+              , bounds_(BoundsTest<N>::make(bounds.lower, bounds.upper, coarsenMap(map_, options.k)))
             {
             }
 
@@ -202,7 +194,7 @@ namespace ompl_infeas::tracing
 
             void addSeedSimplices(const Eigen::MatrixXd &seeds, std::vector<CoarseSimplex<N>> &round) const
             {
-                const coxeter::LatticeMap<N> coarse = coarseMap(map_, options_.k);
+                const coxeter::LatticeMap<N> coarse = coarsenMap(map_, options_.k);
                 for (Eigen::Index r = 0; r < seeds.rows(); ++r)
                 {
                     double p[N];
@@ -221,16 +213,6 @@ namespace ompl_infeas::tracing
                 }
             }
 
-            // Tracing's margin is one coarse simplex.
-            static coxeter::LatticeMap<N> coarseMap(coxeter::LatticeMap<N> fine, int k)
-            {
-                for (double &m : fine.matrix)
-                    m *= k;
-                for (double &m : fine.inverse)
-                    m /= k;
-                return fine;
-            }
-
             // Subdivides the simplices batch by batch; appends the new fine crossings to out.
             void subdivide(const std::vector<CoarseSimplex<N>> &simplices, BatchTriangulation &out)
             {
@@ -241,6 +223,12 @@ namespace ompl_infeas::tracing
                         return;
                     const std::size_t last = std::min(simplices.size(), first + batchSize);
                     ++out.statistics.batches;
+                    if (options_.subdivideBatch)
+                    {
+                        if (keepDeviceCrossings(simplices, first, last, out))
+                            return;
+                        continue;
+                    }
                     if (!evaluateVertices(simplices, first, last))
                     {
                         out.fine.truncated = true;
@@ -269,7 +257,7 @@ namespace ompl_infeas::tracing
                             }
                     const std::size_t added = out.fine.edges.size() - before;
                     if (options_.afterBatch && added > 0 &&
-                        options_.afterBatch(out.fine.points.data() + before * N, added))
+                        options_.afterBatch(out.fine.points.data() + before * N, added, nullptr))
                     {
                         out.stoppedEarly = true;
                         out.fine.truncated = true;
@@ -277,6 +265,53 @@ namespace ompl_infeas::tracing
                     }
                 }
                 out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
+            }
+
+            // The device's crossings of simplices [first, last), kept as the CPU's are; true when
+            // afterBatch ended the run.
+            bool keepDeviceCrossings(const std::vector<CoarseSimplex<N>> &simplices, std::size_t first,
+                                     std::size_t last, BatchTriangulation &out)
+            {
+                const std::size_t count = last - first;
+                std::vector<std::int32_t> bases(count * N);
+                std::vector<std::uint8_t> orders(count * N);
+                for (std::size_t s = 0; s < count; ++s)
+                    for (int i = 0; i < N; ++i)
+                    {
+                        bases[s * N + i] = simplices[first + s].base.c[i];
+                        orders[s * N + i] = simplices[first + s].order[i];
+                    }
+                FineCrossingBatch batch;
+                options_.subdivideBatch(bases.data(), orders.data(), count, batch);
+                evaluations_ += batch.evaluations;
+                out.statistics.fineEdgesTested += count * local_.edges.size();
+                const std::size_t before = out.fine.edges.size();
+                const bool checked = batch.collides.size() == batch.keys.size() && !batch.keys.empty();
+                std::vector<std::uint8_t> collides;
+                for (std::size_t x = 0; x < batch.keys.size(); ++x)
+                {
+                    const bool beyond = (batch.flags[x] & 2u) != 0;
+                    if (!kept_.insert(batch.keys[x], beyond ? 2 : 1))
+                        continue;
+                    if (checked)
+                        collides.push_back(batch.collides[x]);
+                    out.fine.edges.push_back(batch.keys[x]);
+                    out.fine.points.insert(out.fine.points.end(), batch.points.begin() + static_cast<std::ptrdiff_t>(x * N),
+                                           batch.points.begin() + static_cast<std::ptrdiff_t>((x + 1) * N));
+                    out.fine.leavesBounds = out.fine.leavesBounds || (batch.flags[x] & 1u) != 0;
+                    if (beyond)
+                        ++out.fine.statistics.edgesBeyondBounds;
+                }
+                out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
+                const std::size_t added = out.fine.edges.size() - before;
+                if (options_.afterBatch && added > 0 &&
+                    options_.afterBatch(out.fine.points.data() + before * N, added, checked ? collides.data() : nullptr))
+                {
+                    out.stoppedEarly = true;
+                    out.fine.truncated = true;
+                    return true;
+                }
+                return false;
             }
 
             // M at every fine vertex of the batch's simplices, into the cache. Almost every
@@ -367,14 +402,9 @@ namespace ompl_infeas::tracing
                         if (!crosses(f0, f1))
                             continue;
                         FineCrossing<N> x{};
-                        x.key = coxeter::packEdgeKeyOrThrow<N>(
-                            coxeter::Edge<N>{vertices[e.from], toFineMask<N>(e.mask, c.order)});
-                        double x0[N], x1[N];
-                        coxeter::cartesian<N>(map_, vertices[e.from], x0);
-                        coxeter::cartesian<N>(map_, vertices[e.to], x1);
-                        crossingPoint<N>(x0, x1, f0, f1, x.point);
-                        x.outsideBox = bounds_.reachesOutside(x0, x1);
-                        x.beyondMargin = bounds_.beyondMargin(x0, x1);
+                        const coxeter::Edge<N> edge{vertices[e.from], toFineMask<N>(e.mask, c.order)};
+                        if (!fineCrossing<N>(map_, bounds_, vertices[e.from], vertices[e.to], edge.mask, f0, f1, x))
+                            coxeter::packEdgeKeyOrThrow<N>(edge);  // names the coordinate out of range
                         found.push_back(x);
                     }
                 }

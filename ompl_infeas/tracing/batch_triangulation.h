@@ -2,7 +2,11 @@
 #define OMPL_INFEAS_TRACING_BATCH_TRIANGULATION_H
 
 #include <cstddef>
+#include <cstdint>
 #include <functional>
+#include <vector>
+
+#include "ompl_infeas/tracing/fine_crossing_batch.h"
 
 #include "ompl_infeas/tracing/manifold_tracer.h"
 
@@ -27,12 +31,22 @@ namespace ompl_infeas::tracing
         /// \e count rows of the function's dimension). Returning true ends the triangulation
         /// early (BatchTriangulation::stoppedEarly): a caller that checks points as they come
         /// stops as soon as it has seen enough free points, since such a surface proves nothing.
-        std::function<bool(const double *points, std::size_t count)> afterBatch;
+        /// \e collides is null, or (with a subdivideBatch that checks points on the device)
+        /// holds one verdict per point (FineCrossingBatch::collides).
+        std::function<bool(const double *points, std::size_t count, const std::uint8_t *collides)> afterBatch;
         /// \brief Evaluates the function at \e count points (row-major) into \e values in one
         /// call, instead of the function's own values() on the worker threads: the CUDA
         /// backend's evaluator, which must return the same values. It may throw; the
         /// triangulation then ends and the exception reaches the caller.
         std::function<void(const double *points, std::size_t count, double *values)> evaluateValues;
+        /// \brief Subdivides \e count coarse simplices (base coordinates and part order, N each,
+        /// row-major) in one call, instead of the CPU's vertex values and template edges: the
+        /// CUDA backend's subdivider (cuda/subdivider.h), which must find the CPU's crossings in
+        /// the CPU's order. It may throw; the triangulation then ends and the exception reaches
+        /// the caller. Takes precedence over evaluateValues.
+        std::function<void(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
+                           FineCrossingBatch &out)>
+            subdivideBatch;
     };
 
     /// \brief Counts of what batch triangulation did.

@@ -117,7 +117,7 @@ namespace ompl_infeas::tracing
               , map_(triangulation.latticeMap<N>())
               , options_(options)
               , threads_(resolveThreadCount(options.threads))
-              , bounds_(bounds, map_)
+              , bounds_(BoundsTest<N>::make(bounds.lower, bounds.upper, map_))
             {
             }
 

@@ -1,0 +1,119 @@
+// Batch triangulation with the fine stage on the CPU (all threads) and on the GPU
+// (cuda::DeviceSubdivider), side by side in one run on the same planner-shaped surfaces; the
+// two edge sets and point sets are compared and must be equal.
+//   subdivide_bench [--quick]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <random>
+#include <thread>
+#include <vector>
+
+#include "bench_timing.h"
+#include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/subdivider.h"
+#include "ompl_infeas/cuda/subdivision_geometry.h"
+#include "ompl_infeas/manifold/implicit_function.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
+
+using namespace ompl_infeas;
+
+namespace
+{
+    // A closed surface around the centre with \e count support vectors, as a trained manifold has:
+    // a bump of four centres plus small random terms all over the cube.
+    manifold::RbfFunction surface(int n, int count, std::mt19937 &rng)
+    {
+        std::uniform_real_distribution<double> u(0.0, 1.0), jitter(-0.04, 0.04), small(-0.02, 0.02);
+        Eigen::MatrixXd sv(count, n);
+        Eigen::VectorXd coefficients(count);
+        for (int s = 0; s < count; ++s)
+        {
+            for (int i = 0; i < n; ++i)
+                sv(s, i) = s < 4 ? 0.5 + jitter(rng) : u(rng);
+            coefficients(s) = s < 4 ? 0.8 : small(rng);
+        }
+        return manifold::RbfFunction(sv, coefficients, 6.0, -0.9);
+    }
+
+    Eigen::MatrixXd seedOn(const manifold::RbfFunction &f, int n)
+    {
+        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.5);
+        double lo = 0.5, hi = 1.0;
+        for (int i = 0; i < 80; ++i)
+        {
+            q(0) = 0.5 * (lo + hi);
+            (f.value(q) > 0.0 ? lo : hi) = q(0);
+        }
+        q(0) = lo;
+        return q.transpose();
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    std::setvbuf(stdout, nullptr, _IOLBF, 0);
+    if (!cuda::available())
+    {
+        std::printf("no usable CUDA device (%s): nothing to compare\n", cuda::queryDevices().whyNone.c_str());
+        return 0;
+    }
+    struct Case
+    {
+        int n, k;
+        double lambda;
+    };
+    const std::vector<Case> cases = quick ? std::vector<Case>{{3, 4, 0.05}}
+                                          : std::vector<Case>{{3, 4, 0.01}, {4, 4, 0.03}, {5, 4, 0.06}, {6, 3, 0.12}};
+    const int supportVectors = quick ? 50 : 500, repeats = quick ? 1 : 3;
+    const unsigned threads = std::max(1u, std::thread::hardware_concurrency());
+    std::printf("%3s %2s %7s %10s | %12s %12s %12s | %8s %8s\n", "N", "k", "lambda", "fine edges", "CPU edges/s",
+                "GPU edges/s", "GPU kernel/s", "speed-up", "equal");
+    int failures = 0;
+    for (const Case &c : cases)
+    {
+        std::mt19937 rng(17 + c.n);
+        const manifold::RbfFunction f = surface(c.n, supportVectors, rng);
+        const auto fine = coxeter::CoxeterTriangulation::coxeter(c.n, c.lambda, Eigen::VectorXd::Constant(c.n, 0.0031));
+        const tracing::BoundsBox box{Eigen::VectorXd::Zero(c.n), Eigen::VectorXd::Ones(c.n)};
+        const Eigen::MatrixXd seeds = seedOn(f, c.n);
+        tracing::BatchOptions cpuOptions;
+        cpuOptions.k = c.k;
+        cpuOptions.batchSize = 256;  // the planner's CPU batches
+        cpuOptions.threads = threads;
+        tracing::BatchTriangulation cpu;
+        const double cpuSeconds = bench_timing::medianSeconds(
+            repeats, [&] { cpu = tracing::batchTriangulate(f, fine, seeds, box, {}, cpuOptions); });
+
+        cuda::DeviceSubdivider gpu(f.view(), cuda::subdivisionGeometry(fine, c.k, box));
+        double kernelMs = 0.0;
+        tracing::BatchOptions gpuOptions = cpuOptions;
+        gpuOptions.batchSize = 4096;  // the planner's GPU batches
+        gpuOptions.subdivideBatch = [&](const std::int32_t *b, const std::uint8_t *o, std::size_t count,
+                                        tracing::FineCrossingBatch &out) {
+            gpu.subdivide(b, o, count, out);
+            kernelMs += gpu.lastKernelMilliseconds();
+        };
+        tracing::BatchTriangulation traced;
+        std::vector<double> kernels;
+        const double gpuSeconds = bench_timing::medianSeconds(repeats, [&] {
+            kernelMs = 0.0;
+            traced = tracing::batchTriangulate(f, fine, seeds, box, {}, gpuOptions);
+            kernels.push_back(kernelMs);
+        });
+        std::sort(kernels.begin() + 1, kernels.end());  // the first is the warm-up
+        const double kernelSeconds = kernels[1 + (kernels.size() - 1) / 2] / 1000.0;
+        const bool equal = traced.fine.edges == cpu.fine.edges && traced.fine.points == cpu.fine.points;
+        failures += equal ? 0 : 1;
+        const double edges = static_cast<double>(cpu.fine.edges.size());
+        std::printf("%3d %2d %7.3f %10zu | %12.3e %12.3e %12.3e | %7.1fx %8s\n", c.n, c.k, c.lambda,
+                    cpu.fine.edges.size(), edges / cpuSeconds, edges / gpuSeconds, edges / kernelSeconds,
+                    cpuSeconds / gpuSeconds, equal ? "yes" : "NO");
+    }
+    std::printf("CPU: %u threads; GPU edges/s: the whole batch triangulation with the fine stage on the device "
+                "(the coarse trace stays on the CPU); GPU kernel/s: fine edges over the subdivision kernels' time\n",
+                threads);
+    return failures == 0 ? 0 : 1;
+}
