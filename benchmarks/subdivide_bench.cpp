@@ -16,6 +16,7 @@
 #include "ompl_infeas/cuda/subdivision_geometry.h"
 #include "ompl_infeas/manifold/implicit_function.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
+#include "surface_seed.h"
 
 using namespace ompl_infeas;
 
@@ -35,19 +36,6 @@ namespace
             coefficients(s) = s < 4 ? 0.8 : small(rng);
         }
         return manifold::RbfFunction(sv, coefficients, 6.0, -0.9);
-    }
-
-    Eigen::MatrixXd seedOn(const manifold::RbfFunction &f, int n)
-    {
-        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.5);
-        double lo = 0.5, hi = 1.0;
-        for (int i = 0; i < 80; ++i)
-        {
-            q(0) = 0.5 * (lo + hi);
-            (f.value(q) > 0.0 ? lo : hi) = q(0);
-        }
-        q(0) = lo;
-        return q.transpose();
     }
 }  // namespace
 
@@ -78,7 +66,7 @@ int main(int argc, char **argv)
         const manifold::RbfFunction f = surface(c.n, supportVectors, rng);
         const auto fine = coxeter::CoxeterTriangulation::coxeter(c.n, c.lambda, Eigen::VectorXd::Constant(c.n, 0.0031));
         const tracing::BoundsBox box{Eigen::VectorXd::Zero(c.n), Eigen::VectorXd::Ones(c.n)};
-        const Eigen::MatrixXd seeds = seedOn(f, c.n);
+        const Eigen::MatrixXd seeds = test_support::seedAlongFirstAxis(f, c.n);
         tracing::BatchOptions cpuOptions;
         cpuOptions.k = c.k;
         cpuOptions.batchSize = 256;  // the planner's CPU batches

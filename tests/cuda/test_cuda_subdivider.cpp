@@ -18,6 +18,7 @@
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/scene/scene.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
+#include "surface_seed.h"
 #include "random_rbf.h"
 
 using namespace ompl_infeas;
@@ -46,20 +47,6 @@ namespace
         return manifold::RbfFunction(sv, coefficients, 6.0, -0.9);
     }
 
-    // A point on the surface along the first axis from the bump's centre (bisection).
-    Eigen::MatrixXd seedOn(const manifold::RbfFunction &f, int n)
-    {
-        Eigen::VectorXd q = Eigen::VectorXd::Constant(n, 0.5);
-        double lo = 0.5, hi = 1.0;
-        for (int i = 0; i < 80; ++i)
-        {
-            q(0) = 0.5 * (lo + hi);
-            (f.value(q) > 0.0 ? lo : hi) = q(0);
-        }
-        q(0) = lo;
-        return q.transpose();
-    }
-
     bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
     {
         return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
@@ -85,7 +72,7 @@ TEST_CASE("the GPU subdivision finds the CPU's fine edges and points, bit for bi
         // The bounds cut the surface on one side, so that the bounds flags are exercised too.
         tracing::BoundsBox box{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
         box.upper(n - 1) = 0.55;
-        const Eigen::MatrixXd seeds = seedOn(f, n);
+        const Eigen::MatrixXd seeds = test_support::seedAlongFirstAxis(f, n);
         tracing::BatchOptions options;
         options.k = ks[n];
         options.batchSize = 512;
@@ -149,7 +136,7 @@ TEST_CASE("the fused check on the device gives the CPU checker's verdicts for ev
         const double lambdas[] = {0.0, 0.0, 0.01, 0.03, 0.07, 0.12, 0.2, 0.3};
         const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambdas[n], Eigen::VectorXd::Constant(n, 0.004));
         tracing::BoundsBox box{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
-        const Eigen::MatrixXd seeds = seedOn(f, n);
+        const Eigen::MatrixXd seeds = test_support::seedAlongFirstAxis(f, n);
         cuda::DeviceSubdivider gpu(f.view(), cuda::subdivisionGeometry(fine, 2, box));
         cuda::DeviceCollisionChecker checker(*scene);
         gpu.checkPointsWith(&checker, lower.data(), width.data());
