@@ -30,6 +30,12 @@ namespace ompl_infeas::learning
         /// every outer one; false without inner samples, true without outer ones.
         bool nearerToInner(const std::vector<double> &q) const;
 
+        /// \brief The \e quantile (in [0, 1]) of the distances from the inner free samples
+        /// (at most \e probes of them, evenly spread) to the nearest outer one: the width of the
+        /// obstacle band between the classes where it is thinnest, for a kernel width that can
+        /// bend inside it. +inf when either class is empty.
+        double gapQuantile(double quantile, std::size_t probes = 512) const;
+
     private:
         UnitCloud inner_, outer_;
         Eigen::VectorXd lower_, width_;

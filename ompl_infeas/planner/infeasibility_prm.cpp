@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/base/spaces/RealVectorStateSpace.h>
@@ -69,6 +70,9 @@ namespace ompl_infeas
         constexpr double maxGammaBoost = 4096.0;
         constexpr std::size_t maxFreeMilestones = 2000, maxManifoldCollisions = 20000;
         constexpr double minAutoLambda = 0.002, maxAutoLambda = 0.05;
+        // svm_gamma_rule = gap: the quantile of the inner-to-outer free gaps, and the clamp of
+        // the kernel's half-value width (unit cube) it gives.
+        constexpr double gapQuantile = 0.25, minGapKernelWidth = 0.002, maxGapKernelWidth = 0.5;
     }  // namespace
 
     struct InfeasibilityPRM::Cycle
@@ -88,6 +92,8 @@ namespace ompl_infeas
                           "1:1:32");
         declareParam<double>("svm_gamma", this, &InfeasibilityPRM::setSvmGamma, &InfeasibilityPRM::getSvmGamma,
                              "0.:1.:10000.");
+        declareParam<std::string>("svm_gamma_rule", this, &InfeasibilityPRM::setSvmGammaRule,
+                                  &InfeasibilityPRM::getSvmGammaRule);
         declareParam<double>("svm_c", this, &InfeasibilityPRM::setSvmC, &InfeasibilityPRM::getSvmC, "0.01:1.:1e9");
         declareParam<int>("seeds_per_cycle", this, &InfeasibilityPRM::setSeedsPerCycle,
                           &InfeasibilityPRM::getSeedsPerCycle, "1:1:10000");
@@ -168,6 +174,7 @@ namespace ompl_infeas
         cycles_ = 0;
         gammaBoost_ = 1.0;
         supportVectors_ = tracedEdges_ = freePoints_ = innerMilestones_ = 0;
+        lastGamma_ = 0.0;
         innerSide_.clear();
         timeRoadmap_ = timeLearn_ = timeSeeds_ = timeTriangulate_ = timeCheck_ = timeToProof_ = 0;
     }
@@ -276,15 +283,18 @@ namespace ompl_infeas
         const auto invalid = recorder_->invalidStates();
         auto t = Clock::now();  // labelling and thinning count as learning
         std::size_t sampledOuter = 0;  // the colliding manifold points go last
+        std::optional<learning::NearestFreeClass> freeClass;  // the free samples only
+        if (collidingLabels_ == "nearest" || svmGammaRule_ == "gap")
+            freeClass.emplace(inner, outer, cycle.lower, cycle.width);
+        const double freeGap = svmGammaRule_ == "gap" ? freeClass->gapQuantile(gapQuantile) : 0.0;
         if (collidingLabels_ == "nearest")
         {
             // Each colliding sample joins the class of its nearest free sample (medial_labels.h).
-            const learning::NearestFreeClass freeClass(inner, outer, cycle.lower, cycle.width);
             for (const std::vector<double> &q : invalid)
-                (freeClass.nearerToInner(q) ? inner : outer).push_back(q);
+                (freeClass->nearerToInner(q) ? inner : outer).push_back(q);
             sampledOuter = outer.size();
             for (const std::vector<double> &q : manifoldCollisions_)
-                (freeClass.nearerToInner(q) ? inner : outer).push_back(q);
+                (freeClass->nearerToInner(q) ? inner : outer).push_back(q);
         }
         else
         {
@@ -302,6 +312,13 @@ namespace ompl_infeas
             learning::selectTrainingSet(inner, outer, cycle.lower, cycle.width, caps, sampledOuter);
         learning::SvmOptions svm;
         svm.gamma = svmGamma_;
+        if (svmGamma_ <= 0.0 && svmGammaRule_ == "gap" && std::isfinite(freeGap) && freeGap > 0.0)
+        {
+            // Half the band's width at its thinnest quarter as the kernel's half-value width:
+            // the surface can then bend inside the band (docs/planner.md, "Thin pockets").
+            const double halfWidth = std::clamp(0.5 * freeGap, minGapKernelWidth, maxGapKernelWidth);
+            svm.gamma = gammaBoost_ * std::log(2.0) / (halfWidth * halfWidth);
+        }
         svm.gammaFactor = gammaBoost_;
         svm.C = svmC_;
         svm.shouldStop = [&ptc] { return ptc(); };
@@ -315,6 +332,7 @@ namespace ompl_infeas
         if (learned.stopped)
             return false;
         supportVectors_ = static_cast<std::size_t>(learned.function.supportVectorCount());
+        lastGamma_ = learned.gamma;
         const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
         const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
         const double mStart = learned.function.value(startUnit), mGoal = learned.function.value(goalUnit);
@@ -607,6 +625,18 @@ namespace ompl_infeas
         return valid;
     }
 
+    void InfeasibilityPRM::setSvmGammaRule(const std::string &rule)
+    {
+        if (rule != "scale" && rule != "gap")
+            throw ompl::Exception(getName(), "svm_gamma_rule must be 'scale' or 'gap', got '" + rule + "'");
+        svmGammaRule_ = rule;
+    }
+
+    std::string InfeasibilityPRM::getSvmGammaRule() const
+    {
+        return svmGammaRule_;
+    }
+
     void InfeasibilityPRM::setSvmWarmStart(bool warm)
     {
         svmWarmStart_ = warm;
@@ -645,6 +675,7 @@ namespace ompl_infeas
         r.supportVectors = supportVectors_;
         r.innerSide = innerSide_;
         r.innerMilestones = innerMilestones_;
+        r.gamma = lastGamma_;
         r.tracedEdges = tracedEdges_;
         r.freePoints = freePoints_;
         r.roadmap = timeRoadmap_;

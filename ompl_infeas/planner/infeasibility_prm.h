@@ -53,6 +53,8 @@ namespace ompl_infeas
         /// component; empty before the first training), and its milestones (before thinning).
         std::string innerSide;
         std::size_t innerMilestones{0};
+        /// \brief The kernel width gamma of the last training (unit-cube coordinates).
+        double gamma{0};
         double roadmap{0}, learn{0}, seeds{0}, triangulate{0}, check{0};
         /// \brief How the cycle ended: "no classes yet", "start and goal on one side", "no seeds",
         /// "trace cut short", "free points returned", "not separated", "proof", ...
@@ -88,6 +90,12 @@ namespace ompl_infeas
         double getSvmGamma() const;
         void setSvmC(double c);
         double getSvmC() const;
+        /// \brief How the automatic kernel width (svm_gamma = 0) is chosen: "scale" (the default,
+        /// 1 / (n var) of the training rows, raised while start and goal fall on one side) or
+        /// "gap" (the kernel's half-value width is half the 25% quantile of the distances from
+        /// the inner free samples to the nearest outer free sample, raised the same way).
+        void setSvmGammaRule(const std::string &rule);
+        std::string getSvmGammaRule() const;
         /// \brief Start each cycle's SVM training from the previous cycle's multipliers for the
         /// support vectors that are training rows again (default on; the solution meets the same
         /// optimality conditions either way).
@@ -142,6 +150,7 @@ namespace ompl_infeas
         double lambda_{0.01};  // 0: automatic, from the gap between the classes
         int subdivision_{4};
         double svmGamma_{0.0};
+        std::string svmGammaRule_{"scale"};
         double svmC_{1e4};
         int seedsPerCycle_{40};
         double roadmapSlice_{0.25};
@@ -175,6 +184,7 @@ namespace ompl_infeas
         // Statistics of the last solve, for planner data and benchmarks.
         int cycles_{0};
         std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0}, innerMilestones_{0};
+        double lastGamma_{0};
         std::string innerSide_;
         double timeRoadmap_{0}, timeLearn_{0}, timeSeeds_{0}, timeTriangulate_{0}, timeCheck_{0}, timeToProof_{0};
     };

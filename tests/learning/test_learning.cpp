@@ -282,3 +282,21 @@ TEST_CASE("samples near a class lie around its rows at radii from the given rang
     sampling.count = 0;
     CHECK(learning::samplesNearClass(rows, lower, width, sampling).empty());
 }
+
+TEST_CASE("the gap quantile measures the band between the free classes where it is thinnest", "[learning]")
+{
+    // Inner free samples on x in [0, 0.4], outer ones on x in [0.5, 1] (y = 0.5): the gaps run
+    // from 0.1 (the inner samples at the band) to 0.5; a quarter of them are at most 0.2.
+    std::vector<std::vector<double>> inner, outer;
+    for (int k = 0; k <= 40; ++k)
+        inner.push_back({0.01 * k, 0.5});
+    for (int k = 0; k <= 50; ++k)
+        outer.push_back({0.5 + 0.01 * k, 0.5});
+    const Eigen::VectorXd lower = Eigen::Vector2d(0.0, 0.0), width = Eigen::Vector2d(1.0, 1.0);
+    const learning::NearestFreeClass classes(inner, outer, lower, width);
+    CHECK(std::abs(classes.gapQuantile(0.0) - 0.1) < 1e-12);
+    CHECK(std::abs(classes.gapQuantile(1.0) - 0.5) < 1e-12);
+    CHECK(std::abs(classes.gapQuantile(0.25) - 0.2) < 1e-12);
+    const learning::NearestFreeClass noOuter(inner, {}, lower, width);
+    CHECK(std::isinf(noOuter.gapQuantile(0.25)));
+}

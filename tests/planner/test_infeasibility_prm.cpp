@@ -92,6 +92,43 @@ TEST_CASE("colliding_labels is settable by name and rejects other values", "[pla
     CHECK(planner->getCollidingLabels() == "outer");
 }
 
+TEST_CASE("the learning parameters are settable by name and reject bad values", "[planner]")
+{
+    auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    CHECK(planner->getSvmGammaRule() == "scale");
+    CHECK(planner->params().setParam("svm_gamma_rule", "gap"));
+    CHECK(planner->getSvmGammaRule() == "gap");
+    CHECK_THROWS_WITH(planner->setSvmGammaRule("wide"), Catch::Matchers::ContainsSubstring("'scale' or 'gap'"));
+    CHECK(planner->getSvmGammaRule() == "gap");
+    CHECK(planner->getSvmWarmStart());
+    CHECK(planner->params().setParam("svm_warm_start", "0"));
+    CHECK_FALSE(planner->getSvmWarmStart());
+    CHECK(planner->getInnerSamples() == 0);
+    CHECK(planner->params().setParam("inner_samples", "300"));
+    CHECK(planner->getInnerSamples() == 300);
+    CHECK_THROWS_WITH(planner->setInnerSamples(-1), Catch::Matchers::ContainsSubstring("inner_samples must be >= 0"));
+}
+
+TEST_CASE("with inner samples, a cold SVM start and the gap kernel rule the enclosed goal is still proven",
+          "[planner]")
+{
+    // The same scene as the default test, with every opt-in learning setting on: they change
+    // the surfaces proposed, never what a proof must pass (verifyProof).
+    auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+    ompl::RNG::setSeed(2);
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    REQUIRE(planner->params().setParam("colliding_labels", "nearest"));
+    REQUIRE(planner->params().setParam("svm_gamma_rule", "gap"));
+    REQUIRE(planner->params().setParam("svm_warm_start", "0"));
+    REQUIRE(planner->params().setParam("inner_samples", "200"));
+    setup->setPlanner(planner);
+    const ompl::base::PlannerStatus status = setup->solve(60.0);
+    REQUIRE(status == ompl::base::PlannerStatus::INFEASIBLE);
+    REQUIRE(planner->getProof() != nullptr);
+    CHECK(proof::verifyProof(*planner->getProof(), validity(setup)).valid);
+}
+
 TEST_CASE("the point robot's open twin gets a path, never INFEASIBLE", "[planner]")
 {
     for (unsigned seed = 1; seed <= 50; ++seed)
