@@ -1,6 +1,7 @@
 #include "ompl_infeas/learning/smo_solver.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -87,16 +88,25 @@ namespace ompl_infeas::learning
             for (std::size_t s = 0; s < l; ++s)
                 if (a[s] > 0.0)
                     support.push_back(s);
-            // As rebuildInactive does, with the cached rows' float kernel values.
-            parallelFor(l, resolveThreadCount(0), [&](std::size_t begin, std::size_t end, std::size_t) {
-                for (std::size_t t = begin; t < end; ++t)
+            // As rebuildInactive does, with the cached rows' float kernel values. l x |support|
+            // kernel values (tens of millions at 11,000 rows): polled, by the calling thread.
+            std::atomic<bool> stop{false};
+            parallelFor(l, resolveThreadCount(0), [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                for (std::size_t t = begin; t < end && !stop; ++t)
                 {
+                    if (slice == 0 && (t - begin) % 64 == 0 && settings.shouldStop && settings.shouldStop())
+                        stop = true;
                     double sum = 0.0;
                     for (const std::size_t s : support)
                         sum += labels[s] * a[s] * static_cast<double>(kernel.value(s, t));
                     m[t] -= sum;
                 }
             }, 256);
+            if (stop)
+            {
+                solution.stopped = true;
+                return solution;
+            }
         }
 
         // Shrinking: variables at a bound that satisfy their optimality condition with a margin

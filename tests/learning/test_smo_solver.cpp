@@ -183,6 +183,14 @@ TEST_CASE("a warm start from the previous solution converges to the same optimum
     }
     CHECK(agree >= 995);
 
+    // A stop during the warm start's gradient (its longest unpolled stretch otherwise) is seen.
+    learning::SmoSettings stopping = warmSettings;
+    stopping.shouldStop = [] { return true; };
+    const learning::SmoSolution stopped = learning::solveRbfSvm(next, nextLabels, stopping);
+    CHECK(stopped.stopped);
+    CHECK_FALSE(stopped.converged);
+    CHECK(stopped.iterations == 0);
+
     // An infeasible start is refused by name.
     Eigen::VectorXd unbalanced = Eigen::VectorXd::Zero(next.rows());
     unbalanced(0) = 1.0;
