@@ -95,36 +95,6 @@ namespace ompl_infeas::tracing
             v.erase(std::unique(v.begin(), v.end()), v.end());
         }
 
-        // The distinct N-simplex cofaces of the coarse edges, sorted (empty if stopped).
-        template <int N>
-        std::vector<CoarseSimplex<N>> coarseSimplices(const std::vector<EdgeKey> &edges, unsigned threads,
-                                                      const std::function<bool()> &shouldStop)
-        {
-            std::vector<std::vector<CoarseSimplex<N>>> parts(threads);
-            std::atomic<bool> stopped{false};
-            parallelFor(edges.size(), threads, [&](std::size_t begin, std::size_t end, std::size_t slice) {
-                auto &out = parts[slice];
-                for (std::size_t e = begin; e < end; ++e)
-                {
-                    if (((e - begin) & 255) == 0 && shouldStop && shouldStop())
-                        stopped = true;
-                    if (stopped)
-                        return;
-                    coxeter::forEachFullCoface<N>(coxeter::unpackEdgeKey<N>(edges[e]), [&](const coxeter::Simplex<N> &s) {
-                        out.push_back(fromSimplex<N>(s));
-                    });
-                }
-                sortUnique(out);
-            });
-            if (stopped)
-                return {};
-            std::vector<CoarseSimplex<N>> all;
-            for (auto &p : parts)
-                all.insert(all.end(), p.begin(), p.end());
-            sortUnique(all);
-            return all;
-        }
-
         template <int N>
         class BatchRun
         {
@@ -143,20 +113,53 @@ namespace ompl_infeas::tracing
 
             void run(const TracedManifold &coarse, const Eigen::MatrixXd &seeds, BatchTriangulation &out)
             {
-                std::vector<CoarseSimplex<N>> round = coarseSimplices<N>(coarse.edges, threads_, shouldStop_);
-                // The seeds' own coarse simplices too: a surface piece smaller than a coarse
-                // simplex (a pocket around one sample) crosses no coarse edge, but a seed on it
-                // names the simplex that holds it, and closure grows it from there.
-                const std::size_t fromEdges = round.size();
-                addSeedSimplices(seeds, round);
-                if (round.size() != fromEdges)
-                    sortUnique(round);
-                if (shouldStop_ && shouldStop_())
-                    out.fine.truncated = true;
                 out.statistics.coarseEdges = coarse.edges.size();
                 out.statistics.templateEdges = local_.edges.size();
                 out.fine.dimension = N;
-                for (;;)
+                if (shouldStop_ && shouldStop_())
+                    out.fine.truncated = true;
+                // The first round streams: the N-simplex cofaces of the coarse edges, in edge
+                // order, each subdivided in the batch it first appears in. A 6-D coarse trace
+                // has millions of cofaces, and collecting and sorting them all first took
+                // seconds the termination condition could not interrupt; streamed, the stop is
+                // polled every few edges, and the order is the same for any thread count.
+                std::vector<CoarseSimplex<N>> pending;
+                const std::size_t batchSize = std::max<std::size_t>(1, options_.batchSize);
+                auto take = [&](const coxeter::Simplex<N> &s) {
+                    const CoarseSimplex<N> c = fromSimplex<N>(s);
+                    if (processed_.insert(c, 1))
+                        pending.push_back(c);
+                };
+                for (std::size_t e = 0; e < coarse.edges.size() && !out.fine.truncated; ++e)
+                {
+                    if ((e & 15) == 0 && stopped(out))
+                        break;
+                    coxeter::forEachFullCoface<N>(coxeter::unpackEdgeKey<N>(coarse.edges[e]), take);
+                    if (pending.size() >= batchSize)
+                    {
+                        subdivide(pending, out);
+                        pending.clear();
+                    }
+                }
+                // The seeds' own coarse simplices too: a surface piece smaller than a coarse
+                // simplex (a pocket around one sample) crosses no coarse edge, but a seed on it
+                // names the simplex that holds it, and closure grows it from there.
+                if (!out.fine.truncated)
+                {
+                    addSeedSimplices(seeds, take);
+                    subdivide(pending, out);
+                }
+                std::vector<CoarseSimplex<N>> round;
+                if (options_.closeSurface && !out.fine.truncated)
+                {
+                    round = uncovered(out.fine.edges, 0);
+                    if (!round.empty())
+                    {
+                        ++out.statistics.closureRounds;
+                        out.statistics.closureSimplices += round.size();
+                    }
+                }
+                while (!round.empty())
                 {
                     if (stopped(out))
                         break;
@@ -164,7 +167,7 @@ namespace ompl_infeas::tracing
                         processed_.insert(c, 1);
                     const std::size_t firstNew = out.fine.edges.size();
                     subdivide(round, out);
-                    if (!options_.closeSurface)
+                    if (out.fine.truncated)
                         break;
                     round = uncovered(out.fine.edges, firstNew);
                     if (round.empty())
@@ -192,7 +195,8 @@ namespace ompl_infeas::tracing
                 return out.fine.truncated;
             }
 
-            void addSeedSimplices(const Eigen::MatrixXd &seeds, std::vector<CoarseSimplex<N>> &round) const
+            template <class Take>
+            void addSeedSimplices(const Eigen::MatrixXd &seeds, Take &take) const
             {
                 const coxeter::LatticeMap<N> coarse = coarsenMap(map_, options_.k);
                 for (Eigen::Index r = 0; r < seeds.rows(); ++r)
@@ -207,9 +211,7 @@ namespace ompl_infeas::tracing
                     coxeter::Simplex<N> located{};
                     if (!inside || !coxeter::locate<N>(coarse, p, located))
                         continue;
-                    coxeter::forEachFullCoface<N>(located, [&](const coxeter::Simplex<N> &c) {
-                        round.push_back(fromSimplex<N>(c));
-                    });
+                    coxeter::forEachFullCoface<N>(located, take);
                 }
             }
 

@@ -317,8 +317,13 @@ namespace ompl_infeas::tracing
                 if (stopped_)
                     return {};  // partial: the trace is cut short and discarded
                 tested_.reserve(tested_.size() + candidates.size());
-                for (const EdgeKey &k : candidates)
-                    tested_.insert(k, 1);
+                // Serial, and millions of keys in a 6-D level: polled like the parallel stages.
+                for (std::size_t c = 0; c < candidates.size(); ++c)
+                {
+                    if (stopRequested(c))
+                        return {};
+                    tested_.insert(candidates[c], 1);
+                }
                 result_.statistics.edgesTested += candidates.size();
 
                 std::vector<EdgeKey> frontier;
