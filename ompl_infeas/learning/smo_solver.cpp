@@ -119,6 +119,7 @@ namespace ompl_infeas::learning
         std::size_t untilShrink = shrinkEvery;
         std::uint64_t generation = 0;  // changes when the active set grows (cached rows go stale)
 
+        // Returns false when stopped: rows x support kernel values, polled like the warm start.
         auto rebuildInactive = [&] {
             std::vector<char> isActive(l, 0);
             for (const std::size_t t : active)
@@ -127,10 +128,13 @@ namespace ompl_infeas::learning
             for (std::size_t s = 0; s < l; ++s)
                 if (a[s] > 0.0)
                     support.push_back(s);
+            std::size_t rebuilt = 0;
             for (std::size_t t = 0; t < l; ++t)
             {
                 if (isActive[t])
                     continue;
+                if ((++rebuilt & 63) == 0 && settings.shouldStop && settings.shouldStop())
+                    return false;
                 double sum = 0.0;
                 for (const std::size_t s : support)
                     sum += labels[s] * a[s] * static_cast<double>(kernel.value(s, t));
@@ -140,6 +144,7 @@ namespace ompl_infeas::learning
             for (std::size_t t = 0; t < l; ++t)
                 active[t] = t;
             ++generation;
+            return true;
         };
 
         // Set membership per variable, updated for the two variables that move.
@@ -209,7 +214,11 @@ namespace ompl_infeas::learning
             {
                 if (active.size() < l)
                 {
-                    rebuildInactive();
+                    if (!rebuildInactive())
+                    {
+                        solution.stopped = true;
+                        break;
+                    }
                     untilShrink = shrinkEvery;
                     continue;  // optimal on the active set: check every variable again
                 }
@@ -261,8 +270,8 @@ namespace ompl_infeas::learning
             chosen = true;
             ++solution.iterations;
         }
-        if (!solution.converged && active.size() < l)
-            rebuildInactive();
+        if (!solution.converged && !solution.stopped && active.size() < l && !rebuildInactive())
+            solution.stopped = true;
 
         // Bias: m_t for every free variable at the optimum; their mean is the stable estimate.
         // With none free, any value between the bounds the two sets give is optimal.
