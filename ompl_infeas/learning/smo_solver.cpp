@@ -81,32 +81,35 @@ namespace ompl_infeas::learning
         std::vector<double> m(l);  // m_t = -y_t G_t with G = Qa - 1; a = 0 gives m_t = y_t
         for (std::size_t t = 0; t < l; ++t)
             m[t] = labels[t];
-        if (warm)
-        {
-            // m_t = y_t - sum_s y_s a_s K_st over the start's support, in double.
+        // m_t = y_t - sum_s y_s a_s K_st, over the current support, for the rows where stale(t),
+        // with the cached rows' float kernel values, on all threads. Rows x support kernel
+        // values (tens of millions at 11,000 rows), so the calling thread polls; false when
+        // stopped (m is then partly stale and the solve ends stopped).
+        auto recomputeM = [&](auto &&stale) {
             std::vector<std::size_t> support;
             for (std::size_t s = 0; s < l; ++s)
                 if (a[s] > 0.0)
                     support.push_back(s);
-            // As rebuildInactive does, with the cached rows' float kernel values. l x |support|
-            // kernel values (tens of millions at 11,000 rows): polled, by the calling thread.
             std::atomic<bool> stop{false};
             parallelFor(l, resolveThreadCount(0), [&](std::size_t begin, std::size_t end, std::size_t slice) {
                 for (std::size_t t = begin; t < end && !stop; ++t)
                 {
                     if (slice == 0 && (t - begin) % 64 == 0 && settings.shouldStop && settings.shouldStop())
                         stop = true;
+                    if (!stale(t))
+                        continue;
                     double sum = 0.0;
                     for (const std::size_t s : support)
                         sum += labels[s] * a[s] * static_cast<double>(kernel.value(s, t));
-                    m[t] -= sum;
+                    m[t] = labels[t] - sum;
                 }
             }, 256);
-            if (stop)
-            {
-                solution.stopped = true;
-                return solution;
-            }
+            return !stop;
+        };
+        if (warm && !recomputeM([](std::size_t) { return true; }))
+        {
+            solution.stopped = true;
+            return solution;
         }
 
         // Shrinking: variables at a bound that satisfy their optimality condition with a margin
@@ -119,27 +122,13 @@ namespace ompl_infeas::learning
         std::size_t untilShrink = shrinkEvery;
         std::uint64_t generation = 0;  // changes when the active set grows (cached rows go stale)
 
-        // Returns false when stopped: rows x support kernel values, polled like the warm start.
+        // Returns false when stopped (recomputeM).
         auto rebuildInactive = [&] {
             std::vector<char> isActive(l, 0);
             for (const std::size_t t : active)
                 isActive[t] = 1;
-            std::vector<std::size_t> support;
-            for (std::size_t s = 0; s < l; ++s)
-                if (a[s] > 0.0)
-                    support.push_back(s);
-            std::size_t rebuilt = 0;
-            for (std::size_t t = 0; t < l; ++t)
-            {
-                if (isActive[t])
-                    continue;
-                if ((++rebuilt & 63) == 0 && settings.shouldStop && settings.shouldStop())
-                    return false;
-                double sum = 0.0;
-                for (const std::size_t s : support)
-                    sum += labels[s] * a[s] * static_cast<double>(kernel.value(s, t));
-                m[t] = labels[t] - sum;
-            }
+            if (!recomputeM([&isActive](std::size_t t) { return isActive[t] == 0; }))
+                return false;
             active.resize(l);
             for (std::size_t t = 0; t < l; ++t)
                 active[t] = t;
