@@ -246,27 +246,41 @@ namespace ompl_infeas::tracing
                         4);
                     out.statistics.fineEdgesTested += (last - first) * local_.edges.size();
                     const std::size_t before = out.fine.edges.size();
-                    // Edges on faces shared by two coarse simplices come twice, with equal points.
                     for (const auto &slice : found)
                         for (const FineCrossing<N> &x : slice)
-                            if (kept_.insert(x.key, x.beyondMargin ? 2 : 1))
-                            {
-                                out.fine.edges.push_back(x.key);
-                                out.fine.points.insert(out.fine.points.end(), x.point, x.point + N);
-                                out.fine.leavesBounds = out.fine.leavesBounds || x.outsideBox;
-                                if (x.beyondMargin)
-                                    ++out.fine.statistics.edgesBeyondBounds;
-                            }
-                    const std::size_t added = out.fine.edges.size() - before;
-                    if (options_.afterBatch && added > 0 &&
-                        options_.afterBatch(out.fine.points.data() + before * N, added, nullptr))
-                    {
-                        out.stoppedEarly = true;
-                        out.fine.truncated = true;
+                            keep(x.key, x.point, x.outsideBox, x.beyondMargin, out);
+                    if (handBack(before, nullptr, out))
                         return;
-                    }
                 }
                 out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
+            }
+
+            // Keeps a crossing unless an earlier one had its key: edges on faces shared by two
+            // coarse simplices come twice, with equal points. True when kept.
+            bool keep(const EdgeKey &key, const double *point, bool outsideBox, bool beyondMargin,
+                      BatchTriangulation &out)
+            {
+                if (!kept_.insert(key, beyondMargin ? 2 : 1))
+                    return false;
+                out.fine.edges.push_back(key);
+                out.fine.points.insert(out.fine.points.end(), point, point + N);
+                out.fine.leavesBounds = out.fine.leavesBounds || outsideBox;
+                if (beyondMargin)
+                    ++out.fine.statistics.edgesBeyondBounds;
+                return true;
+            }
+
+            // Hands the crossings kept from index \e before on (with their verdicts, if any) to
+            // afterBatch; true when it ends the run.
+            bool handBack(std::size_t before, const std::uint8_t *collides, BatchTriangulation &out)
+            {
+                const std::size_t added = out.fine.edges.size() - before;
+                if (!options_.afterBatch || added == 0 ||
+                    !options_.afterBatch(out.fine.points.data() + before * N, added, collides))
+                    return false;
+                out.stoppedEarly = true;
+                out.fine.truncated = true;
+                return true;
             }
 
             // The device's crossings of simplices [first, last), kept as the CPU's are; true when
@@ -291,29 +305,12 @@ namespace ompl_infeas::tracing
                 const bool checked = batch.collides.size() == batch.keys.size() && !batch.keys.empty();
                 std::vector<std::uint8_t> collides;
                 for (std::size_t x = 0; x < batch.keys.size(); ++x)
-                {
-                    const bool beyond = (batch.flags[x] & 2u) != 0;
-                    if (!kept_.insert(batch.keys[x], beyond ? 2 : 1))
-                        continue;
-                    if (checked)
+                    if (keep(batch.keys[x], batch.points.data() + x * N, (batch.flags[x] & 1u) != 0,
+                             (batch.flags[x] & 2u) != 0, out) &&
+                        checked)
                         collides.push_back(batch.collides[x]);
-                    out.fine.edges.push_back(batch.keys[x]);
-                    out.fine.points.insert(out.fine.points.end(), batch.points.begin() + static_cast<std::ptrdiff_t>(x * N),
-                                           batch.points.begin() + static_cast<std::ptrdiff_t>((x + 1) * N));
-                    out.fine.leavesBounds = out.fine.leavesBounds || (batch.flags[x] & 1u) != 0;
-                    if (beyond)
-                        ++out.fine.statistics.edgesBeyondBounds;
-                }
                 out.fine.statistics.edgesTested = out.statistics.fineEdgesTested;
-                const std::size_t added = out.fine.edges.size() - before;
-                if (options_.afterBatch && added > 0 &&
-                    options_.afterBatch(out.fine.points.data() + before * N, added, checked ? collides.data() : nullptr))
-                {
-                    out.stoppedEarly = true;
-                    out.fine.truncated = true;
-                    return true;
-                }
-                return false;
+                return handBack(before, checked ? collides.data() : nullptr, out);
             }
 
             // M at every fine vertex of the batch's simplices, into the cache. Almost every
