@@ -473,24 +473,8 @@ namespace ompl_infeas
         // Free points go into the roadmap on the solve thread, between PRM slices; the invalid
         // ones join the outer class of the next training.
         const auto t2 = Clock::now();
-        ob::State *state = si_->allocState();
-        double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (const std::vector<double> &q : freeFound)
-        {
-            // Each milestone is connected by PRM (motion checks at the scene's fine step): 2,000
-            // of them in 6-D took seconds, so the termination condition is polled here too.
-            if (ptc())
-                break;
-            std::copy(q.begin(), q.end(), values);
-            prm_->addFreeMilestone(state);
-        }
-        si_->freeState(state);
-        for (std::vector<double> &q : invalidFound)
-        {
-            if (manifoldCollisions_.size() >= maxManifoldCollisions)
-                break;
-            manifoldCollisions_.push_back(std::move(q));
-        }
+        addMilestones(freeFound, ptc);
+        keepCollisions(invalidFound);
         timeCheck_ += since(t2);
         freePoints_ += freeFound.size();
         if (!freeFound.empty())
@@ -561,19 +545,38 @@ namespace ompl_infeas
             }
         const std::vector<std::uint8_t> valid = checkPoints(unit.data(), flat.data(), configurations.size(),
                                                             resolveThreadCount(static_cast<unsigned>(threads_)));
+        std::vector<std::vector<double>> free, colliding;
+        for (std::size_t k = 0; k < configurations.size(); ++k)
+            (valid[k] != 0 ? free : colliding).push_back(configurations[k]);
+        addMilestones(free, ptc);
+        keepCollisions(colliding);
+    }
+
+    void InfeasibilityPRM::addMilestones(const std::vector<std::vector<double>> &free,
+                                         const ob::PlannerTerminationCondition &ptc)
+    {
         ob::State *state = si_->allocState();
         double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
-        for (std::size_t k = 0; k < configurations.size() && !ptc(); ++k)
+        for (const std::vector<double> &q : free)
         {
-            if (valid[k] != 0)
-            {
-                std::copy(configurations[k].begin(), configurations[k].end(), values);
-                prm_->addFreeMilestone(state);
-            }
-            else if (manifoldCollisions_.size() < maxManifoldCollisions)
-                manifoldCollisions_.push_back(configurations[k]);
+            // Each milestone is connected by PRM (motion checks at the scene's fine step): 2,000
+            // of them in 6-D took seconds, so the termination condition is polled here too.
+            if (ptc())
+                break;
+            std::copy(q.begin(), q.end(), values);
+            prm_->addFreeMilestone(state);
         }
         si_->freeState(state);
+    }
+
+    void InfeasibilityPRM::keepCollisions(std::vector<std::vector<double>> &colliding)
+    {
+        for (std::vector<double> &q : colliding)
+        {
+            if (manifoldCollisions_.size() >= maxManifoldCollisions)
+                break;
+            manifoldCollisions_.push_back(std::move(q));
+        }
     }
 
     std::vector<std::uint8_t> InfeasibilityPRM::checkPoints(const double *unitPoints, const double *configurations,

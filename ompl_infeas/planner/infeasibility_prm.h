@@ -140,6 +140,11 @@ namespace ompl_infeas
         bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
         void report() const;
         bool validConfiguration(const double *q) const;
+        // Free configurations become PRM milestones (polling ptc), colliding ones the colliding
+        // samples of the next trainings (up to the cap; moved from).
+        void addMilestones(const std::vector<std::vector<double>> &free,
+                           const ompl::base::PlannerTerminationCondition &ptc);
+        void keepCollisions(std::vector<std::vector<double>> &colliding);
         // Checks configurations; the free ones become milestones, the others colliding samples.
         void addSamples(const std::vector<std::vector<double>> &configurations, const Cycle &cycle,
                         const ompl::base::PlannerTerminationCondition &ptc);
