@@ -17,6 +17,12 @@ namespace ompl_infeas::cuda
 {
     namespace
     {
+        __device__ std::uint8_t collidesAt(const scene::SceneView<double> &view, const double *lower,
+                                           const double *upper, const double *q, int dimension)
+        {
+            return !scene::insideLimits(lower, upper, q, dimension) || scene::configurationCollides(view, q) ? 1 : 0;
+        }
+
         __global__ void checkConfigurationsKernel(scene::SceneView<double> view, const double *lower,
                                                   const double *upper, int dimension, const double *configurations,
                                                   std::size_t count, std::uint8_t *collides)
@@ -25,10 +31,8 @@ namespace ompl_infeas::cuda
             for (std::size_t i = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x; i < count;
                  i += stride)
             {
-                const double *q = configurations + i * static_cast<std::size_t>(dimension);
-                collides[i] = !scene::insideLimits(lower, upper, q, dimension) || scene::configurationCollides(view, q)
-                                  ? 1
-                                  : 0;
+                collides[i] = collidesAt(view, lower, upper, configurations + i * static_cast<std::size_t>(dimension),
+                                         dimension);
             }
         }
 
@@ -46,9 +50,7 @@ namespace ompl_infeas::cuda
                 const double *u = unitPoints + i * static_cast<std::size_t>(dimension);
                 for (int j = 0; j < dimension; ++j)
                     q[j] = boxLower[j] + u[j] * boxWidth[j];
-                collides[i] = !scene::insideLimits(lower, upper, q, dimension) || scene::configurationCollides(view, q)
-                                  ? 1
-                                  : 0;
+                collides[i] = collidesAt(view, lower, upper, q, dimension);
             }
         }
 
