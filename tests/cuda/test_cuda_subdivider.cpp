@@ -59,7 +59,7 @@ TEST_CASE("the GPU subdivision finds the CPU's fine edges and points, bit for bi
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
     std::mt19937 rng(std::random_device{}());
     // lambda and k per dimension keep each surface at thousands to a few hundred thousand edges.
-    const double lambdas[] = {0.0, 0.0, 0.01, 0.03, 0.07, 0.12, 0.2, 0.3};
+    const double lambdas[] = {0.0, 0.0, 0.004, 0.03, 0.07, 0.12, 0.2, 0.3};
     const int ks[] = {0, 0, 4, 4, 3, 3, 2, 2};
     for (int n = 2; n <= 7; ++n)
     {
@@ -133,7 +133,7 @@ TEST_CASE("the fused check on the device gives the CPU checker's verdicts for ev
         // A surface around the cube's centre, larger than the cube in the last axis' direction so
         // that some points fall outside [0, 1] (the device must say so through the limits).
         const manifold::RbfFunction f = bump(n, rng);
-        const double lambdas[] = {0.0, 0.0, 0.01, 0.03, 0.07, 0.12, 0.2, 0.3};
+        const double lambdas[] = {0.0, 0.0, 0.004, 0.03, 0.07, 0.12, 0.2, 0.3};
         const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambdas[n], Eigen::VectorXd::Constant(n, 0.004));
         tracing::BoundsBox box{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
         const Eigen::MatrixXd seeds = test_support::seedAlongFirstAxis(f, n);
