@@ -27,6 +27,7 @@ add_library(ompl_infeas
   tracing/subdivision_template.cpp
   tracing/batch_triangulation.cpp
   tracing/separation.cpp
+  tracing/edge_budget.cpp
   scene/robot_loader.cpp
   scene/scene_loader.cpp
   scene/scene_checker.cpp

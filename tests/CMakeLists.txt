@@ -32,6 +32,7 @@ ompl_infeas_add_catch_test(coxeter_tests SOURCES
 ompl_infeas_add_catch_test(tracing_tests SOURCES
   unit/test_manifold_tracer.cpp
   unit/test_batch_triangulation.cpp
+  unit/test_edge_budget.cpp
   LIBS GUDHI::GUDHI)
 
 # Robots, scenes and collision checking (FCL is the oracle for the primitive tests).

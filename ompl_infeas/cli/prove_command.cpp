@@ -183,11 +183,11 @@ namespace ompl_infeas::cli
             }
             if (!quiet)
                 planner->setCycleCallback([](const CycleReport &r) {
-                    std::printf("cycle %3d: %6zu samples (%zu colliding), inner %s %zu, %5zu support vectors (gamma %.3g), "
+                    std::printf("cycle %3d: %6zu samples (%zu colliding), inner %s %zu, %5zu support vectors (gamma %.3g, lambda %.3g), "
                                 "%7zu edges, %6zu free points | roadmap %.2fs learn %.2fs seeds %.2fs triangulate %.2fs "
                                 "check %.2fs | %s\n",
                                 r.cycle, r.milestones, r.invalidSamples, r.innerSide.empty() ? "-" : r.innerSide.c_str(),
-                                r.innerMilestones, r.supportVectors, r.gamma, r.tracedEdges, r.freePoints,
+                                r.innerMilestones, r.supportVectors, r.gamma, r.lambda, r.tracedEdges, r.freePoints,
                                 r.roadmap, r.learn, r.seeds, r.triangulate, r.check, r.outcome.c_str());
                     std::fflush(stdout);
                 });

@@ -27,6 +27,7 @@
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
+#include "ompl_infeas/tracing/edge_budget.h"
 #include "ompl_infeas/tracing/separation.h"
 
 namespace ompl_infeas
@@ -70,6 +71,8 @@ namespace ompl_infeas
         constexpr double maxGammaBoost = 4096.0;
         constexpr std::size_t maxFreeMilestones = 2000, maxManifoldCollisions = 20000;
         constexpr double minAutoLambda = 0.002, maxAutoLambda = 0.05;
+        // The coarsest pilot trace of the edge budget (tracing/edge_budget.h).
+        constexpr double pilotLambda = 0.2;
         // svm_gamma_rule = gap: the quantile of the inner-to-outer free gaps, and the clamp of
         // the kernel's half-value width (unit cube) it gives.
         constexpr double gapQuantile = 0.25, minGapKernelWidth = 0.002, maxGapKernelWidth = 0.5;
@@ -110,6 +113,8 @@ namespace ompl_infeas
                           &InfeasibilityPRM::getInnerSamples, "0:100:100000");
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
+        declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
+                             "0.:100000.:1e9");
         declareParam<int>("threads", this, &InfeasibilityPRM::setThreads, &InfeasibilityPRM::getThreads, "0:1:1024");
     }
 
@@ -175,6 +180,7 @@ namespace ompl_infeas
         gammaBoost_ = 1.0;
         supportVectors_ = tracedEdges_ = freePoints_ = innerMilestones_ = 0;
         lastGamma_ = 0.0;
+        lastLambda_ = 0.0;
         innerSide_.clear();
         timeRoadmap_ = timeLearn_ = timeSeeds_ = timeTriangulate_ = timeCheck_ = timeToProof_ = 0;
     }
@@ -362,17 +368,36 @@ namespace ompl_infeas
         // a pocket around a handful of samples is still crossed by fine edges, and a few across
         // the kernel's width, which bounds how sharply the surface bends.
         const double kernelWidth = std::sqrt(std::log(2.0) / learned.gamma);
-        const double lambda =
+        double lambda =
             lambda_ > 0.0 ? lambda_
                           : std::clamp(std::min(training.medianGap, kernelWidth) / 3.0, minAutoLambda, maxAutoLambda);
-        const Eigen::VectorXd offset = offsetFraction_ * (lambda * subdivision_);
-        const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambda, offset);
         tracing::TracingOptions tracingOptions;
         tracingOptions.threads = static_cast<unsigned>(threads_);
         tracingOptions.refinePoints = refineTolerance_ > 0.0;
         if (refineTolerance_ > 0.0)
             tracingOptions.refineTolerance = refineTolerance_;
         tracingOptions.shouldStop = [&ptc] { return ptc(); };
+        // In five and six dimensions a scale that suits the small scenes (the default 0.01, or
+        // the gap rule's) can give a surface of tens of millions of edges, minutes of one cycle;
+        // pilot traces at coarser scales predict the count, and lambda is coarsened to the
+        // budget (tracing/edge_budget.h, docs/planner.md). edge_budget = 0 traces at lambda.
+        if (edgeBudget_ > 0.0)
+        {
+            const Eigen::VectorXd pilotOffset = offsetFraction_ * pilotLambda;
+            const tracing::EdgeBudgetChoice choice = tracing::lambdaWithinEdgeBudget(
+                learned.function, seeds, unit, lambda, static_cast<std::size_t>(edgeBudget_), pilotLambda,
+                pilotOffset, tracingOptions);
+            lambda = choice.lambda;
+            if (ptc())
+            {
+                timeTriangulate_ += since(t);
+                outcome_ = "trace cut short";
+                return false;
+            }
+        }
+        lastLambda_ = lambda;
+        const Eigen::VectorXd offset = offsetFraction_ * (lambda * subdivision_);
+        const auto fine = coxeter::CoxeterTriangulation::coxeter(n, lambda, offset);
         tracing::BatchOptions batch;
         batch.k = subdivision_;
         batch.batchSize = 256;  // small batches: the termination condition is polled per batch
@@ -679,6 +704,7 @@ namespace ompl_infeas
         r.innerSide = innerSide_;
         r.innerMilestones = innerMilestones_;
         r.gamma = lastGamma_;
+        r.lambda = lastLambda_;
         r.tracedEdges = tracedEdges_;
         r.freePoints = freePoints_;
         r.roadmap = timeRoadmap_;
@@ -777,6 +803,18 @@ namespace ompl_infeas
     {
         return collidingLabels_;
     }
+    void InfeasibilityPRM::setEdgeBudget(double edges)
+    {
+        if (!(edges >= 0.0) || !std::isfinite(edges))
+            throw ompl::Exception(getName(), "edge_budget must be a finite number >= 0 (0: no budget)");
+        edgeBudget_ = edges;
+    }
+
+    double InfeasibilityPRM::getEdgeBudget() const
+    {
+        return edgeBudget_;
+    }
+
     void InfeasibilityPRM::setMemoryCap(double megabytes)
     {
         memoryCapMb_ = megabytes;

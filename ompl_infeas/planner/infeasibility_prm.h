@@ -55,6 +55,8 @@ namespace ompl_infeas
         std::size_t innerMilestones{0};
         /// \brief The kernel width gamma of the last training (unit-cube coordinates).
         double gamma{0};
+        /// \brief The fine triangulation's scale lambda of the last trace (unit-cube coordinates).
+        double lambda{0};
         double roadmap{0}, learn{0}, seeds{0}, triangulate{0}, check{0};
         /// \brief How the cycle ended: "no classes yet", "start and goal on one side", "no seeds",
         /// "trace cut short", "free points returned", "not separated", "proof", ...
@@ -115,12 +117,18 @@ namespace ompl_infeas
         /// the CPU.
         void setBackend(const std::string &backend);
         std::string getBackend() const;
-        /// \brief The class of the colliding samples (sampled and traced), default "outer" (the 4-D generic shell test did not prove in 900 s with "nearest"): "nearest" (the
-        /// default: the class of the nearest free sample, which puts the surface mid-way through
-        /// the obstacle band; learning/medial_labels.h) or "outer" (the paper's choice). Setting
-        /// it affects the next cycle.
+        /// \brief The class of the colliding samples (sampled and traced): "outer" (the default
+        /// and the paper's choice) or "nearest" (the class of the nearest free sample, which puts
+        /// the surface mid-way through the obstacle band; learning/medial_labels.h). Why outer is
+        /// the default: docs/planner.md. Setting it affects the next cycle.
         void setCollidingLabels(const std::string &labels);
         std::string getCollidingLabels() const;
+        /// \brief The intersecting edges one trace may have: pilot traces at coarser scales predict
+        /// the count at lambda (set or automatic), and lambda is coarsened to stay within it
+        /// (0: trace at lambda whatever the count; default 2,000,000, a few seconds of a cycle
+        /// on two cores).
+        void setEdgeBudget(double edges);
+        double getEdgeBudget() const;
         /// \brief Memory cap for batch triangulation, MiB (0: no cap).
         void setMemoryCap(double megabytes);
         double getMemoryCap() const;
@@ -162,6 +170,7 @@ namespace ompl_infeas
         std::string backend_{"auto"};
         std::string collidingLabels_{"outer"};
         double memoryCapMb_{0.0};
+        double edgeBudget_{2e6};
         double refineTolerance_{0.0};
         int innerSamples_{0};
         bool svmWarmStart_{true};
@@ -190,6 +199,7 @@ namespace ompl_infeas
         int cycles_{0};
         std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0}, innerMilestones_{0};
         double lastGamma_{0};
+        double lastLambda_{0};
         std::string innerSide_;
         double timeRoadmap_{0}, timeLearn_{0}, timeSeeds_{0}, timeTriangulate_{0}, timeCheck_{0}, timeToProof_{0};
     };

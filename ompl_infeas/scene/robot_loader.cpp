@@ -231,6 +231,29 @@ namespace ompl_infeas::scene::detail
             return tree.robot.linkIndex(name);
         }
 
+        // A mapping link -> [{center, radius}], as cuRobo's collision_spheres and our robot.attached.
+        void addSphereMap(Tree &tree, const YAML::Node &spheres, const YamlFields &f, const std::string &prefix)
+        {
+            for (const auto &entry : spheres)
+            {
+                const std::string link = f.text(entry.first, prefix);
+                const std::string field = prefix + "." + link;
+                const int index = linkOrRoot(tree, link);
+                if (index < 0 && link != tree.root)
+                    f.fail(entry.first, field, "no link named '" + link + "' in the URDF");
+                if (!entry.second.IsSequence())
+                    f.fail(entry.second, field, "expected a list of {center: [x, y, z], radius: r}");
+                for (std::size_t i = 0; i < entry.second.size(); ++i)
+                {
+                    const std::string item = field + "[" + std::to_string(i) + "]";
+                    const YAML::Node s = entry.second[i];
+                    const std::vector<double> c = f.numbers(f.required(s, "center", item), item + ".center", 3);
+                    addSphere(tree.robot, index, c.data(), f.number(f.required(s, "radius", item), item + ".radius"),
+                              f.where(s) + ": field '" + item + "'");
+                }
+            }
+        }
+
         void loadSphereFile(Tree &tree, const std::string &path)
         {
             if (!fs::exists(path))
@@ -250,24 +273,7 @@ namespace ompl_infeas::scene::detail
                 spheres = doc["robot_cfg"]["kinematics"]["collision_spheres"];
             if (!spheres || !spheres.IsMap())
                 f.fail(doc, "collision_spheres", "expected a mapping from link name to a list of spheres");
-            for (const auto &entry : spheres)
-            {
-                const std::string link = f.text(entry.first, "collision_spheres");
-                const std::string field = "collision_spheres." + link;
-                const int index = linkOrRoot(tree, link);
-                if (index < 0 && link != tree.root)
-                    f.fail(entry.first, field, "no link named '" + link + "' in the URDF");
-                if (!entry.second.IsSequence())
-                    f.fail(entry.second, field, "expected a list of {center: [x, y, z], radius: r}");
-                for (std::size_t i = 0; i < entry.second.size(); ++i)
-                {
-                    const std::string item = field + "[" + std::to_string(i) + "]";
-                    const YAML::Node s = entry.second[i];
-                    const std::vector<double> c = f.numbers(f.required(s, "center", item), item + ".center", 3);
-                    addSphere(tree.robot, index, c.data(), f.number(f.required(s, "radius", item), item + ".radius"),
-                              f.where(s) + ": field '" + item + "'");
-                }
-            }
+            addSphereMap(tree, spheres, f, "collision_spheres");
         }
 
         void loadUrdfSpheres(Tree &tree, const urdf::ModelInterface &model, const std::string &urdfFile)
@@ -320,7 +326,8 @@ namespace ompl_infeas::scene::detail
     Robot loadRobot(const YAML::Node &robot, const std::string &sceneDirectory, const YamlFields &f)
     {
         const YAML::Node urdfNode = f.required(robot, "urdf", "robot");
-        f.onlyKeys(robot, {"urdf", "spheres", "active_joints", "fixed_joints", "limits", "self_collision"}, "robot");
+        f.onlyKeys(robot, {"urdf", "spheres", "active_joints", "fixed_joints", "limits", "self_collision", "attached"},
+                   "robot");
         const std::string urdfFile = resolve(sceneDirectory, f.text(urdfNode, "robot.urdf"));
         if (!fs::exists(urdfFile))
             f.fail(urdfNode, "robot.urdf", "file '" + urdfFile + "' not found");
@@ -333,6 +340,12 @@ namespace ompl_infeas::scene::detail
             loadSphereFile(tree, resolve(sceneDirectory, f.text(spheres, "robot.spheres")));
         else
             loadUrdfSpheres(tree, *model, urdfFile);
+        if (const YAML::Node attached = robot["attached"])
+        {
+            if (!attached.IsMap())
+                f.fail(attached, "robot.attached", "expected a mapping from link name to a list of spheres");
+            addSphereMap(tree, attached, f, "robot.attached");
+        }
         if (tree.robot.spheres.empty())
             f.fail(robot, "robot.spheres",
                    "the robot has no collision spheres: '" + urdfFile +

@@ -19,6 +19,7 @@ the goal and nothing else touches the walls), twins solved by RRTConnect.
 """
 import math
 import os
+import sys
 
 
 def matmul(a, b):
@@ -87,13 +88,15 @@ def rotation_to_quaternion(r):
     return q
 
 
-def enclosure(hand_centre, hand_radius, half_opening, shelf_boards=0.0):
-    """Boxes (name, centre, size) in the tool frame."""
+def enclosure(hand_centre, hand_radius, half_opening, shelf_boards=0.0, room=(0.03, 0.007, 0.018)):
+    """Boxes (name, centre, size) in the tool frame. room: the cavity's clearance around the hand
+    sideways, before it (to the opening wall) and beyond it (to the far wall)."""
+    side_room, near_room, far_room = room
     wall = 0.015
-    inner = hand_radius + 0.03
+    inner = hand_radius + side_room
     outer = inner + wall
-    a = hand_centre - hand_radius - 0.007 - wall   # the opening wall's outer face
-    far = hand_centre + hand_radius + 0.018        # the far wall's inner face
+    a = hand_centre - hand_radius - near_room - wall   # the opening wall's outer face
+    far = hand_centre + hand_radius + far_room         # the far wall's inner face
     mid_wall = a + wall / 2
     strip = outer - half_opening
     c = half_opening + strip / 2
@@ -126,6 +129,9 @@ def write(path, name, description, expect, twin, robot, boxes, extra):
     lines += [f"expect: {expect}"] + ([f"twin: {twin}"] if twin else [])
     lines += ["robot:", f"  urdf: {robot['urdf']}", f"  spheres: {robot['spheres']}",
               f"  active_joints: [{', '.join(robot['active'])}]"]
+    if robot.get("held"):
+        link, radius, centre = robot["held"]
+        lines += [f"  attached: {{{link}: [{{center: [0, 0, {centre}], radius: {radius}}}]}}"]
     if robot["fixed"]:
         lines += ["  fixed_joints: {" + ", ".join(f"{j}: {v}" for j, v in robot["fixed"].items()) + "}"]
     if robot.get("limits"):
@@ -157,8 +163,27 @@ def pair(scenes, base, robot, story, shelf_boards=0.0, extra=()):
           enclosure(s_h, r_h, r_h + 0.025, shelf_boards), extra)
 
 
+def held_pair(scenes, base, robot, story, tool_link, ball=(0.10, 0.13), shelf_boards=0.0, extra=()):
+    """The robot holds a ball (radius r_b, centred s_b along the tool axis) that must go into a box
+    whose opening is narrower than the ball but far wider than the wrist: a goal pocket some
+    centimetres thick, where the hand-in-cup scenes leave the wrist 5 mm (docs/planner.md)."""
+    r_b, s_b = ball
+    room = (0.04, 0.01, 0.03)
+    held = dict(robot, held=(tool_link, r_b, s_b))
+    closed = (f"{story}\nIt holds a ball (r {r_b}, on {tool_link}) that is enclosed at the goal in a closed box whose\n"
+              f"only opening, in the wall the wrist passes through, is a square of half-width {r_b - 0.005:.3f}:\n"
+              "narrower than the ball, wide for the wrist. The ball can neither enter nor leave the box, so\n"
+              "the problem is infeasible by construction (scenes/generate/enclosures.py gives the geometry).")
+    opened = (f"Feasible twin of {base}: the same scene with the opening widened to half-width\n"
+              f"{r_b + 0.025:.3f}, wider than the ball (r {r_b}), so the ball enters along the tool axis.")
+    write(os.path.join(scenes, base + ".yaml"), base, closed, "infeasible", base + "_open.yaml", held,
+          enclosure(s_b, r_b, r_b - 0.005, shelf_boards, room), extra)
+    write(os.path.join(scenes, base + "_open.yaml"), base + "_open", opened, "feasible", None, held,
+          enclosure(s_b, r_b, r_b + 0.025, shelf_boards, room), extra)
+
+
 def main():
-    scenes = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+    scenes = sys.argv[1] if len(sys.argv) > 1 else os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
     ur5_goal = [0.3, -1.0, 1.6, -2.2, -1.5708, 0.0]
     ur5_start = [-1.3, -1.7, 1.2, -1.2, -1.5708, 0.0]
     for dof in (5, 6):
@@ -169,6 +194,8 @@ def main():
                  "limits": {j: (-3.1416, 3.1416) for j in active},
                  "start": ur5_start[:dof], "goal": ur5_goal[:dof]}
         pair(scenes, f"ur5_{dof}dof_cup", robot, f"A UR5 ({dof}-DoF{', wrist 3 fixed' if dof == 5 else ''}) must put its hand into a cup.")
+        held_pair(scenes, f"ur5_{dof}dof_ball", robot,
+                  f"A UR5 ({dof}-DoF{', wrist 3 fixed' if dof == 5 else ''}) must put a ball into a box.", "tool0")
     # LWA4D, third joint fixed (the paper's 6-DoF Schunk): reaching into a shelf compartment.
     # Pitch joints sum to pi/2, so the tool points along +x and the compartment is level; its
     # top and bottom walls run on sideways as shelf boards.
@@ -182,6 +209,9 @@ def main():
     pair(scenes, "lwa4d_6dof_shelf", robot,
          "A Schunk LWA4D (third joint fixed) must reach from outside a shelf into one of its compartments.",
          shelf_boards=0.35)
+    held_pair(scenes, "lwa4d_6dof_ball", robot,
+              "A Schunk LWA4D (third joint fixed) must put a ball into a shelf compartment.", "arm_flange_link",
+              shelf_boards=0.35)
     # PackBot-style arm on its chassis, reaching into a crate in front of the robot.
     pack_goal = [0.0, 1.0, 0.9, -0.3, 0.0]
     pack_start = [1.2, -0.3, 0.8, 0.6, 0.0]
@@ -191,6 +221,8 @@ def main():
     chassis = "{name: chassis, type: box, size: [0.70, 0.52, 0.18], pose: {xyz: [0, 0, -0.09]}}"
     pair(scenes, "packbot_5dof_crate", robot, "A PackBot-style 5-DoF arm on its chassis must reach into a crate.",
          extra=[chassis])
+    held_pair(scenes, "packbot_5dof_ball", robot, "A PackBot-style 5-DoF arm on its chassis must put a ball into a crate.",
+              "tool_link", extra=[chassis])
 
 
 if __name__ == "__main__":

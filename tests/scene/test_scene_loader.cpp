@@ -64,6 +64,22 @@ TEST_CASE("the example scene of the scene-format issue loads as written", "[scen
     CHECK(s.goal == std::vector<double>{1.2, -0.8, 1.1, -0.3, 0.6});
 }
 
+TEST_CASE("robot.attached adds held spheres to a link, after the sphere file's", "[scene]")
+{
+    // The ball scene is the cup scene's robot and goal with a ball on tool0.
+    const Scene cup = loadScene(sceneDir + "/ur5_5dof_cup.yaml");
+    const Scene ball = loadScene(sceneDir + "/ur5_5dof_ball.yaml");
+    REQUIRE(ball.robot.spheres.size() == cup.robot.spheres.size() + 1);
+    const int tool = ball.robot.linkIndex("tool0");
+    REQUIRE(tool >= 0);
+    const auto &held = ball.robot.spheres.back();  // tool0 is the last link, the ball its last sphere
+    CHECK(held.link == tool);
+    CHECK(held.radius == 0.1);
+    CHECK(held.centre[2] == 0.13);
+    for (std::size_t i = 0; i + 1 < ball.robot.spheres.size(); ++i)
+        CHECK(ball.robot.spheres[i].radius == cup.robot.spheres[i].radius);
+}
+
 TEST_CASE("bad scene files give errors naming file, field, line and expectation", "[scene][errors]")
 {
     CHECK_THAT(errorOf("malformed.yaml"), ContainsSubstring("malformed.yaml:") && ContainsSubstring("not valid YAML"));
@@ -91,5 +107,14 @@ TEST_CASE("bad scene files give errors naming file, field, line and expectation"
                ContainsSubstring("joint 'joint3' is movable but neither in active_joints nor in fixed_joints"));
     CHECK_THAT(errorOf("misspelt_field.yaml"), ContainsSubstring("misspelt_field.yaml:3:") &&
                                                    ContainsSubstring("field 'obstacle': unknown field"));
+    CHECK_THAT(errorOf("attached_unknown_link.yaml"), ContainsSubstring("attached_unknown_link.yaml:3:") &&
+                                                          ContainsSubstring("robot.attached.gripper") &&
+                                                          ContainsSubstring("no link named 'gripper'"));
+    CHECK_THAT(errorOf("attached_not_a_map.yaml"), ContainsSubstring("attached_not_a_map.yaml:3:") &&
+                                                       ContainsSubstring("robot.attached") &&
+                                                       ContainsSubstring("expected a mapping from link name"));
+    CHECK_THAT(errorOf("attached_no_radius.yaml"), ContainsSubstring("attached_no_radius.yaml:5:") &&
+                                                       ContainsSubstring("robot.attached.body[0]") &&
+                                                       ContainsSubstring("radius"));
     CHECK_THAT(errorOf("no_such_scene.yaml"), ContainsSubstring("no_such_scene.yaml: scene file not found"));
 }
