@@ -73,6 +73,8 @@ namespace ompl_infeas
         constexpr double minAutoLambda = 0.002, maxAutoLambda = 0.05;
         // The coarsest pilot trace of the edge budget (tracing/edge_budget.h).
         constexpr double pilotLambda = 0.2;
+        // A trace is cut short after this many budgets of edges.
+        constexpr double traceCapBudgets = 4.0;
         // svm_gamma_rule = gap: the quantile of the inner-to-outer free gaps, and the clamp of
         // the kernel's half-value width (unit cube) it gives.
         constexpr double gapQuantile = 0.25, minGapKernelWidth = 0.002, maxGapKernelWidth = 0.5;
@@ -407,6 +409,14 @@ namespace ompl_infeas
         const unsigned workers = resolveThreadCount(static_cast<unsigned>(threads_));
         std::vector<std::vector<double>> freeFound, invalidFound;
         double checkSeconds = 0.0;
+        // The budget's prediction can be far off (a surface coarser than the coarsest pilot
+        // truncates it: 55 million edges at lambda 0.08 on ur5_6dof_ball), so a trace that runs
+        // to a few budgets is cut short: its points are checked, it is no proof.
+        std::size_t pointsSeen = 0;
+        const std::size_t traceCap = edgeBudget_ > 0.0 ? static_cast<std::size_t>(traceCapBudgets * edgeBudget_)
+                                                       : std::numeric_limits<std::size_t>::max();
+        if (edgeBudget_ > 0.0)
+            tracingOptions.maxEdges = std::min(tracingOptions.maxEdges, traceCap);
         auto checkBatch = [&](const double *points, std::size_t count, const std::uint8_t *collides) {
             const auto checkStart = Clock::now();
             std::vector<double> configurations(count * n);
@@ -430,7 +440,8 @@ namespace ompl_infeas
                     invalidFound.push_back(std::move(q));
             }
             checkSeconds += since(checkStart);
-            return freeFound.size() >= maxFreeMilestones;
+            pointsSeen += count;
+            return freeFound.size() >= maxFreeMilestones || pointsSeen > traceCap;
         };
         batch.afterBatch = checkBatch;
         // With the CUDA backend the fine stage of batch triangulation (values at the template's

@@ -20,7 +20,9 @@ TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     int runs = 0, paths = 0;
     for (const char *file : {"point2d_open_goal.yaml", "planar3_post_far.yaml", "ur5_5dof_cup_open.yaml",
-                             "ur5_6dof_cup_open.yaml", "packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml"})
+                             "ur5_6dof_cup_open.yaml", "packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml",
+                             "ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml", "packbot_5dof_ball_open.yaml",
+                             "lwa4d_6dof_ball_open.yaml"})
         for (int r = 0; r < 50; ++r)
         {
             auto setup = scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + file);
@@ -32,6 +34,31 @@ TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
             paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
         }
     WARN("feasible twins: " << runs << " runs, " << paths << " paths, 0 INFEASIBLE");
+}
+
+// Two seconds rarely reach a trace in five or six dimensions; a minute with the time-to-proof
+// benchmark's settings (inner_samples, the edge budget's coarser lattices) traces surfaces
+// every cycle, the runs in which a false proof could happen.
+TEST_CASE("soak: minute-long runs of the ball scenes' twins with the benchmark's settings, never INFEASIBLE",
+          "[soak]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    int runs = 0, paths = 0;
+    for (const char *file : {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml", "packbot_5dof_ball_open.yaml",
+                             "lwa4d_6dof_ball_open.yaml"})
+        for (int r = 0; r < 3; ++r)
+        {
+            auto setup = scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + file);
+            auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+            REQUIRE(planner->params().setParam("inner_samples", "500"));
+            setup->setPlanner(planner);
+            const ob::PlannerStatus status = setup->solve(60.0);
+            INFO(file << " run " << r);
+            REQUIRE(status != ob::PlannerStatus::INFEASIBLE);
+            ++runs;
+            paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+        }
+    WARN("ball twins, 60 s runs: " << runs << " runs, " << paths << " paths, 0 INFEASIBLE");
 }
 
 TEST_CASE("soak: 200 random narrow passages, never INFEASIBLE", "[soak]")
