@@ -131,3 +131,28 @@ TEST_CASE("the planner's CUDA backend proves the point robot's enclosed goal", "
         proof::verifyProof(*proof, [&checker](const double *q) { return !checker.collides(q); });
     CHECK(verdict.valid);
 }
+
+// The issue's end-to-end case: a 5-DoF scene proven infeasible with the GPU's fine stage and
+// check (H100, 2026-12-13: 28-64 s with these settings), and the proof verifies on the CPU.
+TEST_CASE("the planner's CUDA backend proves the UR5 5-DoF ball scene", "[cuda][planner][5dof]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);
+    auto setup = scene::makeSimpleSetup(sceneFile("ur5_5dof_ball.yaml"));
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    planner->setBackend("cuda");
+    REQUIRE(planner->params().setParam("inner_samples", "500"));
+    setup->setPlanner(planner);
+    REQUIRE(setup->solve(300.0) == ompl::base::PlannerStatus::INFEASIBLE);
+    const auto proof = planner->getProof();
+    REQUIRE(proof);
+    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile("ur5_5dof_ball.yaml")));
+    const scene::SceneChecker checker(scene);
+    const proof::ProofVerdict verdict =
+        proof::verifyProof(*proof, [&checker](const double *q) { return !checker.collides(q); });
+    for (const std::string &reason : verdict.reasons)
+        UNSCOPED_INFO(reason);
+    CHECK(verdict.valid);
+}
