@@ -27,7 +27,7 @@ int main(int argc, char **argv)
     const std::vector<std::string> scenes =
         quick ? std::vector<std::string>{"point2d_enclosed_goal.yaml"}
               : std::vector<std::string>{"planar3_post.yaml", "packbot_5dof_crate.yaml", "ur5_6dof_cup.yaml",
-                                         "lwa4d_6dof_shelf.yaml"};
+                                         "lwa4d_6dof_shelf.yaml", "ur5_5dof_ball.yaml", "ur5_6dof_ball.yaml"};
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> stopAt(quick ? 0.2 : 0.5, quick ? 1.0 : 8.0);
     std::printf("%-26s %5s | %9s %9s %9s | %s\n", "scene", "runs", "median s", "p90 s", "max s", "over 0.2 s");
