@@ -112,24 +112,38 @@ TEST_CASE("batch triangulation with the GPU's values traces the CPU's surface", 
     CHECK(traced.fine.points == cpu.fine.points);
 }
 
+namespace
+{
+    // The planner with the CUDA backend proves \e name infeasible within \e seconds, and the
+    // proof verifies against the scene's CPU checker.
+    void proveOnDevice(const std::string &name, double seconds, const std::vector<std::string> &settings)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+        ompl::RNG::setSeed(1);
+        auto setup = scene::makeSimpleSetup(sceneFile(name));
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        planner->setBackend("cuda");
+        for (std::size_t i = 0; i + 1 < settings.size(); i += 2)
+            REQUIRE(planner->params().setParam(settings[i], settings[i + 1]));
+        setup->setPlanner(planner);
+        REQUIRE(setup->solve(seconds) == ompl::base::PlannerStatus::INFEASIBLE);
+        const auto proof = planner->getProof();
+        REQUIRE(proof);
+        const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile(name)));
+        const scene::SceneChecker checker(scene);
+        const proof::ProofVerdict verdict =
+            proof::verifyProof(*proof, [&checker](const double *q) { return !checker.collides(q); });
+        for (const std::string &reason : verdict.reasons)
+            UNSCOPED_INFO(reason);
+        CHECK(verdict.valid);
+    }
+}  // namespace
+
 TEST_CASE("the planner's CUDA backend proves the point robot's enclosed goal", "[cuda][rbf][planner]")
 {
     if (!cuda::available())
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl::RNG::setSeed(1);
-    auto setup = scene::makeSimpleSetup(sceneFile("point2d_enclosed_goal.yaml"));
-    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-    planner->setBackend("cuda");
-    setup->setPlanner(planner);
-    REQUIRE(setup->solve(120.0) == ompl::base::PlannerStatus::INFEASIBLE);
-    const auto proof = planner->getProof();
-    REQUIRE(proof);
-    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile("point2d_enclosed_goal.yaml")));
-    const scene::SceneChecker checker(scene);
-    const proof::ProofVerdict verdict =
-        proof::verifyProof(*proof, [&checker](const double *q) { return !checker.collides(q); });
-    CHECK(verdict.valid);
+    proveOnDevice("point2d_enclosed_goal.yaml", 120.0, {});
 }
 
 // The issue's end-to-end case: a 5-DoF scene proven infeasible with the GPU's fine stage and
@@ -138,21 +152,5 @@ TEST_CASE("the planner's CUDA backend proves the UR5 5-DoF ball scene", "[cuda][
 {
     if (!cuda::available())
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
-    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
-    ompl::RNG::setSeed(1);
-    auto setup = scene::makeSimpleSetup(sceneFile("ur5_5dof_ball.yaml"));
-    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-    planner->setBackend("cuda");
-    REQUIRE(planner->params().setParam("inner_samples", "500"));
-    setup->setPlanner(planner);
-    REQUIRE(setup->solve(300.0) == ompl::base::PlannerStatus::INFEASIBLE);
-    const auto proof = planner->getProof();
-    REQUIRE(proof);
-    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile("ur5_5dof_ball.yaml")));
-    const scene::SceneChecker checker(scene);
-    const proof::ProofVerdict verdict =
-        proof::verifyProof(*proof, [&checker](const double *q) { return !checker.collides(q); });
-    for (const std::string &reason : verdict.reasons)
-        UNSCOPED_INFO(reason);
-    CHECK(verdict.valid);
+    proveOnDevice("ur5_5dof_ball.yaml", 300.0, {"inner_samples", "500"});
 }

@@ -4,6 +4,8 @@
 // INFEASIBLE; and 50 proofs of the point robot's room, every one verified.
 #include <random>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include <catch2/catch_test_macros.hpp>
 #include <ompl/util/Console.h>
@@ -15,25 +17,43 @@
 using namespace ompl_infeas;
 namespace ob = ompl::base;
 
+namespace
+{
+    // Runs each twin \e runs times for \e seconds with the given parameter settings; requires
+    // that none is reported INFEASIBLE and reports how many found a path.
+    void soakTwins(const std::vector<std::string> &files, int runs, double seconds,
+                   const std::vector<std::pair<std::string, std::string>> &settings, const std::string &label)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        int total = 0, paths = 0;
+        for (const std::string &file : files)
+            for (int r = 0; r < runs; ++r)
+            {
+                auto setup = scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + file);
+                auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+                for (const auto &[name, value] : settings)
+                    REQUIRE(planner->params().setParam(name, value));
+                setup->setPlanner(planner);
+                const ob::PlannerStatus status = setup->solve(seconds);
+                INFO(file << " run " << r);
+                REQUIRE(status != ob::PlannerStatus::INFEASIBLE);
+                ++total;
+                paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+            }
+        WARN(label << ": " << total << " runs, " << paths << " paths, 0 INFEASIBLE");
+    }
+
+    const std::vector<std::string> ballTwins = {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml",
+                                                "packbot_5dof_ball_open.yaml", "lwa4d_6dof_ball_open.yaml"};
+}  // namespace
+
 TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    int runs = 0, paths = 0;
-    for (const char *file : {"point2d_open_goal.yaml", "planar3_post_far.yaml", "ur5_5dof_cup_open.yaml",
-                             "ur5_6dof_cup_open.yaml", "packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml",
-                             "ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml", "packbot_5dof_ball_open.yaml",
-                             "lwa4d_6dof_ball_open.yaml"})
-        for (int r = 0; r < 50; ++r)
-        {
-            auto setup = scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + file);
-            setup->setPlanner(std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation()));
-            const ob::PlannerStatus status = setup->solve(2.0);
-            INFO(file << " run " << r);
-            REQUIRE(status != ob::PlannerStatus::INFEASIBLE);
-            ++runs;
-            paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
-        }
-    WARN("feasible twins: " << runs << " runs, " << paths << " paths, 0 INFEASIBLE");
+    std::vector<std::string> twins = {"point2d_open_goal.yaml",       "planar3_post_far.yaml",
+                                      "ur5_5dof_cup_open.yaml",       "ur5_6dof_cup_open.yaml",
+                                      "packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml"};
+    twins.insert(twins.end(), ballTwins.begin(), ballTwins.end());
+    soakTwins(twins, 50, 2.0, {}, "feasible twins");
 }
 
 // Two seconds rarely reach a trace in five or six dimensions; a minute with the time-to-proof
@@ -42,23 +62,7 @@ TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
 TEST_CASE("soak: minute-long runs of the ball scenes' twins with the benchmark's settings, never INFEASIBLE",
           "[soak]")
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    int runs = 0, paths = 0;
-    for (const char *file : {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml", "packbot_5dof_ball_open.yaml",
-                             "lwa4d_6dof_ball_open.yaml"})
-        for (int r = 0; r < 3; ++r)
-        {
-            auto setup = scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + file);
-            auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-            REQUIRE(planner->params().setParam("inner_samples", "500"));
-            setup->setPlanner(planner);
-            const ob::PlannerStatus status = setup->solve(60.0);
-            INFO(file << " run " << r);
-            REQUIRE(status != ob::PlannerStatus::INFEASIBLE);
-            ++runs;
-            paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
-        }
-    WARN("ball twins, 60 s runs: " << runs << " runs, " << paths << " paths, 0 INFEASIBLE");
+    soakTwins(ballTwins, 3, 60.0, {{"inner_samples", "500"}}, "ball twins, 60 s runs");
 }
 
 TEST_CASE("soak: 200 random narrow passages, never INFEASIBLE", "[soak]")
