@@ -385,10 +385,9 @@ namespace ompl_infeas
         // budget (tracing/edge_budget.h, docs/planner.md). edge_budget = 0 traces at lambda.
         if (edgeBudget_ > 0.0)
         {
-            const Eigen::VectorXd pilotOffset = offsetFraction_ * pilotLambda;
             const tracing::EdgeBudgetChoice choice = tracing::lambdaWithinEdgeBudget(
                 learned.function, seeds, unit, lambda, static_cast<std::size_t>(edgeBudget_), pilotLambda,
-                pilotOffset, tracingOptions);
+                offsetFraction_, tracingOptions);
             lambda = choice.lambda;
             if (ptc())
             {

@@ -16,7 +16,7 @@ namespace ompl_infeas::tracing
 
     EdgeBudgetChoice lambdaWithinEdgeBudget(const manifold::ImplicitFunction &function, const Eigen::MatrixXd &seeds,
                                             const BoundsBox &bounds, double wanted, std::size_t budget,
-                                            double pilotLambda, const Eigen::VectorXd &offset,
+                                            double pilotLambda, const Eigen::VectorXd &offsetPerLambda,
                                             TracingOptions options)
     {
         if (!(wanted > 0.0) || !(pilotLambda > 0.0) || budget == 0)
@@ -25,28 +25,33 @@ namespace ompl_infeas::tracing
         choice.lambda = wanted;
         const int n = function.dimension();
         const double surfaceDimension = n - 1;
-        const double perHalving = std::pow(2.0, surfaceDimension);  // edges gained when lambda halves
-        std::vector<double> levels;                                 // wanted * 2^j, coarsest first
+        const auto total = static_cast<double>(budget);
+        // Edges at scale \e at of a surface that crosses \e count edges at scale \e from.
+        const auto edgesAt = [&](double from, double count, double at) {
+            return count * std::pow(from / at, surfaceDimension);
+        };
+        // The scale at which \e count edges at \e from become the budget.
+        const auto atBudget = [&](double from, double count) {
+            return from * std::pow(count / total, 1.0 / surfaceDimension);
+        };
+        std::vector<double> levels;  // wanted * 2^j, coarsest first
         for (double lambda = 2.0 * wanted; lambda <= pilotLambda; lambda *= 2.0)
             levels.insert(levels.begin(), lambda);
         // A level that reaches this cap already predicts more than the budget at the wanted scale.
-        options.maxEdges = std::max<std::size_t>(static_cast<std::size_t>(static_cast<double>(budget) / perHalving), 1000);
+        options.maxEdges =
+            std::max<std::size_t>(static_cast<std::size_t>(total / std::pow(2.0, surfaceDimension)), 1000);
         double coarserLambda = 0.0, coarserEdges = 0.0;
-        for (const double lambda : levels)
+        for (std::size_t level = 0; level < levels.size(); ++level)
         {
-            const auto lattice = coxeter::CoxeterTriangulation::coxeter(n, lambda, offset * (lambda / pilotLambda));
+            const double lambda = levels[level];
+            const auto lattice = coxeter::CoxeterTriangulation::coxeter(n, lambda, offsetPerLambda * lambda);
             const TracedManifold traced = traceManifold(function, lattice, seeds, bounds, options);
             if (options.shouldStop && options.shouldStop())
                 return EdgeBudgetChoice{wanted, 0, false, 0.0};
             const auto edges = static_cast<double>(traced.edges.size());
             choice.pilotEdges = traced.edges.size();
             choice.pilotTruncated = traced.truncated;
-            const double scaleUp = std::pow(lambda / wanted, surfaceDimension);
-            choice.expectedEdges = edges * scaleUp;
-            // The scale at which this level predicts the budget (coarser than wanted when over).
-            const auto atBudget = [&](double from, double count) {
-                return from * std::pow(count / static_cast<double>(budget), 1.0 / surfaceDimension);
-            };
+            choice.expectedEdges = edgesAt(lambda, edges, wanted);
             if (traced.truncated)
             {
                 // A lower bound: at least half this level's scale; the last complete (coarser)
@@ -55,16 +60,16 @@ namespace ompl_infeas::tracing
                 if (coarserLambda > 0.0)
                     chosen = std::max(chosen, std::min(coarserLambda, atBudget(coarserLambda, coarserEdges)));
                 choice.lambda = std::max(wanted, chosen);
-                choice.expectedEdges = edges * std::pow(lambda / choice.lambda, surfaceDimension);
+                choice.expectedEdges = edgesAt(lambda, edges, choice.lambda);
                 return choice;
             }
             // A coarse level that crosses few edges sees the surface too roughly to judge by
             // (off by a factor of 20 either way on the 5-DoF scenes); the next finer one decides.
-            const bool enoughToJudge = traced.edges.size() >= minimumPilotEdges || &lambda == &levels.back();
-            if (enoughToJudge && choice.expectedEdges > static_cast<double>(budget))
+            const bool enoughToJudge = traced.edges.size() >= minimumPilotEdges || level + 1 == levels.size();
+            if (enoughToJudge && choice.expectedEdges > total)
             {
                 choice.lambda = std::clamp(atBudget(lambda, edges), wanted, lambda);
-                choice.expectedEdges = edges * std::pow(lambda / choice.lambda, surfaceDimension);
+                choice.expectedEdges = edgesAt(lambda, edges, choice.lambda);
                 return choice;
             }
             coarserLambda = lambda;

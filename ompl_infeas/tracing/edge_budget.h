@@ -31,13 +31,14 @@ namespace ompl_infeas::tracing
     /// \e pilotLambda down to j = 1, each predict the count at \e wanted; the first that predicts
     /// more than the budget, from at least 2,000 edges (or the finest level), sets a coarser
     /// scale, else \e wanted is kept. One coarse level is not enough: a lattice coarser than the
-    /// surface's features misses some of them or adds others. A pilot stops at budget / 2^(n-1) edges (a bound that already exceeds the
-    /// budget), so the pilots cost about a 2^(n-1)-th of the budget at most. The lattices are the
-    /// Coxeter triangulations at each scale with \e offset scaled from \e pilotLambda.
+    /// surface's features misses some of them or adds others. A pilot stops at budget / 2^(n-1)
+    /// edges (a bound that already exceeds the budget), so the pilots cost about a 2^(n-1)-th of
+    /// the budget at most. The lattice at scale lambda is the Coxeter triangulation with offset
+    /// \e offsetPerLambda * lambda (the same fraction of a simplex at every level).
     /// options.shouldStop firing returns \e wanted.
     EdgeBudgetChoice lambdaWithinEdgeBudget(const manifold::ImplicitFunction &function, const Eigen::MatrixXd &seeds,
                                             const BoundsBox &bounds, double wanted, std::size_t budget,
-                                            double pilotLambda, const Eigen::VectorXd &offset,
+                                            double pilotLambda, const Eigen::VectorXd &offsetPerLambda,
                                             TracingOptions options);
 }  // namespace ompl_infeas::tracing
 
