@@ -40,6 +40,7 @@ add_library(ompl_infeas
   learning/unit_cloud.cpp
   learning/medial_labels.cpp
   learning/pocket_samples.cpp
+  learning/inner_side.cpp
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp

@@ -21,6 +21,7 @@
 #include "ompl_infeas/cuda/subdivision_geometry.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/medial_labels.h"
+#include "ompl_infeas/learning/inner_side.h"
 #include "ompl_infeas/learning/pocket_samples.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
@@ -272,8 +273,9 @@ namespace ompl_infeas
             learning::PocketSampling sampling;
             sampling.count = static_cast<std::size_t>(innerSamples_);
             sampling.seed = rng_.uniformInt(0, std::numeric_limits<int>::max());
-            const auto near = learning::samplesNearClass(startSide.size() <= goalSide.size() ? startSide : goalSide,
-                                                         cycle.lower, cycle.width, sampling);
+            const bool startInner = learning::startIsInner(startSide, goalSide, cycle.lower, cycle.width);
+            const auto near =
+                learning::samplesNearClass(startInner ? startSide : goalSide, cycle.lower, cycle.width, sampling);
             addSamples(near, cycle, ptc);
             startSide.clear();
             goalSide.clear();
@@ -281,7 +283,7 @@ namespace ompl_infeas
             prm_->components(startSide, goalSide, rest);
             timeRoadmap_ += since(t0);
         }
-        const bool innerIsStart = startSide.size() <= goalSide.size();
+        const bool innerIsStart = learning::startIsInner(startSide, goalSide, cycle.lower, cycle.width);
         std::vector<std::vector<double>> &inner = innerIsStart ? startSide : goalSide;
         std::vector<std::vector<double>> &outer = rest;
         innerSide_ = innerIsStart ? "start" : "goal";

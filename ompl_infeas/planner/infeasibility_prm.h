@@ -33,7 +33,7 @@ namespace ompl_infeas
     ///
     /// Each solve cycle grows OMPL's PRM for a slice of time (a path ends the solve), learns an
     /// RBF-SVM manifold separating the free samples of the start's or the goal's roadmap
-    /// component (the smaller) from every other sample (colliding ones included), samples seeds
+    /// component (the one whose milestones spread less) from every other sample (colliding ones included), samples seeds
     /// on it, traces it by batch triangulation on a Coxeter triangulation of the joint-limit cube,
     /// and checks every intersection point. Free points go back into the roadmap; when none is
     /// free, the traced surface is closed and it separates start from goal (odd crossing
@@ -49,8 +49,8 @@ namespace ompl_infeas
     {
         int cycle{0};
         std::size_t milestones{0}, invalidSamples{0}, supportVectors{0}, tracedEdges{0}, freePoints{0};
-        /// \brief The inner class of the last training: "start" or "goal" (the smaller roadmap
-        /// component; empty before the first training), and its milestones (before thinning).
+        /// \brief The inner class of the last training: "start" or "goal" (the roadmap component
+        /// that spreads less, learning/inner_side.h; empty before the first training), and its milestones (before thinning).
         std::string innerSide;
         std::size_t innerMilestones{0};
         /// \brief The kernel width gamma of the last training (unit-cube coordinates).
@@ -135,7 +135,7 @@ namespace ompl_infeas
         /// \brief Refine intersection points along their edges to |M| <= tolerance (0: off).
         void setRefineTolerance(double tolerance);
         double getRefineTolerance() const;
-        /// \brief Configurations drawn per cycle near the smaller of the start's and the goal's
+        /// \brief Configurations drawn per cycle near the inner one of the start's and the goal's
         /// components, checked, and added to the roadmap when free (0: off).
         void setInnerSamples(int count);
         int getInnerSamples() const;

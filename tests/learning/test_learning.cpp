@@ -8,6 +8,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include "ompl_infeas/learning/inner_side.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/medial_labels.h"
 #include "ompl_infeas/learning/pocket_samples.h"
@@ -299,4 +300,31 @@ TEST_CASE("the gap quantile measures the band between the free classes where it 
     CHECK(std::abs(classes.gapQuantile(0.25) - 0.2) < 1e-12);
     const learning::NearestFreeClass noOuter(inner, {}, lower, width);
     CHECK(std::isinf(noOuter.gapQuantile(0.25)));
+}
+
+TEST_CASE("the inner side is the component that spreads less, however many milestones it has", "[learning]")
+{
+    const Eigen::VectorXd lower = Eigen::VectorXd::Constant(3, -2.0), width = Eigen::VectorXd::Constant(3, 4.0);
+    std::mt19937_64 rng(5);
+    std::uniform_real_distribution<double> anywhere(-2.0, 2.0), pocket(0.9, 1.1);
+    std::vector<std::vector<double>> wide, crowded;
+    for (int i = 0; i < 300; ++i)
+        wide.push_back({anywhere(rng), anywhere(rng), anywhere(rng)});
+    for (int i = 0; i < 3000; ++i)  // ten times the milestones, in a pocket 0.05 wide in the unit cube
+        crowded.push_back({pocket(rng), pocket(rng), anywhere(rng)});
+
+    // Uniform over the cube: 1/12 per axis; the pocket: 1/12 on its free axis, (0.05)^2/12 on two.
+    CHECK(std::abs(learning::unitSpread(wide, lower, width) - 0.25) < 0.03);
+    const double pocketSpread = learning::unitSpread(crowded, lower, width);
+    CHECK(std::abs(pocketSpread - (1.0 + 2 * 0.0025) / 12.0) < 0.01);
+    CHECK(learning::unitSpread({{1.0, 1.0, 1.0}}, lower, width) == 0.0);
+    CHECK(learning::unitSpread({}, lower, width) == 0.0);
+
+    CHECK_FALSE(learning::startIsInner(wide, crowded, lower, width));
+    CHECK(learning::startIsInner(crowded, wide, lower, width));
+    // A lone goal (spread 0) is inner against any component that has spread at all.
+    CHECK_FALSE(learning::startIsInner(wide, {{1.0, 1.0, 1.0}}, lower, width));
+    // Equal spreads: the fewer milestones, then the start.
+    CHECK(learning::startIsInner({{0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}}, lower, width));
+    CHECK_FALSE(learning::startIsInner({{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}}, lower, width));
 }
