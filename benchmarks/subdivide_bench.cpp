@@ -16,28 +16,11 @@
 #include "ompl_infeas/cuda/subdivision_geometry.h"
 #include "ompl_infeas/manifold/implicit_function.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
+#include "bump_rbf.h"
 #include "surface_seed.h"
 
 using namespace ompl_infeas;
 
-namespace
-{
-    // A closed surface around the centre with \e count support vectors, as a trained manifold has:
-    // a bump of four centres plus small random terms all over the cube.
-    manifold::RbfFunction surface(int n, int count, std::mt19937 &rng)
-    {
-        std::uniform_real_distribution<double> u(0.0, 1.0), jitter(-0.04, 0.04), small(-0.02, 0.02);
-        Eigen::MatrixXd sv(count, n);
-        Eigen::VectorXd coefficients(count);
-        for (int s = 0; s < count; ++s)
-        {
-            for (int i = 0; i < n; ++i)
-                sv(s, i) = s < 4 ? 0.5 + jitter(rng) : u(rng);
-            coefficients(s) = s < 4 ? 0.8 : small(rng);
-        }
-        return manifold::RbfFunction(sv, coefficients, 6.0, -0.9);
-    }
-}  // namespace
 
 int main(int argc, char **argv)
 {
@@ -63,7 +46,7 @@ int main(int argc, char **argv)
     for (const Case &c : cases)
     {
         std::mt19937 rng(17 + c.n);
-        const manifold::RbfFunction f = surface(c.n, supportVectors, rng);
+        const manifold::RbfFunction f = test_support::lumpyBump(c.n, supportVectors, rng);
         const auto fine = coxeter::CoxeterTriangulation::coxeter(c.n, c.lambda, Eigen::VectorXd::Constant(c.n, 0.0031));
         const tracing::BoundsBox box{Eigen::VectorXd::Zero(c.n), Eigen::VectorXd::Ones(c.n)};
         const Eigen::MatrixXd seeds = test_support::seedAlongFirstAxis(f, c.n);

@@ -5,6 +5,8 @@ add_library(ompl_infeas_kernels STATIC
   collision_checker.cu
   rbf_evaluator.cu
   subdivider.cu
+  tracer.cu
+  tracer.cpp
   key_hash.cu)
 set_target_properties(ompl_infeas_kernels PROPERTIES
   POSITION_INDEPENDENT_CODE ON
@@ -13,6 +15,7 @@ set_target_properties(ompl_infeas_kernels PROPERTIES
 target_include_directories(ompl_infeas_kernels PRIVATE "${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(ompl_infeas_kernels
   PUBLIC ompl_infeas_headers CUDA::cudart_static
+  PRIVATE Eigen3::Eigen
   PRIVATE ompl_infeas_warnings)
 # Whole archive: the public CUDA classes (cuda/collision_checker.h) live in the kernels library
 # and nothing inside libompl_infeas references them, so a plain link would drop them.

@@ -18,6 +18,7 @@
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/rbf_evaluator.h"
 #include "ompl_infeas/cuda/subdivider.h"
+#include "ompl_infeas/cuda/tracer.h"
 #include "ompl_infeas/cuda/subdivision_geometry.h"
 #include "ompl_infeas/learning/manifold_learner.h"
 #include "ompl_infeas/learning/medial_labels.h"
@@ -385,11 +386,45 @@ namespace ompl_infeas
         // the gap rule's) can give a surface of tens of millions of edges, minutes of one cycle;
         // pilot traces at coarser scales predict the count, and lambda is coarsened to the
         // budget (tracing/edge_budget.h, docs/planner.md). edge_budget = 0 traces at lambda.
+        // With the CUDA backend the traces themselves (the pilots and batch triangulation's
+        // coarse trace) run on the device too, with the CPU's results (cuda/tracer.h).
+        std::unique_ptr<cuda::DeviceTracer> deviceTracer;
+        if (useDeviceTracing_)
+        {
+            try
+            {
+                deviceTracer = std::make_unique<cuda::DeviceTracer>(learned.function.view());
+                if (memoryCapMb_ > 0.0)
+                    deviceTracer->setMemoryCap(static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
+                tracingOptions.traceWith = [&deviceTracer](const coxeter::CoxeterTriangulation &triangulation,
+                                                           const Eigen::MatrixXd &from, const tracing::BoundsBox &box,
+                                                           const tracing::TracingOptions &plain) {
+                    return deviceTracer->trace(triangulation, from, box, plain);
+                };
+            }
+            catch (const cuda::CudaError &e)
+            {
+                OMPL_WARN("%s: GPU tracing unavailable (%s); tracing on the CPU", getName().c_str(), e.what());
+            }
+        }
         if (edgeBudget_ > 0.0)
         {
-            const tracing::EdgeBudgetChoice choice = tracing::lambdaWithinEdgeBudget(
-                learned.function, seeds, unit, lambda, static_cast<std::size_t>(edgeBudget_), pilotLambda,
-                offsetFraction_, tracingOptions);
+            auto chooseLambda = [&] {
+                return tracing::lambdaWithinEdgeBudget(learned.function, seeds, unit, lambda,
+                                                       static_cast<std::size_t>(edgeBudget_), pilotLambda,
+                                                       offsetFraction_, tracingOptions);
+            };
+            tracing::EdgeBudgetChoice choice;
+            try
+            {
+                choice = chooseLambda();
+            }
+            catch (const cuda::CudaError &e)
+            {
+                OMPL_ERROR("%s: GPU tracing failed, tracing again on the CPU: %s", getName().c_str(), e.what());
+                tracingOptions.traceWith = nullptr;
+                choice = chooseLambda();
+            }
             lambda = choice.lambda;
             if (ptc())
             {
@@ -498,6 +533,7 @@ namespace ompl_infeas
             freeFound.clear();
             invalidFound.clear();
             checkSeconds = 0.0;
+            tracingOptions.traceWith = nullptr;
             batch.evaluateValues = nullptr;
             batch.subdivideBatch = nullptr;
             batch.batchSize = 256;

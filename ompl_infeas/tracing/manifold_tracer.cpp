@@ -16,6 +16,7 @@
 #include "ompl_infeas/tracing/bounds_test.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
+#include "ompl_infeas/tracing/refine_crossing.h"
 #include "ompl_infeas/tracing/sort_by_key.h"
 
 namespace ompl_infeas::tracing
@@ -245,35 +246,12 @@ namespace ompl_infeas::tracing
 
             void refine(const double *x0, double f0, const double *x1, double f1, double *point) const
             {
-                // Regula falsi on t in [0, 1] with the Illinois halving against stagnation.
-                double a = 0.0, b = 1.0, fa = f0, fb = f1;
-                int side = 0;
-                for (int it = 0; it < options_.refineIterations; ++it)
-                {
-                    const double t = fa == fb ? 0.5 * (a + b) : (a * fb - b * fa) / (fb - fa);
-                    for (int i = 0; i < N; ++i)
-                        point[i] = x0[i] + t * (x1[i] - x0[i]);
-                    double ft = 0.0;
-                    function_.values(point, 1, &ft);
-                    if (std::abs(ft) <= options_.refineTolerance)
-                        return;
-                    if ((ft < 0.0) == (fa < 0.0))
-                    {
-                        a = t;
-                        fa = ft;
-                        if (side == -1)
-                            fb *= 0.5;
-                        side = -1;
-                    }
-                    else
-                    {
-                        b = t;
-                        fb = ft;
-                        if (side == 1)
-                            fa *= 0.5;
-                        side = 1;
-                    }
-                }
+                auto valueAt = [this](const double *q) {
+                    double v = 0.0;
+                    function_.values(q, 1, &v);
+                    return v;
+                };
+                refineCrossing<N>(valueAt, x0, f0, x1, f1, options_.refineTolerance, options_.refineIterations, point);
             }
 
             // Tests the distinct candidates of \e parts, records the crossings, returns the edges to
@@ -388,6 +366,12 @@ namespace ompl_infeas::tracing
                                  const BoundsBox &bounds, const TracingOptions &options)
     {
         checkInputs(function, triangulation, seeds, bounds);
+        if (options.traceWith)
+        {
+            TracingOptions plain = options;
+            plain.traceWith = nullptr;
+            return options.traceWith(triangulation, seeds, bounds, plain);
+        }
         return coxeter::dispatchDimension(triangulation.dimension(), [&](auto n) {
             constexpr int N = decltype(n)::value;
             return Tracer<N>(function, triangulation, bounds, options).run(seeds);

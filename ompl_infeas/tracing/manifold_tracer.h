@@ -20,23 +20,6 @@ namespace ompl_infeas::tracing
         Eigen::VectorXd upper;
     };
 
-    /// \brief Settings of manifold tracing.
-    struct TracingOptions
-    {
-        /// \brief Worker threads; 0 uses every hardware thread. The result does not depend on it.
-        unsigned threads{0};
-        /// \brief Refine each intersection point along its edge until |M| <= refineTolerance
-        /// (regula falsi, Illinois variant), instead of GUDHI's single linear interpolation.
-        bool refinePoints{false};
-        double refineTolerance{1e-10};
-        int refineIterations{60};
-        /// \brief Stop (and set TracedManifold::truncated) after this many intersecting edges.
-        std::size_t maxEdges{50'000'000};
-        /// \brief Polled between BFS levels (and batches); true stops the trace, which is then
-        /// marked truncated. Lets a planner's termination condition cut a trace short.
-        std::function<bool()> shouldStop;
-    };
-
     /// \brief What tracing did, for benchmarks and the proof's record.
     struct TracingStatistics
     {
@@ -69,6 +52,30 @@ namespace ompl_infeas::tracing
         /// \brief True when TracingOptions::maxEdges stopped the trace early.
         bool truncated{false};
         TracingStatistics statistics;
+    };
+
+    /// \brief Settings of manifold tracing.
+    struct TracingOptions
+    {
+        /// \brief Worker threads; 0 uses every hardware thread. The result does not depend on it.
+        unsigned threads{0};
+        /// \brief Refine each intersection point along its edge until |M| <= refineTolerance
+        /// (regula falsi, Illinois variant), instead of GUDHI's single linear interpolation.
+        bool refinePoints{false};
+        double refineTolerance{1e-10};
+        int refineIterations{60};
+        /// \brief Stop (and set TracedManifold::truncated) after this many intersecting edges.
+        std::size_t maxEdges{50'000'000};
+        /// \brief Polled between BFS levels (and batches); true stops the trace, which is then
+        /// marked truncated. Lets a planner's termination condition cut a trace short.
+        std::function<bool()> shouldStop;
+        /// \brief Traces instead of the CPU tracer: the CUDA backend's cuda::DeviceTracer, which
+        /// must return the CPU's result for the same inputs. traceManifold calls it after its
+        /// input checks, with these options less this hook. It may throw; the exception reaches
+        /// the caller. Batch triangulation's coarse trace and the edge budget's pilots use it too.
+        std::function<TracedManifold(const coxeter::CoxeterTriangulation &, const Eigen::MatrixXd &,
+                                     const BoundsBox &, const TracingOptions &)>
+            traceWith;
     };
 
     /// \brief Traces M = 0 on the triangulation from the seed points (one row each).

@@ -19,9 +19,12 @@
 #include "ompl_infeas/scene/scene.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "surface_seed.h"
+#include "bump_rbf.h"
 #include "random_rbf.h"
 
 using namespace ompl_infeas;
+using test_support::bump;
+using test_support::sameBits;
 
 namespace
 {
@@ -29,27 +32,6 @@ namespace
     {
         const char *dir = std::getenv("OMPL_INFEAS_SCENES");
         return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
-    }
-
-    // A closed lumpy surface around the cube's centre: a positive bump of a few centres near it
-    // (fresh each run) inside a negative bias.
-    manifold::RbfFunction bump(int n, std::mt19937 &rng)
-    {
-        std::uniform_real_distribution<double> jitter(-0.04, 0.04), weight(0.6, 1.0);
-        Eigen::MatrixXd sv(4, n);
-        Eigen::VectorXd coefficients(4);
-        for (int s = 0; s < 4; ++s)
-        {
-            for (int i = 0; i < n; ++i)
-                sv(s, i) = 0.5 + jitter(rng);
-            coefficients(s) = weight(rng);
-        }
-        return manifold::RbfFunction(sv, coefficients, 6.0, -0.9);
-    }
-
-    bool sameBits(const std::vector<double> &a, const std::vector<double> &b)
-    {
-        return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
     }
 }  // namespace
 

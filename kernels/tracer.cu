@@ -1,0 +1,516 @@
+// Manifold tracing on the device (cuda/tracer.h): thin kernels over the shared coface queries,
+// crossing rule, refinement and function code; the host side sizes the pieces, grows the tables
+// and restores the CPU tracer's order. No Eigen here: tracer.cpp converts the request.
+#include "device_trace.h"
+
+#include <algorithm>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "batched_launch.h"
+#include "cuda_check.h"
+#include "device_buffer.h"
+#include "device_key_table.cuh"
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/cuda/cuda_error.h"
+#include "ompl_infeas/coxeter/edge_key_check.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/tracing/bounds_test.h"
+#include "ompl_infeas/tracing/crossing.h"
+#include "ompl_infeas/tracing/refine_crossing.h"
+#include "ompl_infeas/tracing/sort_by_key.h"
+
+namespace ompl_infeas::cuda
+{
+    namespace
+    {
+        using coxeter::Edge;
+        using coxeter::EdgeKey;
+        using coxeter::Vertex;
+        using detail::KeyTableView;
+
+        // Problem flags a kernel raises (bits of one int the host reads after each piece).
+        constexpr int kKeyOverflow = 1, kTableFull = 2, kOutputFull = 4;
+
+        template <int N>
+        __device__ inline bool vertexKey(const Vertex<N> &v, EdgeKey &key)
+        {
+            return coxeter::packEdgeKey<N>(Edge<N>{v, 0}, key);
+        }
+
+        // Appends \e key to out when this thread put it into the tested set.
+        __device__ inline void admit(const KeyTableView &tested, const EdgeKey &key, EdgeKey *out,
+                                     unsigned long long *outCount, unsigned long long outCapacity, int *flags)
+        {
+            bool inserted = false;
+            if (detail::tableInsert(tested, key, inserted) == detail::kNoSlot)
+            {
+                atomicOr(flags, kTableFull);
+                return;
+            }
+            if (!inserted)
+                return;
+            const unsigned long long at = atomicAdd(outCount, 1ULL);
+            if (at < outCapacity)
+                out[at] = key;
+            else
+                atomicOr(flags, kOutputFull);
+        }
+
+        // The seeds' edges (from the host, possibly repeated): the untested ones, once each.
+        __global__ void admitKernel(const EdgeKey *keys, unsigned long long count, KeyTableView tested, EdgeKey *out,
+                                    unsigned long long *outCount, unsigned long long outCapacity, int *flags)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i < count)
+                admit(tested, keys[i], out, outCount, outCapacity, flags);
+        }
+
+        // One thread per frontier edge: the edges of its 2-simplex cofaces not tested before.
+        template <int N>
+        __global__ void expandKernel(const EdgeKey *frontier, unsigned long long count, KeyTableView tested,
+                                     EdgeKey *out, unsigned long long *outCount, unsigned long long outCapacity,
+                                     int *flags)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= count)
+                return;
+            const Edge<N> e = coxeter::unpackEdgeKey<N>(frontier[i]);
+            coxeter::forEachTriangleCoface<N>(e, [&](const coxeter::Simplex<N> &t) {
+                coxeter::forEachEdge<N>(t, [&](const Edge<N> &side) {
+                    if (side == e)
+                        return;
+                    EdgeKey key;
+                    if (!coxeter::packEdgeKey<N>(side, key))
+                    {
+                        atomicOr(flags, kKeyOverflow);
+                        return;
+                    }
+                    admit(tested, key, out, outCount, outCapacity, flags);
+                });
+            });
+        }
+
+        // One thread per candidate: its two vertices, queued for evaluation when new.
+        template <int N>
+        __global__ void vertexKernel(const EdgeKey *candidates, unsigned long long count, KeyTableView vertices,
+                                     unsigned long long *slots, unsigned long long *slotCount, int *flags)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= count)
+                return;
+            const Edge<N> e = coxeter::unpackEdgeKey<N>(candidates[i]);
+            const Vertex<N> ends[2] = {e.base, coxeter::edgeEnd<N>(e)};
+            for (const Vertex<N> &v : ends)
+            {
+                EdgeKey key;
+                if (!vertexKey<N>(v, key))
+                {
+                    atomicOr(flags, kKeyOverflow);
+                    continue;
+                }
+                bool inserted = false;
+                const unsigned long long slot = detail::tableInsert(vertices, key, inserted);
+                if (slot == detail::kNoSlot)
+                    atomicOr(flags, kTableFull);
+                else if (inserted)
+                    slots[atomicAdd(slotCount, 1ULL)] = slot;
+            }
+        }
+
+        // M at each queued vertex, into its slot's value.
+        template <int N, class Function>
+        __global__ void evaluateKernel(coxeter::LatticeMap<N> map, Function function, KeyTableView vertices,
+                                       double *values, const unsigned long long *slots, unsigned long long count)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= count)
+                return;
+            const unsigned long long slot = slots[i];
+            double x[N];
+            coxeter::cartesian<N>(map, coxeter::unpackEdgeKey<N>(vertices.keys[slot]).base, x);
+            values[slot] = manifold::evaluate(function, x);
+        }
+
+        template <int N, class Function>
+        struct TestInput
+        {
+            coxeter::LatticeMap<N> map;
+            tracing::BoundsTest<N> bounds;
+            Function function;
+            bool refine;
+            double refineTolerance;
+            int refineIterations;
+        };
+
+        struct CrossingsOut
+        {
+            EdgeKey *keys;
+            double *points;
+            std::uint8_t *flags;  // 1: reaches outside the bounds, 2: beyond the margin
+            unsigned long long *count;
+        };
+
+        // One thread per candidate: the crossing rule, the point, the bounds flags.
+        template <int N, class Function>
+        __global__ void testKernel(TestInput<N, Function> in, const EdgeKey *candidates, unsigned long long count,
+                                   KeyTableView vertices, const double *values, CrossingsOut out, int *flags)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= count)
+                return;
+            const Edge<N> e = coxeter::unpackEdgeKey<N>(candidates[i]);
+            const Vertex<N> w = coxeter::edgeEnd<N>(e);
+            EdgeKey k0, k1;
+            if (!vertexKey<N>(e.base, k0) || !vertexKey<N>(w, k1))
+                return;  // flagged by vertexKernel
+            const unsigned long long s0 = detail::tableFind(vertices, k0), s1 = detail::tableFind(vertices, k1);
+            if (s0 == detail::kNoSlot || s1 == detail::kNoSlot)
+            {
+                atomicOr(flags, kTableFull);
+                return;
+            }
+            const double f0 = values[s0], f1 = values[s1];
+            if (!tracing::crosses(f0, f1))
+                return;
+            double x0[N], x1[N], point[N];
+            coxeter::cartesian<N>(in.map, e.base, x0);
+            coxeter::cartesian<N>(in.map, w, x1);
+            tracing::crossingPoint<N>(x0, x1, f0, f1, point);
+            if (in.refine && f0 != f1)
+            {
+                const Function &function = in.function;
+                tracing::refineCrossing<N>([&function](const double *q) { return manifold::evaluate(function, q); },
+                                           x0, f0, x1, f1, in.refineTolerance, in.refineIterations, point);
+            }
+            const unsigned long long at = atomicAdd(out.count, 1ULL);
+            out.keys[at] = candidates[i];
+            for (int d = 0; d < N; ++d)
+                out.points[at * N + d] = point[d];
+            out.flags[at] = static_cast<std::uint8_t>((in.bounds.reachesOutside(x0, x1) ? 1u : 0u) |
+                                                      (in.bounds.beyondMargin(x0, x1) ? 2u : 0u));
+        }
+
+        // Every full slot of \e from into \e to (and its value, for a map).
+        __global__ void rehashKernel(KeyTableView from, const double *fromValues, KeyTableView to, double *toValues,
+                                     int *flags)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= from.capacity || from.state[i] != detail::kSlotFull)
+                return;
+            bool inserted = false;
+            const unsigned long long slot = detail::tableInsert(to, from.keys[i], inserted);
+            if (slot == detail::kNoSlot)
+                atomicOr(flags, kTableFull);
+            else if (toValues != nullptr)
+                toValues[slot] = fromValues[i];
+        }
+
+        constexpr int kBlock = 128;
+        constexpr unsigned long long kInitialSlots = 1ULL << 16;
+        // Of the free device memory, the share the tables and buffers may take.
+        constexpr double kFreeShare = 0.5;
+
+        struct ArrayView
+        {
+            const double *p;
+            double operator()(int i) const
+            {
+                return p[i];
+            }
+        };
+
+        unsigned gridFor(unsigned long long count)
+        {
+            return static_cast<unsigned>((count + kBlock - 1) / kBlock);
+        }
+    }  // namespace
+
+    namespace
+    {
+        template <int N, class Function>
+        class DeviceTrace
+        {
+        public:
+            DeviceTrace(detail::TracerState &impl, const Function &function, const detail::TraceRequest &request)
+              : impl_(impl), function_(function), request_(request)
+            {
+                std::copy(request.matrix.begin(), request.matrix.end(), map_.matrix);
+                std::copy(request.inverse.begin(), request.inverse.end(), map_.inverse);
+                std::copy(request.offset.begin(), request.offset.end(), map_.offset);
+                test_.map = map_;
+                test_.bounds = tracing::BoundsTest<N>::make(ArrayView{request.lower.data()},
+                                                            ArrayView{request.upper.data()}, map_);
+                test_.function = function;
+                test_.refine = request.refine;
+                test_.refineTolerance = request.refineTolerance;
+                test_.refineIterations = request.refineIterations;
+                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&counter_), sizeof(unsigned long long)));
+                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&flags_), sizeof(int)));
+                makeTable(tested_, kInitialSlots, false);
+                makeTable(vertices_, kInitialSlots, true);
+            }
+
+            ~DeviceTrace()
+            {
+                (void)cudaFree(counter_);
+                (void)cudaFree(flags_);
+            }
+
+            DeviceTrace(const DeviceTrace &) = delete;
+            DeviceTrace &operator=(const DeviceTrace &) = delete;
+
+            detail::TraceResult run()
+            {
+                std::vector<EdgeKey> seedEdges;
+                for (std::size_t r = 0; r < request_.seedCount; ++r)
+                {
+                    coxeter::Simplex<N> s{};
+                    if (!coxeter::locate<N>(map_, request_.seeds.data() + r * N, s))
+                        continue;
+                    ++result_.seedsLocated;
+                    coxeter::forEachEdge<N>(s, CollectKeys{seedEdges});
+                }
+                std::vector<EdgeKey> frontier;
+                level(seedEdges, true, frontier);
+                while (!frontier.empty() && !result_.truncated)
+                {
+                    if (stopRequested())
+                        break;
+                    ++result_.levels;
+                    std::vector<EdgeKey> next;
+                    level(frontier, false, next);
+                    frontier.swap(next);
+                }
+                if (!result_.truncated)
+                    tracing::sortByKey(result_.edges, result_.points, N);
+                return std::move(result_);
+            }
+
+        private:
+            // A functor, not a lambda: nvcc compiles the shared query for host and device, and a
+            // host lambda would be called from its device side.
+            struct CollectKeys
+            {
+                std::vector<EdgeKey> &keys;
+                OMPL_INFEAS_HD void operator()(const Edge<N> &e) const
+                {
+#if !defined(__CUDA_ARCH__)
+                    keys.push_back(coxeter::packEdgeKeyOrThrow<N>(e));
+#endif
+                }
+            };
+
+            bool stopRequested()
+            {
+                if (request_.shouldStop && request_.shouldStop())
+                    result_.truncated = true;
+                return result_.truncated;
+            }
+
+            // The edges of \e parents (seeds' edges, or a frontier whose cofaces are expanded),
+            // in pieces; appends the crossings to the result and the edges to follow to \e next.
+            void level(const std::vector<EdgeKey> &parents, bool seedLevel, std::vector<EdgeKey> &next)
+            {
+                const std::size_t perParent = seedLevel ? 1 : static_cast<std::size_t>((1 << (N + 1)) - 4);
+                const std::size_t pieceKeys = impl_.pieceKeys > 0 ? impl_.pieceKeys : detail::kDefaultPieceKeys;
+                const std::size_t piece = std::max<std::size_t>(1, pieceKeys / perParent);
+                for (std::size_t first = 0; first < parents.size(); first += piece)
+                {
+                    if (stopRequested())
+                        return;
+                    const std::size_t count = std::min(piece, parents.size() - first);
+                    runPiece(parents.data() + first, count, count * perParent, seedLevel, next);
+                    if (result_.truncated)
+                        return;
+                }
+            }
+
+            void runPiece(const EdgeKey *parents, std::size_t count, std::size_t mostNew, bool seedLevel,
+                          std::vector<EdgeKey> &next)
+            {
+                ensureRoom(tested_, mostNew, "tested edges");
+                detail::DeviceBuffer<EdgeKey> dParents(count);
+                dParents.upload(parents, count);
+                detail::DeviceBuffer<EdgeKey> candidates(mostNew);
+                resetCounters();
+                detail::LaunchTimer timer;
+                timer.start();
+                if (seedLevel)
+                    admitKernel<<<gridFor(count), kBlock>>>(dParents.data(), count, tested_.view(), candidates.data(),
+                                                            counter_, mostNew, flags_);
+                else
+                    expandKernel<N><<<gridFor(count), kBlock>>>(dParents.data(), count, tested_.view(),
+                                                               candidates.data(), counter_, mostNew, flags_);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("expandKernel");
+                impl_.milliseconds += timer.stop();
+                ++impl_.launches;
+                const unsigned long long c = readCounter();
+                checkFlags();
+                tested_.size += c;
+                result_.edgesTested += c;
+                if (c == 0)
+                    return;
+
+                ensureRoom(vertices_, 2 * c, "vertex values");
+                detail::DeviceBuffer<unsigned long long> slots(2 * c);
+                resetCounters();
+                timer.start();
+                vertexKernel<N><<<gridFor(c), kBlock>>>(candidates.data(), c, vertices_.view(), slots.data(), counter_,
+                                                        flags_);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("vertexKernel");
+                impl_.milliseconds += timer.stop();
+                const unsigned long long v = readCounter();
+                checkFlags();
+                vertices_.size += v;
+                result_.functionEvaluations += v;
+                if (v > 0)
+                {
+                    timer.start();
+                    evaluateKernel<N><<<gridFor(v), kBlock>>>(map_, function_, vertices_.view(),
+                                                              vertices_.values.data(), slots.data(), v);
+                    OMPL_INFEAS_CUDA_CHECK_LAUNCH("evaluateKernel");
+                    impl_.milliseconds += timer.stop();
+                }
+
+                detail::DeviceBuffer<EdgeKey> keys(c);
+                detail::DeviceBuffer<double> points(c * N);
+                detail::DeviceBuffer<std::uint8_t> pointFlags(c);
+                resetCounters();
+                timer.start();
+                testKernel<N><<<gridFor(c), kBlock>>>(test_, candidates.data(), c, vertices_.view(),
+                                                      vertices_.values.data(),
+                                                      CrossingsOut{keys.data(), points.data(), pointFlags.data(), counter_},
+                                                      flags_);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("testKernel");
+                impl_.milliseconds += timer.stop();
+                impl_.launches += 3;
+                const auto x = static_cast<std::size_t>(readCounter());
+                checkFlags();
+                std::vector<EdgeKey> hKeys(x);
+                std::vector<double> hPoints(x * N);
+                std::vector<std::uint8_t> hFlags(x);
+                keys.download(hKeys.data(), x);
+                points.download(hPoints.data(), x * N);
+                pointFlags.download(hFlags.data(), x);
+                for (std::size_t r = 0; r < x; ++r)
+                {
+                    if (result_.edges.size() >= request_.maxEdges)
+                    {
+                        result_.truncated = true;
+                        return;
+                    }
+                    result_.edges.push_back(hKeys[r]);
+                    result_.points.insert(result_.points.end(), hPoints.begin() + static_cast<std::ptrdiff_t>(r * N),
+                                          hPoints.begin() + static_cast<std::ptrdiff_t>((r + 1) * N));
+                    result_.leavesBounds = result_.leavesBounds || (hFlags[r] & 1u) != 0;
+                    if ((hFlags[r] & 2u) != 0)
+                        ++result_.edgesBeyondBounds;
+                    else
+                        next.push_back(hKeys[r]);
+                }
+            }
+
+            void resetCounters()
+            {
+                OMPL_INFEAS_CUDA_CHECK(cudaMemset(counter_, 0, sizeof(unsigned long long)));
+                OMPL_INFEAS_CUDA_CHECK(cudaMemset(flags_, 0, sizeof(int)));
+            }
+
+            unsigned long long readCounter()
+            {
+                unsigned long long value = 0;
+                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&value, counter_, sizeof(value), cudaMemcpyDeviceToHost));
+                return value;
+            }
+
+            void checkFlags()
+            {
+                int flags = 0;
+                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&flags, flags_, sizeof(flags), cudaMemcpyDeviceToHost));
+                if ((flags & kKeyOverflow) != 0)
+                    throw std::out_of_range("DeviceTracer: a vertex's lattice coordinates do not fit a " +
+                                            std::to_string(N) + "-D edge key; use a larger lambda or smaller bounds");
+                // The pieces and tables are sized so that neither can happen: a bug, not an input.
+                if ((flags & (kTableFull | kOutputFull)) != 0)
+                    throw std::logic_error("DeviceTracer: a hash table or candidate buffer filled up despite its sizing");
+            }
+
+            std::size_t bytesInUse() const
+            {
+                return static_cast<std::size_t>(tested_.capacity) * detail::KeyTableStorage<double>::bytesPerSlot(false) +
+                       static_cast<std::size_t>(vertices_.capacity) * detail::KeyTableStorage<double>::bytesPerSlot(true);
+            }
+
+            void makeTable(detail::KeyTableStorage<double> &table, unsigned long long slots, bool withValues)
+            {
+                table.keys = detail::DeviceBuffer<EdgeKey>(slots);
+                table.state = detail::DeviceBuffer<unsigned>(slots);
+                table.values = withValues ? detail::DeviceBuffer<double>(slots) : detail::DeviceBuffer<double>();
+                OMPL_INFEAS_CUDA_CHECK(cudaMemset(table.state.data(), 0, slots * sizeof(unsigned)));
+                table.capacity = slots;
+                table.size = 0;
+            }
+
+            // Doubles \e table (rehashing on the device) until \e adding more keys keep it at most
+            // half full: linear probing stays short, and no insert of the next piece can fail.
+            void ensureRoom(detail::KeyTableStorage<double> &table, std::size_t adding, const char *what)
+            {
+                unsigned long long slots = table.capacity;
+                while (2 * (table.size + adding) > slots)
+                    slots *= 2;
+                if (slots == table.capacity)
+                    return;
+                const bool withValues = table.values.size() > 0;
+                const std::size_t grownBytes = static_cast<std::size_t>(slots) *
+                                               detail::KeyTableStorage<double>::bytesPerSlot(withValues);
+                std::size_t freeBytes = 0, total = 0;
+                OMPL_INFEAS_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &total));
+                std::size_t limit = static_cast<std::size_t>(kFreeShare * static_cast<double>(freeBytes)) + bytesInUse();
+                if (impl_.cap > 0)
+                    limit = std::min(limit, impl_.cap);
+                if (bytesInUse() + grownBytes > limit)
+                    throw CudaError(2, std::string("DeviceTracer: the table of ") + what + " would need " +
+                                           std::to_string(grownBytes >> 20) + " MiB more (" +
+                                           std::to_string(bytesInUse() >> 20) + " MiB in use), beyond the " +
+                                           std::to_string(limit >> 20) +
+                                           " MiB the device memory and the cap allow; use a larger lambda or a "
+                                           "smaller edge budget");
+                detail::KeyTableStorage<double> grown;
+                makeTable(grown, slots, withValues);
+                resetCounters();
+                rehashKernel<<<gridFor(table.capacity), kBlock>>>(table.view(), withValues ? table.values.data() : nullptr,
+                                                                  grown.view(), withValues ? grown.values.data() : nullptr,
+                                                                  flags_);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("rehashKernel");
+                OMPL_INFEAS_CUDA_CHECK(cudaDeviceSynchronize());
+                ++impl_.launches;
+                checkFlags();
+                grown.size = table.size;
+                table = std::move(grown);
+            }
+
+            detail::TracerState &impl_;
+            Function function_;
+            const detail::TraceRequest &request_;
+            coxeter::LatticeMap<N> map_{};
+            TestInput<N, Function> test_{};
+            detail::KeyTableStorage<double> tested_, vertices_;
+            unsigned long long *counter_{nullptr};
+            int *flags_{nullptr};
+            detail::TraceResult result_;
+        };
+    }  // namespace
+
+    detail::TraceResult detail::traceOnDevice(TracerState &state, const TraceRequest &request)
+    {
+        return coxeter::dispatchDimension(request.dimension, [&](auto dimension) {
+            constexpr int N = decltype(dimension)::value;
+            if (state.isSphere)
+                return DeviceTrace<N, manifold::SphereView>(state, state.sphere, request).run();
+            return DeviceTrace<N, manifold::RbfView>(state, state.rbf, request).run();
+        });
+    }
+}  // namespace ompl_infeas::cuda
