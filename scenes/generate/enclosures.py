@@ -88,30 +88,34 @@ def rotation_to_quaternion(r):
     return q
 
 
-def enclosure(hand_centre, hand_radius, half_opening, shelf_boards=0.0, room=(0.03, 0.007, 0.018)):
+def enclosure(hand_centre, hand_radius, half_opening, shelf_boards=0.0, room=(0.03, 0.007, 0.018), spread=0.0):
     """Boxes (name, centre, size) in the tool frame. room: the cavity's clearance around the hand
-    sideways, before it (to the opening wall) and beyond it (to the far wall)."""
+    sideways, before it (to the opening wall) and beyond it (to the far wall). spread: how far the
+    held spheres' centres reach from the tool axis along the tool's x (0: one sphere on the axis),
+    which widens the cavity along x only. half_opening: the opening's half-width, or its half-widths
+    along x and y."""
     side_room, near_room, far_room = room
+    hx, hy = half_opening if isinstance(half_opening, tuple) else (half_opening, half_opening)
     wall = 0.015
-    inner = hand_radius + side_room
-    outer = inner + wall
+    inner_x, inner_y = hand_radius + spread + side_room, hand_radius + side_room
+    outer_x, outer_y = inner_x + wall, inner_y + wall
     a = hand_centre - hand_radius - near_room - wall   # the opening wall's outer face
     far = hand_centre + hand_radius + far_room         # the far wall's inner face
     mid_wall = a + wall / 2
-    strip = outer - half_opening
-    c = half_opening + strip / 2
-    boxes = [("opening_left", [-c, 0, mid_wall], [strip, 2 * outer, wall]),
-             ("opening_right", [c, 0, mid_wall], [strip, 2 * outer, wall]),
-             ("opening_top", [0, c, mid_wall], [2 * half_opening, strip, wall]),
-             ("opening_bottom", [0, -c, mid_wall], [2 * half_opening, strip, wall]),
-             ("far_wall", [0, 0, far + wall / 2], [2 * outer, 2 * outer, wall])]
+    strip_x, strip_y = outer_x - hx, outer_y - hy
+    cx, cy = hx + strip_x / 2, hy + strip_y / 2
+    boxes = [("opening_left", [-cx, 0, mid_wall], [strip_x, 2 * outer_y, wall]),
+             ("opening_right", [cx, 0, mid_wall], [strip_x, 2 * outer_y, wall]),
+             ("opening_top", [0, cy, mid_wall], [2 * hx, strip_y, wall]),
+             ("opening_bottom", [0, -cy, mid_wall], [2 * hx, strip_y, wall]),
+             ("far_wall", [0, 0, far + wall / 2], [2 * outer_x, 2 * outer_y, wall])]
     length = far + wall - a
     mid = a + length / 2
-    side_width = 2 * outer + 2 * shelf_boards   # shelf boards: the +-x walls run on sideways
-    boxes += [("side_px", [inner + wall / 2, 0, mid], [wall, side_width, length]),
-              ("side_nx", [-inner - wall / 2, 0, mid], [wall, side_width, length]),
-              ("side_py", [0, inner + wall / 2, mid], [2 * outer, wall, length]),
-              ("side_ny", [0, -inner - wall / 2, mid], [2 * outer, wall, length])]
+    side_width = 2 * outer_y + 2 * shelf_boards   # shelf boards: the +-x walls run on sideways
+    boxes += [("side_px", [inner_x + wall / 2, 0, mid], [wall, side_width, length]),
+              ("side_nx", [-inner_x - wall / 2, 0, mid], [wall, side_width, length]),
+              ("side_py", [0, inner_y + wall / 2, mid], [2 * outer_x, wall, length]),
+              ("side_ny", [0, -inner_y - wall / 2, mid], [2 * outer_x, wall, length])]
     return boxes
 
 
@@ -130,8 +134,9 @@ def write(path, name, description, expect, twin, robot, boxes, extra):
     lines += ["robot:", f"  urdf: {robot['urdf']}", f"  spheres: {robot['spheres']}",
               f"  active_joints: [{', '.join(robot['active'])}]"]
     if robot.get("held"):
-        link, radius, centre = robot["held"]
-        lines += [f"  attached: {{{link}: [{{center: [0, 0, {centre}], radius: {radius}}}]}}"]
+        link, spheres = robot["held"]
+        listed = ", ".join(f"{{center: [{x:g}, {y:g}, {z:g}], radius: {r:g}}}" for (x, y, z), r in spheres)
+        lines += [f"  attached: {{{link}: [{listed}]}}"]
     if robot["fixed"]:
         lines += ["  fixed_joints: {" + ", ".join(f"{j}: {v}" for j, v in robot["fixed"].items()) + "}"]
     if robot.get("limits"):
@@ -169,7 +174,7 @@ def held_pair(scenes, base, robot, story, tool_link, ball=(0.10, 0.13), shelf_bo
     centimetres thick, where the hand-in-cup scenes leave the wrist 5 mm (docs/planner.md)."""
     r_b, s_b = ball
     room = (0.04, 0.01, 0.03)
-    held = dict(robot, held=(tool_link, r_b, s_b))
+    held = dict(robot, held=(tool_link, [((0, 0, s_b), r_b)]))
     closed = (f"{story}\nIt holds a ball (r {r_b}, on {tool_link}) that is enclosed at the goal in a closed box whose\n"
               f"only opening, in the wall the wrist passes through, is a square of half-width {r_b - 0.005:.3f}:\n"
               "narrower than the ball, wide for the wrist. The ball can neither enter nor leave the box, so\n"
@@ -180,6 +185,32 @@ def held_pair(scenes, base, robot, story, tool_link, ball=(0.10, 0.13), shelf_bo
           enclosure(s_b, r_b, r_b - 0.005, shelf_boards, room), extra)
     write(os.path.join(scenes, base + "_open.yaml"), base + "_open", opened, "feasible", None, held,
           enclosure(s_b, r_b, r_b + 0.025, shelf_boards, room), extra)
+
+
+def held_key_pair(scenes, base, robot, story, tool_link, ball=(0.10, 0.13), spread=0.12, shelf_boards=0.0,
+                  extra=()):
+    """The robot holds a key: two balls (radius r_b, centres s_b along the tool axis and +-spread
+    along the tool's x) in a cavity that is wider along x than along y, so that the last joint
+    (the roll about the tool axis) can turn the key only asin(0.04 / 0.12) = 0.34 rad either way: the goal's
+    pocket is bounded in every joint, where with one ball on the axis it spans the roll's whole
+    range. Infeasible as held_pair: neither ball passes the square opening (half-width r_b -
+    0.005). Twin: the opening widened to the cavity's own cross-section, so the key enters
+    straight along the tool axis."""
+    r_b, s_b = ball
+    room = (0.04, 0.01, 0.03)
+    held = dict(robot, held=(tool_link, [((spread, 0, s_b), r_b), ((-spread, 0, s_b), r_b)]))
+    closed = (f"{story}\nIt holds a key of two balls (r {r_b}, {spread} either side of the tool axis, on {tool_link})\n"
+              "that is enclosed at the goal in a closed box whose only opening, in the wall the wrist passes\n"
+              f"through, is a square of half-width {r_b - 0.005:.3f}: narrower than either ball, wide for the wrist.\n"
+              "The key can neither enter nor leave the box, so the problem is infeasible by construction\n"
+              "(scenes/generate/enclosures.py gives the geometry); the box's narrow side bounds the roll.")
+    opened = (f"Feasible twin of {base}: the same scene with the opening widened to the box's inner\n"
+              "cross-section, so the key enters straight along the tool axis.")
+    wide = (r_b + spread + room[0], r_b + room[0])
+    write(os.path.join(scenes, base + ".yaml"), base, closed, "infeasible", base + "_open.yaml", held,
+          enclosure(s_b, r_b, r_b - 0.005, shelf_boards, room, spread), extra)
+    write(os.path.join(scenes, base + "_open.yaml"), base + "_open", opened, "feasible", None, held,
+          enclosure(s_b, r_b, wide, shelf_boards, room, spread), extra)
 
 
 def main():
@@ -196,6 +227,7 @@ def main():
         pair(scenes, f"ur5_{dof}dof_cup", robot, f"A UR5 ({dof}-DoF{', wrist 3 fixed' if dof == 5 else ''}) must put its hand into a cup.")
         held_pair(scenes, f"ur5_{dof}dof_ball", robot,
                   f"A UR5 ({dof}-DoF{', wrist 3 fixed' if dof == 5 else ''}) must put a ball into a box.", "tool0")
+    held_key_pair(scenes, "ur5_6dof_key", robot, "A UR5 (6-DoF) must put a key into a box.", "tool0")
     # LWA4D, third joint fixed (the paper's 6-DoF Schunk): reaching into a shelf compartment.
     # Pitch joints sum to pi/2, so the tool points along +x and the compartment is level; its
     # top and bottom walls run on sideways as shelf boards.

@@ -43,8 +43,9 @@ namespace
         WARN(label << ": " << total << " runs, " << paths << " paths, 0 INFEASIBLE");
     }
 
-    const std::vector<std::string> ballTwins = {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml",
-                                                "packbot_5dof_ball_open.yaml", "lwa4d_6dof_ball_open.yaml"};
+    const std::vector<std::string> heldTwins = {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml",
+                                                "packbot_5dof_ball_open.yaml", "lwa4d_6dof_ball_open.yaml",
+                                                "ur5_6dof_key_open.yaml"};
 }  // namespace
 
 TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
@@ -52,17 +53,17 @@ TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
     std::vector<std::string> twins = {"point2d_open_goal.yaml",       "planar3_post_far.yaml",
                                       "ur5_5dof_cup_open.yaml",       "ur5_6dof_cup_open.yaml",
                                       "packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml"};
-    twins.insert(twins.end(), ballTwins.begin(), ballTwins.end());
+    twins.insert(twins.end(), heldTwins.begin(), heldTwins.end());
     soakTwins(twins, 50, 2.0, {}, "feasible twins");
 }
 
 // Two seconds rarely reach a trace in five or six dimensions; a minute with the time-to-proof
 // benchmark's settings (inner_samples, the edge budget's coarser lattices) traces surfaces
 // every cycle, the runs in which a false proof could happen.
-TEST_CASE("soak: minute-long runs of the ball scenes' twins with the benchmark's settings, never INFEASIBLE",
+TEST_CASE("soak: minute-long runs of the held-object scenes' twins with the benchmark's settings, never INFEASIBLE",
           "[soak]")
 {
-    soakTwins(ballTwins, 3, 60.0, {{"inner_samples", "500"}}, "ball twins, 60 s runs");
+    soakTwins(heldTwins, 3, 60.0, {{"inner_samples", "500"}}, "held-object twins, 60 s runs");
 }
 
 TEST_CASE("soak: 200 random narrow passages, never INFEASIBLE", "[soak]")
