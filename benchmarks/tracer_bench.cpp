@@ -1,16 +1,23 @@
-// Manifold tracing throughput: GUDHI's Manifold_tracing against ours (1 thread and all threads)
-// on identical inputs (GUDHI's own matrix and offset injected), side by side in one run.
+// Manifold tracing throughput: GUDHI's Manifold_tracing against ours (1 thread, all threads, and
+// on the GPU when there is one) on identical inputs (GUDHI's own matrix and offset injected),
+// side by side in one run.
 //   tracer_bench            the full table (minutes: GUDHI is slow)
 //   tracer_bench --quick    tiny cases, seconds (ctest smoke run)
-// Prints a Markdown table: edges, edges/s per tracer, and our speed-up over GUDHI.
+// Prints a Markdown table: edges, edges/s per tracer, and the speed-ups over GUDHI. The GPU
+// columns: the whole trace (wall clock, the result on the host) and its kernels alone (CUDA
+// events), each the median of 3 runs after a warm-up; every tracer's edge set must equal GUDHI's
+// (or, without GUDHI, the CPU's), else the row says so and the program fails.
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <memory>
 #include <string>
 #include <thread>
 #include <vector>
 
+#include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/tracer.h"
 #include "tracing_test_support.h"
 
 using namespace tracing_test;
@@ -19,7 +26,7 @@ namespace
 {
     struct Case
     {
-        const char *function;
+        const char *function;  // "sphere", "rbf200" or "rbf2000"
         int n;
         double lambda;
         bool withGudhi;
@@ -43,8 +50,9 @@ namespace
     bool runCase(const Case &c, int repeats)
     {
         const bool sphere = std::strcmp(c.function, "sphere") == 0;
+        const int centres = std::strcmp(c.function, "rbf2000") == 0 ? 2000 : 200;
         const manifold::SphereFunction sphereFunction(Eigen::VectorXd::Constant(N, 0.05), 1.0);
-        const manifold::RbfFunction rbfFunction = lumpyRbf(N, 200, 100 + N);
+        const manifold::RbfFunction rbfFunction = lumpyRbf(N, centres, 100 + N);
         const manifold::ImplicitFunction &f = sphere ? static_cast<const manifold::ImplicitFunction &>(sphereFunction)
                                                      : rbfFunction;
         const Eigen::MatrixXd seeds = raySeeds(f, 4, 6.0, 20 + N);
@@ -63,29 +71,56 @@ namespace
                 gudhiEdges = g.edges.size();
                 gudhiKeys.swap(g.edges);
             });
-        std::vector<double> one, all;
-        tracing::TracedManifold traced;
+        std::vector<double> one, all, gpuWall, gpuKernels;
+        tracing::TracedManifold traced, onDevice;
+        std::unique_ptr<cuda::DeviceTracer> gpu;
+        if (cuda::available())
+            gpu = sphere ? std::make_unique<cuda::DeviceTracer>(sphereFunction.view())
+                         : std::make_unique<cuda::DeviceTracer>(rbfFunction.view());
         for (int r = 0; r < repeats + 1; ++r)  // the first run warms caches and the allocator
         {
             tracing::TracingOptions single;
             single.threads = 1;
             const double t1 = seconds([&] { traced = tracing::traceManifold(f, ours, seeds, bounds, single); });
             const double ta = seconds([&] { traced = tracing::traceManifold(f, ours, seeds, bounds); });
+            const double tg = gpu ? seconds([&] { onDevice = gpu->trace(ours, seeds, bounds); }) : 0.0;
             if (r > 0)
             {
                 one.push_back(t1);
                 all.push_back(ta);
+                gpuWall.push_back(tg);
+                gpuKernels.push_back(gpu ? gpu->lastKernelMilliseconds() / 1000.0 : 0.0);
             }
         }
         const double edges = static_cast<double>(traced.edges.size());
-        const bool same = !c.withGudhi || traced.edges == gudhiKeys;
+        const bool cpuSame = !c.withGudhi || traced.edges == gudhiKeys;
+        const bool gpuSame = !gpu || (onDevice.edges == traced.edges && onDevice.points == traced.points);
+        const bool same = cpuSame && gpuSame;
+        auto rate = [&](double secondsTaken) { return edges / secondsTaken; };
+        std::string gudhiCell = "-", gpuCells = "- | -", speedups = "- | - | -";
+        char buffer[256];
         if (c.withGudhi)
-            std::printf("| %s | %d | %.3g | %zu | %.0f | %.0f | %.0f | %.1fx | %.1fx |%s\n", c.function, N, c.lambda,
-                        traced.edges.size(), gudhiEdges / gudhiSeconds, edges / median(one), edges / median(all),
-                        gudhiSeconds / median(one), gudhiSeconds / median(all), same ? "" : " EDGE SETS DIFFER");
-        else
-            std::printf("| %s | %d | %.3g | %zu | - | %.0f | %.0f | - | - |\n", c.function, N, c.lambda,
-                        traced.edges.size(), edges / median(one), edges / median(all));
+        {
+            std::snprintf(buffer, sizeof buffer, "%.0f", gudhiEdges / gudhiSeconds);
+            gudhiCell = buffer;
+        }
+        if (gpu)
+        {
+            std::snprintf(buffer, sizeof buffer, "%.0f | %.0f", rate(median(gpuWall)), rate(median(gpuKernels)));
+            gpuCells = buffer;
+        }
+        if (c.withGudhi)
+        {
+            const std::string gpuSpeedup =
+                gpu ? (std::snprintf(buffer, sizeof buffer, "%.0fx", gudhiSeconds / median(gpuWall)), std::string(buffer))
+                    : std::string("-");
+            std::snprintf(buffer, sizeof buffer, "%.1fx | %.1fx | %s", gudhiSeconds / median(one),
+                          gudhiSeconds / median(all), gpuSpeedup.c_str());
+            speedups = buffer;
+        }
+        std::printf("| %s | %d | %.3g | %zu | %s | %.0f | %.0f | %s | %s |%s%s\n", c.function, N, c.lambda,
+                    traced.edges.size(), gudhiCell.c_str(), rate(median(one)), rate(median(all)), gpuCells.c_str(),
+                    speedups.c_str(), cpuSame ? "" : " EDGE SETS DIFFER", gpuSame ? "" : " GPU DIFFERS");
         std::fflush(stdout);
         return same;
     }
@@ -94,18 +129,26 @@ namespace
 int main(int argc, char **argv)
 {
     const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    const bool big = argc > 1 && std::strcmp(argv[1], "--big") == 0;
     const std::vector<Case> full = {
-        {"sphere", 3, 0.03, true}, {"sphere", 4, 0.1, true},  {"sphere", 5, 0.3, true},  {"sphere", 6, 0.4, true},
-        {"rbf200", 3, 0.05, true}, {"rbf200", 4, 0.2, true},  {"rbf200", 5, 0.4, true},  {"rbf200", 6, 0.65, true},
-        {"sphere", 6, 0.2, false}, {"rbf200", 6, 0.35, false},
+        {"sphere", 3, 0.03, true},  {"sphere", 4, 0.1, true},   {"sphere", 5, 0.3, true},   {"sphere", 6, 0.4, true},
+        {"sphere", 7, 0.6, true},   {"rbf200", 3, 0.05, true},  {"rbf200", 4, 0.2, true},   {"rbf200", 5, 0.4, true},
+        {"rbf200", 6, 0.65, true},  {"rbf200", 7, 0.9, true},   {"rbf2000", 3, 0.05, true}, {"rbf2000", 4, 0.2, true},
+        {"rbf2000", 5, 0.4, true},  {"rbf2000", 6, 0.65, true}, {"rbf2000", 7, 0.9, true},  {"sphere", 6, 0.2, false},
+        {"rbf200", 6, 0.35, false}, {"rbf2000", 6, 0.35, false},
     };
+    // --big: one large N = 6 surface with GUDHI too (minutes), where the GPU's fixed costs per
+    // level no longer dominate.
+    const std::vector<Case> large = {{"sphere", 6, 0.25, true}};
     const std::vector<Case> small = {{"sphere", 3, 0.2, true}, {"rbf200", 4, 0.45, true}, {"sphere", 6, 0.9, true}};
-    std::printf("tracer_bench: %u hardware threads; edges/s, GUDHI single-threaded; speed-up = GUDHI time / ours\n\n",
-                std::thread::hardware_concurrency());
-    std::printf("| function | N | lambda | edges | GUDHI | ours, 1 thread | ours, all threads | speed-up 1 thread | "
-                "speed-up all |\n|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("tracer_bench: %u hardware threads, GPU: %s; edges/s, GUDHI single-threaded; speed-up = GUDHI "
+                "time / ours\n\n",
+                std::thread::hardware_concurrency(),
+                cuda::available() ? cuda::queryDevices().devices.front().name.c_str() : "none");
+    std::printf("| function | N | lambda | edges | GUDHI | ours, 1 thread | ours, all threads | GPU | GPU kernels | "
+                "speed-up 1 thread | speed-up all | speed-up GPU |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     bool ok = true;
-    for (const Case &c : quick ? small : full)
+    for (const Case &c : quick ? small : big ? large : full)
         ok = coxeter::dispatchDimension(c.n, [&](auto n) { return runCase<decltype(n)::value>(c, quick ? 1 : 3); }) &&
              ok;
     return ok ? 0 : 1;
