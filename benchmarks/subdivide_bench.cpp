@@ -1,6 +1,7 @@
-// Batch triangulation with the fine stage on the CPU (all threads) and on the GPU
-// (cuda::DeviceSubdivider), side by side in one run on the same planner-shaped surfaces; the
-// two edge sets and point sets are compared and must be equal.
+// Batch triangulation on the CPU (all threads) and on the GPU (the coarse trace by
+// cuda::DeviceTracer, the fine stage and the closure test by cuda::DeviceSubdivider), side by
+// side in one run on the same planner-shaped surfaces; the two edge sets and point sets are
+// compared and must be equal.
 //   subdivide_bench [--quick]
 #include <algorithm>
 #include <chrono>
@@ -14,6 +15,7 @@
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/subdivider.h"
 #include "ompl_infeas/cuda/subdivision_geometry.h"
+#include "ompl_infeas/cuda/tracer.h"
 #include "ompl_infeas/manifold/implicit_function.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "bump_rbf.h"
@@ -67,11 +69,25 @@ int main(int argc, char **argv)
             gpu.subdivide(b, o, count, out);
             kernelMs += gpu.lastKernelMilliseconds();
         };
+        gpuOptions.uncoveredBatch = [&](const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *pb,
+                                        const std::uint8_t *po, std::size_t processed, std::vector<std::int32_t> &bases,
+                                        std::vector<std::uint8_t> &orders) {
+            gpu.uncovered(edges, count, pb, po, processed, bases, orders);
+            kernelMs += gpu.lastKernelMilliseconds();
+        };
+        cuda::DeviceTracer tracer(f.view());
+        tracing::TracingOptions onDevice;
+        onDevice.traceWith = [&](const coxeter::CoxeterTriangulation &t, const Eigen::MatrixXd &from,
+                                 const tracing::BoundsBox &bounds, const tracing::TracingOptions &plain) {
+            tracing::TracedManifold coarse = tracer.trace(t, from, bounds, plain);
+            kernelMs += tracer.lastKernelMilliseconds();
+            return coarse;
+        };
         tracing::BatchTriangulation traced;
         std::vector<double> kernels;
         const double gpuSeconds = bench_timing::medianSeconds(repeats, [&] {
             kernelMs = 0.0;
-            traced = tracing::batchTriangulate(f, fine, seeds, box, {}, gpuOptions);
+            traced = tracing::batchTriangulate(f, fine, seeds, box, onDevice, gpuOptions);
             kernels.push_back(kernelMs);
         });
         std::sort(kernels.begin() + 1, kernels.end());  // the first is the warm-up
@@ -83,8 +99,9 @@ int main(int argc, char **argv)
                     cpu.fine.edges.size(), edges / cpuSeconds, edges / gpuSeconds, edges / kernelSeconds,
                     cpuSeconds / gpuSeconds, equal ? "yes" : "NO");
     }
-    std::printf("CPU: %u threads; GPU edges/s: the whole batch triangulation with the fine stage on the device "
-                "(the coarse trace stays on the CPU); GPU kernel/s: fine edges over the subdivision kernels' time\n",
+    std::printf("CPU: %u threads; GPU edges/s: the whole batch triangulation with the coarse trace, the fine stage "
+                "and the closure test on the device (the dedupe of fine edges and the hand-back stay on the CPU); GPU "
+                "kernel/s: fine edges over those kernels' time\n",
                 threads);
     return failures == 0 ? 0 : 1;
 }

@@ -7,7 +7,10 @@
 #define OMPL_INFEAS_KERNELS_DEVICE_KEY_TABLE_CUH
 
 #include <cstddef>
+#include <stdexcept>
+#include <utility>
 
+#include "cuda_check.h"
 #include "device_buffer.h"
 #include "ompl_infeas/coxeter/edge_key.h"
 
@@ -87,7 +90,77 @@ namespace ompl_infeas::cuda::detail
         {
             return sizeof(coxeter::EdgeKey) + sizeof(unsigned) + (withValues ? sizeof(Value) : 0);
         }
+        std::size_t bytes() const
+        {
+            return static_cast<std::size_t>(capacity) * bytesPerSlot(values.size() > 0);
+        }
     };
+
+    /// An empty table of \e slots slots (a power of two), with a value per slot when asked.
+    template <class Value>
+    void makeTable(KeyTableStorage<Value> &table, unsigned long long slots, bool withValues)
+    {
+        table.keys = DeviceBuffer<coxeter::EdgeKey>(slots);
+        table.state = DeviceBuffer<unsigned>(slots);
+        table.values = withValues ? DeviceBuffer<Value>(slots) : DeviceBuffer<Value>();
+        OMPL_INFEAS_CUDA_CHECK(cudaMemset(table.state.data(), 0, slots * sizeof(unsigned)));
+        table.capacity = slots;
+        table.size = 0;
+    }
+
+    namespace
+    {
+        // Every full slot of \e from into \e to (and its value, for a map); sets *full when
+        // \e to has no room (its sizing makes that a bug).
+        template <class Value>
+        __global__ void rehashKernel(KeyTableView from, const Value *fromValues, KeyTableView to, Value *toValues,
+                                     int *full)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= from.capacity || from.state[i] != kSlotFull)
+                return;
+            bool inserted = false;
+            const unsigned long long slot = tableInsert(to, from.keys[i], inserted);
+            if (slot == kNoSlot)
+                atomicOr(full, 1);
+            else if (toValues != nullptr)
+                toValues[slot] = fromValues[i];
+        }
+    }  // namespace
+
+    /// The number of slots, a power of two, at which \e table holds \e adding more keys at most
+    /// half full (its own capacity when it already does): linear probing stays short, and no
+    /// insert of those keys can fail.
+    template <class Value>
+    unsigned long long slotsForRoom(const KeyTableStorage<Value> &table, std::size_t adding)
+    {
+        unsigned long long slots = table.capacity;
+        while (2 * (table.size + adding) > slots)
+            slots *= 2;
+        return slots;
+    }
+
+    /// Rehashes \e table into \e slots slots on the device. \e flag: one device int for the
+    /// kernel's report. Throws std::logic_error if the new table overflowed (it cannot).
+    template <class Value>
+    void growTable(KeyTableStorage<Value> &table, unsigned long long slots, int *flag)
+    {
+        const bool withValues = table.values.size() > 0;
+        KeyTableStorage<Value> grown;
+        makeTable(grown, slots, withValues);
+        OMPL_INFEAS_CUDA_CHECK(cudaMemset(flag, 0, sizeof(int)));
+        constexpr int block = 128;
+        const auto grid = static_cast<unsigned>((table.capacity + block - 1) / block);
+        rehashKernel<Value><<<grid, block>>>(table.view(), withValues ? table.values.data() : nullptr, grown.view(),
+                                             withValues ? grown.values.data() : nullptr, flag);
+        OMPL_INFEAS_CUDA_CHECK_LAUNCH("rehashKernel");
+        int full = 0;
+        OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&full, flag, sizeof(full), cudaMemcpyDeviceToHost));
+        if (full != 0)
+            throw std::logic_error("device key table: a rehash ran out of slots");
+        grown.size = table.size;
+        table = std::move(grown);
+    }
 }  // namespace ompl_infeas::cuda::detail
 
 #endif

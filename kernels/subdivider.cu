@@ -13,7 +13,9 @@
 #include "batched_launch.h"
 #include "cuda_check.h"
 #include "device_buffer.h"
+#include "device_key_table.cuh"
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/tracing/coarse_cover.h"
 #include "ompl_infeas/tracing/fine_crossing.h"
 #include "ompl_infeas/tracing/subdivision_template.h"
 
@@ -90,6 +92,62 @@ namespace ompl_infeas::cuda
             }
         }
 
+        // The simplices a subdivide call gets join the set of processed coarse simplices, which
+        // the closure test asks.
+        template <int N>
+        __global__ void rememberSimplicesKernel(const std::int32_t *bases, const std::uint8_t *orders,
+                                                unsigned long long count, detail::KeyTableView processed,
+                                                int *problems)
+        {
+            const unsigned long long s = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (s >= count)
+                return;
+            tracing::CoarseSimplex<N> c;
+            for (int i = 0; i < N; ++i)
+            {
+                c.base.c[i] = bases[s * N + i];
+                c.order[i] = orders[s * N + i];
+            }
+            coxeter::EdgeKey key;
+            if (!tracing::packCoarseSimplex<N>(c, key))
+            {
+                atomicOr(problems, 1);
+                return;
+            }
+            bool inserted = false;
+            if (detail::tableInsert(processed, key, inserted) == detail::kNoSlot)
+                atomicOr(problems, 2);
+        }
+
+        // One thread per fine edge: the shared closure test against the processed set.
+        template <int N>
+        __global__ void uncoveredKernel(const coxeter::EdgeKey *edges, unsigned long long count, int k,
+                                        detail::KeyTableView processed, std::int32_t *bases, std::uint8_t *orders,
+                                        unsigned long long *found, unsigned long long capacity, int *problems)
+        {
+            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
+            if (i >= count)
+                return;
+            const coxeter::Edge<N> e = coxeter::unpackEdgeKey<N>(edges[i]);
+            tracing::forEachUncoveredCoface<N>(
+                e, k,
+                [&](const tracing::CoarseSimplex<N> &c) {
+                    coxeter::EdgeKey key;
+                    // A simplex whose key does not fit was never inserted (that was reported).
+                    return tracing::packCoarseSimplex<N>(c, key) && detail::tableFind(processed, key) != detail::kNoSlot;
+                },
+                [&](const tracing::CoarseSimplex<N> &c) {
+                    const unsigned long long at = atomicAdd(found, 1ULL);
+                    if (at >= capacity)
+                        return;  // counted: the host reruns with room for all
+                    for (int d = 0; d < N; ++d)
+                    {
+                        bases[at * N + d] = c.base.c[d];
+                        orders[at * N + d] = c.order[d];
+                    }
+                });
+        }
+
         struct ArrayView
         {
             const double *p;
@@ -111,6 +169,9 @@ namespace ompl_infeas::cuda
         virtual ~Impl() = default;
         virtual void subdivide(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                                tracing::FineCrossingBatch &out) = 0;
+        virtual void uncovered(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
+                               const std::uint8_t *processedOrders, std::size_t processedCount,
+                               std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders) = 0;
         int dimension{0};
         std::size_t cap{0};
         std::size_t launches{0};
@@ -230,7 +291,80 @@ namespace ompl_infeas::cuda
                 out.evaluations = count * static_cast<std::size_t>(in_.pointCount);
             }
 
+            void uncovered(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
+                           const std::uint8_t *processedOrders, std::size_t processedCount,
+                           std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders) override
+            {
+                bases.clear();
+                orders.clear();
+                launches = 0;
+                milliseconds = 0.0;
+                if (count == 0)
+                    return;
+                detail::KeyTableStorage<double> processed;
+                remember(processedBases, processedOrders, processedCount, processed);
+                detail::DeviceBuffer<coxeter::EdgeKey> dEdges(count);
+                dEdges.upload(edges, count);
+                std::size_t capacity = count / 4 + 1024;
+                for (;;)
+                {
+                    detail::DeviceBuffer<std::int32_t> dBases(capacity * N);
+                    detail::DeviceBuffer<std::uint8_t> dOrders(capacity * N);
+                    OMPL_INFEAS_CUDA_CHECK(cudaMemset(counter_, 0, sizeof(unsigned long long)));
+                    OMPL_INFEAS_CUDA_CHECK(cudaMemset(keyOverflow_, 0, sizeof(int)));
+                    detail::LaunchTimer timer;
+                    timer.start();
+                    uncoveredKernel<N><<<static_cast<unsigned>((count + kBlock - 1) / kBlock), kBlock>>>(
+                        dEdges.data(), count, in_.k, processed.view(), dBases.data(), dOrders.data(), counter_,
+                        capacity, keyOverflow_);
+                    OMPL_INFEAS_CUDA_CHECK_LAUNCH("uncoveredKernel");
+                    milliseconds += timer.stop();
+                    ++launches;
+                    unsigned long long total = 0;
+                    OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&total, counter_, sizeof(total), cudaMemcpyDeviceToHost));
+                    if (total > capacity)
+                    {
+                        capacity = static_cast<std::size_t>(total);  // exact: the rerun fits
+                        continue;
+                    }
+                    const auto m = static_cast<std::size_t>(total);
+                    bases.resize(m * N);
+                    orders.resize(m * N);
+                    dBases.download(bases.data(), m * N);
+                    dOrders.download(orders.data(), m * N);
+                    return;
+                }
+            }
+
         private:
+            // A set of the given coarse simplices on the device, for the closure test.
+            void remember(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
+                          detail::KeyTableStorage<double> &processed)
+            {
+                detail::makeTable(processed, 1ULL << 12, false);
+                const unsigned long long slots = detail::slotsForRoom(processed, count);
+                if (slots != processed.capacity)
+                    detail::makeTable(processed, slots, false);
+                if (count == 0)
+                    return;
+                detail::DeviceBuffer<std::int32_t> dBases(count * N);
+                detail::DeviceBuffer<std::uint8_t> dOrders(count * N);
+                dBases.upload(bases, count * N);
+                dOrders.upload(orders, count * N);
+                OMPL_INFEAS_CUDA_CHECK(cudaMemset(keyOverflow_, 0, sizeof(int)));
+                rememberSimplicesKernel<N><<<static_cast<unsigned>((count + kBlock - 1) / kBlock), kBlock>>>(
+                    dBases.data(), dOrders.data(), count, processed.view(), keyOverflow_);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("rememberSimplicesKernel");
+                int problems = 0;
+                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&problems, keyOverflow_, sizeof(problems), cudaMemcpyDeviceToHost));
+                if ((problems & 1) != 0)
+                    throw std::out_of_range("DeviceSubdivider: a coarse simplex's base does not fit its " +
+                                            std::to_string(N) + "-D key; use a larger lambda or smaller bounds");
+                if ((problems & 2) != 0)
+                    throw std::logic_error("DeviceSubdivider: the processed set filled up despite its sizing");
+                processed.size = count;
+            }
+
             struct Found
             {
                 coxeter::EdgeKey key;
@@ -360,6 +494,14 @@ namespace ompl_infeas::cuda
         out = tracing::FineCrossingBatch{};
         if (count > 0)
             impl_->subdivide(bases, orders, count, out);
+    }
+
+    void DeviceSubdivider::uncovered(const coxeter::EdgeKey *edges, std::size_t count,
+                                     const std::int32_t *processedBases, const std::uint8_t *processedOrders,
+                                     std::size_t processedCount, std::vector<std::int32_t> &bases,
+                                     std::vector<std::uint8_t> &orders)
+    {
+        impl_->uncovered(edges, count, processedBases, processedOrders, processedCount, bases, orders);
     }
 
     void DeviceSubdivider::checkPointsWith(DeviceCollisionChecker *checker, const double *lower, const double *width)

@@ -193,21 +193,6 @@ namespace ompl_infeas::cuda
                                                       (in.bounds.beyondMargin(x0, x1) ? 2u : 0u));
         }
 
-        // Every full slot of \e from into \e to (and its value, for a map).
-        __global__ void rehashKernel(KeyTableView from, const double *fromValues, KeyTableView to, double *toValues,
-                                     int *flags)
-        {
-            const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
-            if (i >= from.capacity || from.state[i] != detail::kSlotFull)
-                return;
-            bool inserted = false;
-            const unsigned long long slot = detail::tableInsert(to, from.keys[i], inserted);
-            if (slot == detail::kNoSlot)
-                atomicOr(flags, kTableFull);
-            else if (toValues != nullptr)
-                toValues[slot] = fromValues[i];
-        }
-
         constexpr int kBlock = 128;
         constexpr unsigned long long kInitialSlots = 1ULL << 16;
         // Of the free device memory, the share the tables and buffers may take.
@@ -249,8 +234,8 @@ namespace ompl_infeas::cuda
                 test_.refineIterations = request.refineIterations;
                 OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&counter_), sizeof(unsigned long long)));
                 OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&flags_), sizeof(int)));
-                makeTable(tested_, kInitialSlots, false);
-                makeTable(vertices_, kInitialSlots, true);
+                detail::makeTable(tested_, kInitialSlots, false);
+                detail::makeTable(vertices_, kInitialSlots, true);
             }
 
             ~DeviceTrace()
@@ -332,9 +317,9 @@ namespace ompl_infeas::cuda
                           std::vector<EdgeKey> &next)
             {
                 ensureRoom(tested_, mostNew, "tested edges");
-                detail::DeviceBuffer<EdgeKey> dParents(count);
+                detail::DeviceBuffer<EdgeKey> &dParents = atLeast(parents_, count);
                 dParents.upload(parents, count);
-                detail::DeviceBuffer<EdgeKey> candidates(mostNew);
+                detail::DeviceBuffer<EdgeKey> &candidates = atLeast(candidates_, mostNew);
                 resetCounters();
                 detail::LaunchTimer timer;
                 timer.start();
@@ -355,7 +340,7 @@ namespace ompl_infeas::cuda
                     return;
 
                 ensureRoom(vertices_, 2 * c, "vertex values");
-                detail::DeviceBuffer<unsigned long long> slots(2 * c);
+                detail::DeviceBuffer<unsigned long long> &slots = atLeast(slots_, 2 * c);
                 resetCounters();
                 timer.start();
                 vertexKernel<N><<<gridFor(c), kBlock>>>(candidates.data(), c, vertices_.view(), slots.data(), counter_,
@@ -375,9 +360,9 @@ namespace ompl_infeas::cuda
                     impl_.milliseconds += timer.stop();
                 }
 
-                detail::DeviceBuffer<EdgeKey> keys(c);
-                detail::DeviceBuffer<double> points(c * N);
-                detail::DeviceBuffer<std::uint8_t> pointFlags(c);
+                detail::DeviceBuffer<EdgeKey> &keys = atLeast(crossingKeys_, c);
+                detail::DeviceBuffer<double> &points = atLeast(crossingPoints_, c * N);
+                detail::DeviceBuffer<std::uint8_t> &pointFlags = atLeast(crossingFlags_, c);
                 resetCounters();
                 timer.start();
                 testKernel<N><<<gridFor(c), kBlock>>>(test_, candidates.data(), c, vertices_.view(),
@@ -413,6 +398,20 @@ namespace ompl_infeas::cuda
                 }
             }
 
+            // The piece buffers live for the whole trace and only grow: a cudaMalloc per piece
+            // cost more than the kernels of a small piece.
+            template <class T>
+            static detail::DeviceBuffer<T> &atLeast(detail::DeviceBuffer<T> &buffer, std::size_t count)
+            {
+                if (buffer.size() < count)
+                {
+                    const std::size_t grown = std::max(count, 2 * buffer.size());
+                    buffer = detail::DeviceBuffer<T>();  // free first: the old and new need not fit together
+                    buffer = detail::DeviceBuffer<T>(grown);
+                }
+                return buffer;
+            }
+
             void resetCounters()
             {
                 OMPL_INFEAS_CUDA_CHECK(cudaMemset(counter_, 0, sizeof(unsigned long long)));
@@ -440,27 +439,14 @@ namespace ompl_infeas::cuda
 
             std::size_t bytesInUse() const
             {
-                return static_cast<std::size_t>(tested_.capacity) * detail::KeyTableStorage<double>::bytesPerSlot(false) +
-                       static_cast<std::size_t>(vertices_.capacity) * detail::KeyTableStorage<double>::bytesPerSlot(true);
-            }
-
-            void makeTable(detail::KeyTableStorage<double> &table, unsigned long long slots, bool withValues)
-            {
-                table.keys = detail::DeviceBuffer<EdgeKey>(slots);
-                table.state = detail::DeviceBuffer<unsigned>(slots);
-                table.values = withValues ? detail::DeviceBuffer<double>(slots) : detail::DeviceBuffer<double>();
-                OMPL_INFEAS_CUDA_CHECK(cudaMemset(table.state.data(), 0, slots * sizeof(unsigned)));
-                table.capacity = slots;
-                table.size = 0;
+                return tested_.bytes() + vertices_.bytes();
             }
 
             // Doubles \e table (rehashing on the device) until \e adding more keys keep it at most
             // half full: linear probing stays short, and no insert of the next piece can fail.
             void ensureRoom(detail::KeyTableStorage<double> &table, std::size_t adding, const char *what)
             {
-                unsigned long long slots = table.capacity;
-                while (2 * (table.size + adding) > slots)
-                    slots *= 2;
+                const unsigned long long slots = detail::slotsForRoom(table, adding);
                 if (slots == table.capacity)
                     return;
                 const bool withValues = table.values.size() > 0;
@@ -478,18 +464,8 @@ namespace ompl_infeas::cuda
                                            std::to_string(limit >> 20) +
                                            " MiB the device memory and the cap allow; use a larger lambda or a "
                                            "smaller edge budget");
-                detail::KeyTableStorage<double> grown;
-                makeTable(grown, slots, withValues);
-                resetCounters();
-                rehashKernel<<<gridFor(table.capacity), kBlock>>>(table.view(), withValues ? table.values.data() : nullptr,
-                                                                  grown.view(), withValues ? grown.values.data() : nullptr,
-                                                                  flags_);
-                OMPL_INFEAS_CUDA_CHECK_LAUNCH("rehashKernel");
-                OMPL_INFEAS_CUDA_CHECK(cudaDeviceSynchronize());
+                detail::growTable(table, slots, flags_);
                 ++impl_.launches;
-                checkFlags();
-                grown.size = table.size;
-                table = std::move(grown);
             }
 
             detail::TracerState &impl_;
@@ -498,6 +474,10 @@ namespace ompl_infeas::cuda
             coxeter::LatticeMap<N> map_{};
             TestInput<N, Function> test_{};
             detail::KeyTableStorage<double> tested_, vertices_;
+            detail::DeviceBuffer<EdgeKey> parents_, candidates_, crossingKeys_;
+            detail::DeviceBuffer<unsigned long long> slots_;
+            detail::DeviceBuffer<double> crossingPoints_;
+            detail::DeviceBuffer<std::uint8_t> crossingFlags_;
             unsigned long long *counter_{nullptr};
             int *flags_{nullptr};
             detail::TraceResult result_;

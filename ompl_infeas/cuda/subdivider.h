@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include "ompl_infeas/coxeter/edge_key.h"
 #include "ompl_infeas/manifold/function_views.h"
 #include "ompl_infeas/tracing/fine_crossing_batch.h"
 
@@ -52,6 +53,14 @@ namespace ompl_infeas::cuda
         void subdivide(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                        tracing::FineCrossingBatch &out);
 
+        /// \brief Batch triangulation's closure test on the device (BatchOptions::uncoveredBatch):
+        /// for each fine edge, the least coarse simplex holding one of its fine 2-simplex cofaces
+        /// where no coarse simplex holding that coface's coarse face is among the \e processed
+        /// ones (the shared tracing::forEachUncoveredCoface), as bases and orders (N each),
+        /// possibly repeated.
+        void uncovered(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
+                       const std::uint8_t *processedOrders, std::size_t processedCount,
+                       std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders);
         /// \brief Checks every crossing point on the device right after it is found (the fused
         /// check): the points, mapped to lower + u * width (dimension values each, copied), go
         /// through \e checker's kernel in device memory and only a byte per point more comes back

@@ -18,6 +18,11 @@ namespace ompl_infeas::cuda
                                      tracing::FineCrossingBatch &)
     {
     }
+    void DeviceSubdivider::uncovered(const coxeter::EdgeKey *, std::size_t, const std::int32_t *,
+                                     const std::uint8_t *, std::size_t, std::vector<std::int32_t> &,
+                                     std::vector<std::uint8_t> &)
+    {
+    }
     void DeviceSubdivider::checkPointsWith(DeviceCollisionChecker *, const double *, const double *)
     {
     }

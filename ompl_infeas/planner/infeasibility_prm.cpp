@@ -502,6 +502,14 @@ namespace ompl_infeas
                                                            std::size_t count, tracing::FineCrossingBatch &out) {
                     deviceSubdivider->subdivide(bases, orders, count, out);
                 };
+                batch.uncoveredBatch = [&deviceSubdivider](const coxeter::EdgeKey *edges, std::size_t count,
+                                                           const std::int32_t *processedBases,
+                                                           const std::uint8_t *processedOrders,
+                                                           std::size_t processedCount, std::vector<std::int32_t> &bases,
+                                                           std::vector<std::uint8_t> &orders) {
+                    deviceSubdivider->uncovered(edges, count, processedBases, processedOrders, processedCount, bases,
+                                                orders);
+                };
             }
             catch (const cuda::CudaError &e)
             {
@@ -536,6 +544,7 @@ namespace ompl_infeas
             tracingOptions.traceWith = nullptr;
             batch.evaluateValues = nullptr;
             batch.subdivideBatch = nullptr;
+            batch.uncoveredBatch = nullptr;
             batch.batchSize = 256;
             traced = tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
         }

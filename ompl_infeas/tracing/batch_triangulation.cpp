@@ -17,6 +17,7 @@
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/fine_crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
+#include "ompl_infeas/tracing/coarse_cover.h"
 #include "ompl_infeas/tracing/sort_by_key.h"
 #include "ompl_infeas/tracing/subdivision_template.h"
 
@@ -25,26 +26,6 @@ namespace ompl_infeas::tracing
     namespace
     {
         using coxeter::EdgeKey;
-
-        /// A coarse N-simplex: base vertex and the order of its singleton parts (N last).
-        template <int N>
-        struct CoarseSimplex
-        {
-            coxeter::Vertex<N> base;
-            std::uint8_t order[N];
-
-            bool operator<(const CoarseSimplex &o) const
-            {
-                for (int i = 0; i < N; ++i)
-                    if (base.c[i] != o.base.c[i])
-                        return base.c[i] < o.base.c[i];
-                return std::memcmp(order, o.order, N) < 0;
-            }
-            bool operator==(const CoarseSimplex &o) const
-            {
-                return base == o.base && std::memcmp(order, o.order, N) == 0;
-            }
-        };
 
         template <int N>
         struct CoarseSimplexHash
@@ -72,21 +53,6 @@ namespace ompl_infeas::tracing
                 return h;
             }
         };
-
-        template <int N>
-        CoarseSimplex<N> fromSimplex(const coxeter::Simplex<N> &s)
-        {
-            CoarseSimplex<N> c{};
-            c.base = s.base;
-            for (int j = 0; j < N; ++j)
-            {
-                int bit = 0;
-                while (((s.parts[j] >> bit) & 1u) == 0)
-                    ++bit;
-                c.order[j] = static_cast<std::uint8_t>(bit);
-            }
-            return c;
-        }
 
         template <class T>
         void sortUnique(std::vector<T> &v)
@@ -127,7 +93,7 @@ namespace ompl_infeas::tracing
                 const std::size_t batchSize = std::max<std::size_t>(1, options_.batchSize);
                 auto take = [&](const coxeter::Simplex<N> &s) {
                     const CoarseSimplex<N> c = fromSimplex<N>(s);
-                    if (processed_.insert(c, 1))
+                    if (markProcessed(c))
                         pending.push_back(c);
                 };
                 for (std::size_t e = 0; e < coarse.edges.size() && !out.fine.truncated; ++e)
@@ -164,7 +130,7 @@ namespace ompl_infeas::tracing
                     if (stopped(out))
                         break;
                     for (const CoarseSimplex<N> &c : round)
-                        processed_.insert(c, 1);
+                        markProcessed(c);
                     const std::size_t firstNew = out.fine.edges.size();
                     subdivide(round, out);
                     if (out.fine.truncated)
@@ -188,6 +154,14 @@ namespace ompl_infeas::tracing
             }
 
         private:
+            bool markProcessed(const CoarseSimplex<N> &c)
+            {
+                if (!processed_.insert(c, 1))
+                    return false;
+                processedList_.push_back(c);
+                return true;
+            }
+
             bool stopped(BatchTriangulation &out) const
             {
                 if (shouldStop_ && shouldStop_())
@@ -262,6 +236,7 @@ namespace ompl_infeas::tracing
             {
                 if (!kept_.insert(key, beyondMargin ? 2 : 1))
                     return false;
+                followed_.push_back(beyondMargin ? 0 : 1);
                 out.fine.edges.push_back(key);
                 out.fine.points.insert(out.fine.points.end(), point, point + N);
                 out.fine.leavesBounds = out.fine.leavesBounds || outsideBox;
@@ -413,7 +388,8 @@ namespace ompl_infeas::tracing
             // of the fine edges from index firstNew on (sorted, distinct).
             std::vector<CoarseSimplex<N>> uncovered(const std::vector<EdgeKey> &edges, std::size_t firstNew) const
             {
-                const std::int64_t d = 3 * static_cast<std::int64_t>(local_.k);
+                if (options_.uncoveredBatch)
+                    return uncoveredElsewhere(edges, firstNew);
                 std::vector<std::vector<CoarseSimplex<N>>> found(threads_);
                 parallelFor(edges.size() - firstNew, threads_, [&](std::size_t begin, std::size_t end, std::size_t slice) {
                     for (std::size_t i = firstNew + begin; i < firstNew + end; ++i)
@@ -425,36 +401,44 @@ namespace ompl_infeas::tracing
                         if (*kept_.find(edges[i]) == 2)  // beyond the bounds margin: not followed
                             continue;
                         const coxeter::Edge<N> e = coxeter::unpackEdgeKey<N>(edges[i]);
-                        coxeter::forEachTriangleCoface<N>(e, [&](const coxeter::Simplex<N> &t) {
-                            std::int64_t sum[N];
-                            for (int j = 0; j < N; ++j)
-                                sum[j] = 0;
-                            for (int v = 0; v < 3; ++v)
-                            {
-                                const coxeter::Vertex<N> u = coxeter::vertexOf<N>(t, v);
-                                for (int j = 0; j < N; ++j)
-                                    sum[j] += u.c[j];
-                            }
-                            coxeter::Simplex<N> face{};
-                            coxeter::locateExact<N>(sum, d, face);
-                            bool covered = false;
-                            CoarseSimplex<N> first{};
-                            bool haveFirst = false;
-                            coxeter::forEachFullCoface<N>(face, [&](const coxeter::Simplex<N> &c) {
-                                const CoarseSimplex<N> candidate = fromSimplex<N>(c);
-                                covered = covered || processed_.find(candidate) != nullptr;
-                                if (!haveFirst || candidate < first)
-                                    first = candidate;
-                                haveFirst = true;
-                            });
-                            if (!covered)
-                                found[slice].push_back(first);
-                        });
+                        forEachUncoveredCoface<N>(
+                            e, local_.k, [&](const CoarseSimplex<N> &c) { return processed_.find(c) != nullptr; },
+                            [&](const CoarseSimplex<N> &c) { found[slice].push_back(c); });
                     }
                 });
                 std::vector<CoarseSimplex<N>> all;
                 for (auto &f : found)
                     all.insert(all.end(), f.begin(), f.end());
+                sortUnique(all);
+                return all;
+            }
+
+            // The closure test through BatchOptions::uncoveredBatch (the device's).
+            std::vector<CoarseSimplex<N>> uncoveredElsewhere(const std::vector<EdgeKey> &edges, std::size_t firstNew) const
+            {
+                std::vector<EdgeKey> followed;
+                for (std::size_t i = firstNew; i < edges.size(); ++i)
+                    if (followed_[i] != 0)  // beyond the bounds margin: not followed
+                        followed.push_back(edges[i]);
+                std::vector<std::int32_t> processedBases(processedList_.size() * N);
+                std::vector<std::uint8_t> processedOrders(processedList_.size() * N);
+                for (std::size_t s = 0; s < processedList_.size(); ++s)
+                    for (int i = 0; i < N; ++i)
+                    {
+                        processedBases[s * N + i] = processedList_[s].base.c[i];
+                        processedOrders[s * N + i] = processedList_[s].order[i];
+                    }
+                std::vector<std::int32_t> bases;
+                std::vector<std::uint8_t> orders;
+                options_.uncoveredBatch(followed.data(), followed.size(), processedBases.data(), processedOrders.data(),
+                                        processedList_.size(), bases, orders);
+                std::vector<CoarseSimplex<N>> all(bases.size() / N);
+                for (std::size_t s = 0; s < all.size(); ++s)
+                    for (int i = 0; i < N; ++i)
+                    {
+                        all[s].base.c[i] = bases[s * N + i];
+                        all[s].order[i] = orders[s * N + i];
+                    }
                 sortUnique(all);
                 return all;
             }
@@ -468,6 +452,8 @@ namespace ompl_infeas::tracing
             BoundsTest<N> bounds_;
             KeyTable<std::uint8_t, CoarseSimplex<N>, CoarseSimplexHash<N>> processed_;
             KeyTable<std::uint8_t> kept_;  // fine edges found: 1, or 2 when beyond the margin
+            std::vector<std::uint8_t> followed_;  // per kept fine edge, in order: 0 when beyond the margin
+            std::vector<CoarseSimplex<N>> processedList_;  // processed_'s simplices, in insertion order
             KeyTable<double, coxeter::Vertex<N>, VertexHash<N>> values_;  // M at fine vertices
             std::size_t evaluations_{0};
         };

@@ -47,6 +47,16 @@ namespace ompl_infeas::tracing
         std::function<void(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                            FineCrossingBatch &out)>
             subdivideBatch;
+        /// \brief The closure test of a round (the least coarse simplex of each fine 2-simplex
+        /// coface of \e edges whose coarse face has no coface among the \e processed simplices,
+        /// tracing/coarse_cover.h), instead of the CPU's: the CUDA backend's
+        /// cuda::DeviceSubdivider::uncovered, which must find the same simplices (repeats and
+        /// order do not matter). Bases and orders are N values each, row-major. It may throw; the
+        /// triangulation then ends and the exception reaches the caller.
+        std::function<void(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
+                           const std::uint8_t *processedOrders, std::size_t processedCount,
+                           std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders)>
+            uncoveredBatch;
     };
 
     /// \brief Counts of what batch triangulation did.

@@ -67,6 +67,14 @@ TEST_CASE("the GPU subdivision finds the CPU's fine edges and points, bit for bi
             gpu.subdivide(bases, orders, count, out);
             launches += gpu.lastLaunches();
         };
+        // The closure rounds' test on the device too.
+        std::size_t closureCalls = 0;
+        options.uncoveredBatch = [&](const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *pb,
+                                     const std::uint8_t *po, std::size_t processed, std::vector<std::int32_t> &bases,
+                                     std::vector<std::uint8_t> &orders) {
+            ++closureCalls;
+            gpu.uncovered(edges, count, pb, po, processed, bases, orders);
+        };
         const tracing::BatchTriangulation traced = tracing::batchTriangulate(f, fine, seeds, box, {}, options);
         INFO("n = " << n << ": " << cpu.fine.edges.size() << " edges on the CPU, " << traced.fine.edges.size()
                     << " on the GPU, in " << launches << " launches");
@@ -77,6 +85,9 @@ TEST_CASE("the GPU subdivision finds the CPU's fine edges and points, bit for bi
         CHECK(traced.fine.leavesBounds == cpu.fine.leavesBounds);
         CHECK(traced.fine.statistics.edgesBeyondBounds == cpu.fine.statistics.edgesBeyondBounds);
         CHECK(traced.statistics.coarseSimplices == cpu.statistics.coarseSimplices);
+        CHECK(traced.statistics.closureRounds == cpu.statistics.closureRounds);
+        CHECK(traced.statistics.closureSimplices == cpu.statistics.closureSimplices);
+        CHECK(closureCalls > 0);
 
         // A cap of a few kilobytes splits every batch into many launches: the same result.
         gpu.setMemoryCap(4096);

@@ -86,8 +86,9 @@ TEST_CASE("the GPU tracer finds the CPU tracer's edges and points, bit for bit",
             CHECK(cpu.leavesBounds);
             requireSameTrace(traced, cpu);
 
-            // Pieces of a few dozen candidates: many launches, tables that double many times.
-            gpu.setPieceCapacity(n <= 4 ? 40 : 400);
+            // Pieces of 32 frontier edges (the worst case of each: 2^(n+1) - 4 new edges): many
+            // launches, tables that double many times.
+            gpu.setPieceCapacity(32 * ((std::size_t{1} << (n + 1)) - 4));
             const tracing::TracedManifold pieces = gpu.trace(s.triangulation, s.seeds, s.box, options);
             CHECK(gpu.lastLaunches() > 20);
             requireSameTrace(pieces, cpu);
