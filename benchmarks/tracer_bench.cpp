@@ -3,6 +3,7 @@
 // side by side in one run.
 //   tracer_bench            the full table (minutes: GUDHI is slow)
 //   tracer_bench --quick    tiny cases, seconds (ctest smoke run)
+//   tracer_bench --six      the N = 6 rows only; --big one large N = 6 sphere with GUDHI
 // Prints a Markdown table: edges, edges/s per tracer, and the speed-ups over GUDHI. The GPU
 // columns: the whole trace (wall clock, the result on the host) and its kernels alone (CUDA
 // events), each the median of 3 runs after a warm-up; every tracer's edge set must equal GUDHI's
@@ -140,6 +141,11 @@ int main(int argc, char **argv)
     // --big: one large N = 6 surface with GUDHI too (minutes), where the GPU's fixed costs per
     // level no longer dominate.
     const std::vector<Case> large = {{"sphere", 6, 0.25, true}};
+    // --six: the N = 6 rows alone (the CUDA issue's target is at N = 6), GUDHI on the small ones.
+    const bool six = argc > 1 && std::strcmp(argv[1], "--six") == 0;
+    const std::vector<Case> sixes = {{"sphere", 6, 0.4, true},    {"rbf200", 6, 0.65, true}, {"rbf2000", 6, 0.65, true},
+                                     {"sphere", 6, 0.2, false},   {"rbf200", 6, 0.35, false},
+                                     {"rbf2000", 6, 0.35, false}};
     const std::vector<Case> small = {{"sphere", 3, 0.2, true}, {"rbf200", 4, 0.45, true}, {"sphere", 6, 0.9, true}};
     std::printf("tracer_bench: %u hardware threads, GPU: %s; edges/s, GUDHI single-threaded; speed-up = GUDHI "
                 "time / ours\n\n",
@@ -148,7 +154,7 @@ int main(int argc, char **argv)
     std::printf("| function | N | lambda | edges | GUDHI | ours, 1 thread | ours, all threads | GPU | GPU kernels | "
                 "speed-up 1 thread | speed-up all | speed-up GPU |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     bool ok = true;
-    for (const Case &c : quick ? small : big ? large : full)
+    for (const Case &c : quick ? small : big ? large : six ? sixes : full)
         ok = coxeter::dispatchDimension(c.n, [&](auto n) { return runCase<decltype(n)::value>(c, quick ? 1 : 3); }) &&
              ok;
     return ok ? 0 : 1;
