@@ -244,6 +244,9 @@ def main():
     held_pair(scenes, "lwa4d_6dof_ball", robot,
               "A Schunk LWA4D (third joint fixed) must put a ball into a shelf compartment.", "arm_flange_link",
               shelf_boards=0.35)
+    held_key_pair(scenes, "lwa4d_6dof_key", robot,
+                  "A Schunk LWA4D (third joint fixed) must put a key into a shelf compartment.", "arm_flange_link",
+                  shelf_boards=0.35)
     # PackBot-style arm on its chassis, reaching into a crate in front of the robot.
     pack_goal = [0.0, 1.0, 0.9, -0.3, 0.0]
     pack_start = [1.2, -0.3, 0.8, 0.6, 0.0]
@@ -255,6 +258,8 @@ def main():
          extra=[chassis])
     held_pair(scenes, "packbot_5dof_ball", robot, "A PackBot-style 5-DoF arm on its chassis must put a ball into a crate.",
               "tool_link", extra=[chassis])
+    held_key_pair(scenes, "packbot_5dof_key", robot, "A PackBot-style 5-DoF arm on its chassis must put a key into a crate.",
+                  "tool_link", extra=[chassis])
 
 
 if __name__ == "__main__":

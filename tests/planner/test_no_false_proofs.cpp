@@ -26,7 +26,9 @@ TEST_CASE("feasible twins of the shipped scenes are never reported infeasible", 
                                                   {"ur5_6dof_ball_open.yaml", 2},
                                                   {"packbot_5dof_ball_open.yaml", 2},
                                                   {"lwa4d_6dof_ball_open.yaml", 2},
-                                                  {"ur5_6dof_key_open.yaml", 2}};
+                                                  {"ur5_6dof_key_open.yaml", 2},
+                                                  {"packbot_5dof_key_open.yaml", 2},
+                                                  {"lwa4d_6dof_key_open.yaml", 2}};
     for (const auto &[file, runs] : twins)
         for (int r = 0; r < runs; ++r)
         {

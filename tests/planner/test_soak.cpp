@@ -45,7 +45,8 @@ namespace
 
     const std::vector<std::string> heldTwins = {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml",
                                                 "packbot_5dof_ball_open.yaml", "lwa4d_6dof_ball_open.yaml",
-                                                "ur5_6dof_key_open.yaml"};
+                                                "ur5_6dof_key_open.yaml", "packbot_5dof_key_open.yaml",
+                                                "lwa4d_6dof_key_open.yaml"};
 }  // namespace
 
 TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
