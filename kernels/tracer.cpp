@@ -9,7 +9,7 @@
 
 #include "cuda_check.h"
 #include "device_trace.h"
-#include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/cuda/subdivision_geometry.h"
 
 namespace ompl_infeas::cuda
 {
@@ -65,16 +65,14 @@ namespace ompl_infeas::cuda
         const auto start = std::chrono::steady_clock::now();
         detail::TraceRequest request;
         request.dimension = n;
-        // The CPU tracer's own lattice map, so that both compute the same vertex coordinates.
-        coxeter::dispatchDimension(n, [&](auto dimension) {
-            constexpr int N = decltype(dimension)::value;
-            const coxeter::LatticeMap<N> map = triangulation.latticeMap<N>();
-            request.matrix.assign(map.matrix, map.matrix + N * N);
-            request.inverse.assign(map.inverse, map.inverse + N * N);
-            request.offset.assign(map.offset, map.offset + N);
-        });
-        request.lower.assign(bounds.lower.data(), bounds.lower.data() + n);
-        request.upper.assign(bounds.upper.data(), bounds.upper.data() + n);
+        // The CPU tracer's own lattice map (inverse included), so that both compute the same
+        // vertex coordinates; k does not matter here.
+        SubdivisionGeometry geometry = subdivisionGeometry(triangulation, 1, bounds);
+        request.matrix = std::move(geometry.matrix);
+        request.inverse = std::move(geometry.inverse);
+        request.offset = std::move(geometry.offset);
+        request.lower = std::move(geometry.lower);
+        request.upper = std::move(geometry.upper);
         request.seedCount = static_cast<std::size_t>(seeds.rows());
         request.seeds.resize(request.seedCount * static_cast<std::size_t>(n));
         for (Eigen::Index r = 0; r < seeds.rows(); ++r)
