@@ -24,6 +24,11 @@ ompl_infeas_add_benchmark(svm_bench QUICK LIBS libsvm::libsvm)
 ompl_infeas_add_benchmark(rbf_bench QUICK)
 ompl_infeas_add_benchmark(subdivide_bench QUICK)
 ompl_infeas_add_benchmark(ptc_latency QUICK)
+if(OMPL_INFEAS_HAVE_CUDA)
+  # The device's dedupe, two ways; it reaches into the kernels library's internals.
+  ompl_infeas_add_benchmark(dedupe_bench QUICK LIBS ompl_infeas_kernels)
+  target_include_directories(dedupe_bench PRIVATE "${PROJECT_SOURCE_DIR}/kernels")
+endif()
 
 if(OMPL_INFEAS_BUILD_TESTS)
   # The harness end to end: logs from a tiny benchmark, the SQLite database, a query (seconds).

@@ -7,6 +7,7 @@ add_library(ompl_infeas_kernels STATIC
   subdivider.cu
   tracer.cu
   tracer.cpp
+  dedupe_compare.cu
   key_hash.cu)
 set_target_properties(ompl_infeas_kernels PROPERTIES
   POSITION_INDEPENDENT_CODE ON
