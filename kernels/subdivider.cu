@@ -341,10 +341,10 @@ namespace ompl_infeas::cuda
             void remember(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                           detail::KeyTableStorage<double> &processed)
             {
-                detail::makeTable(processed, 1ULL << 12, false);
-                const unsigned long long slots = detail::slotsForRoom(processed, count);
-                if (slots != processed.capacity)
-                    detail::makeTable(processed, slots, false);
+                unsigned long long slots = 1ULL << 12;
+                while (slots < 2 * static_cast<unsigned long long>(count))  // at most half full
+                    slots *= 2;
+                detail::makeTable(processed, slots, false);
                 if (count == 0)
                     return;
                 detail::DeviceBuffer<std::int32_t> dBases(count * N);

@@ -234,7 +234,7 @@ namespace ompl_infeas::tracing
             bool keep(const EdgeKey &key, const double *point, bool outsideBox, bool beyondMargin,
                       BatchTriangulation &out)
             {
-                if (!kept_.insert(key, beyondMargin ? 2 : 1))
+                if (!kept_.insert(key, 1))
                     return false;
                 followed_.push_back(beyondMargin ? 0 : 1);
                 out.fine.edges.push_back(key);
@@ -398,7 +398,7 @@ namespace ompl_infeas::tracing
                         // are thousands of lookups, and 256 edges between polls took 0.3-0.8 s.
                         if (shouldStop_ && shouldStop_())
                             return;  // the next round's check marks the result truncated
-                        if (*kept_.find(edges[i]) == 2)  // beyond the bounds margin: not followed
+                        if (followed_[i] == 0)  // beyond the bounds margin: not followed
                             continue;
                         const coxeter::Edge<N> e = coxeter::unpackEdgeKey<N>(edges[i]);
                         forEachUncoveredCoface<N>(
@@ -451,7 +451,7 @@ namespace ompl_infeas::tracing
             coxeter::LatticeMap<N> map_;
             BoundsTest<N> bounds_;
             KeyTable<std::uint8_t, CoarseSimplex<N>, CoarseSimplexHash<N>> processed_;
-            KeyTable<std::uint8_t> kept_;  // fine edges found: 1, or 2 when beyond the margin
+            KeyTable<std::uint8_t> kept_;  // fine edges found
             std::vector<std::uint8_t> followed_;  // per kept fine edge, in order: 0 when beyond the margin
             std::vector<CoarseSimplex<N>> processedList_;  // processed_'s simplices, in insertion order
             KeyTable<double, coxeter::Vertex<N>, VertexHash<N>> values_;  // M at fine vertices
