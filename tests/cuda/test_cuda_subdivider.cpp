@@ -20,6 +20,7 @@
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "surface_seed.h"
 #include "bump_rbf.h"
+#include "max_dimension.h"
 #include "random_rbf.h"
 
 using namespace ompl_infeas;
@@ -43,7 +44,7 @@ TEST_CASE("the GPU subdivision finds the CPU's fine edges and points, bit for bi
     // lambda and k per dimension keep each surface at thousands to a few hundred thousand edges.
     const double lambdas[] = {0.0, 0.0, 0.004, 0.03, 0.07, 0.12, 0.2, 0.3};
     const int ks[] = {0, 0, 4, 4, 3, 3, 2, 2};
-    for (int n = 2; n <= 7; ++n)
+    for (int n = 2; n <= test_support::maxTestDimension(); ++n)
     {
         const manifold::RbfFunction f = bump(n, rng);
         std::uniform_real_distribution<double> shift(0.0, 0.01);

@@ -15,6 +15,7 @@
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "ompl_infeas/tracing/edge_budget.h"
 #include "bump_rbf.h"
+#include "max_dimension.h"
 #include "surface_seed.h"
 
 using namespace ompl_infeas;
@@ -70,7 +71,7 @@ TEST_CASE("the GPU tracer finds the CPU tracer's edges and points, bit for bit",
     if (!cuda::available())
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
     std::mt19937 rng(std::random_device{}());
-    for (int n = 2; n <= 7; ++n)
+    for (int n = 2; n <= test_support::maxTestDimension(); ++n)
         for (bool refine : {false, true})
         {
             const Surface s = freshSurface(n, 60, rng);
@@ -103,6 +104,8 @@ TEST_CASE("through the tracing hook, batch triangulation and the edge budget run
     std::mt19937 rng(std::random_device{}());
     for (int n : {3, 5})
     {
+        if (n > test_support::maxTestDimension())
+            continue;
         const Surface s = freshSurface(n, 200, rng);
         cuda::DeviceTracer gpu(s.function.view());
         std::size_t deviceTraces = 0;
