@@ -77,6 +77,11 @@ namespace ompl_infeas
         constexpr double pilotLambda = 0.2;
         // A trace is cut short after this many budgets of edges.
         constexpr double traceCapBudgets = 4.0;
+        // free_point_samples: at most this many a cycle (the early cycles find 2,000 free points,
+        // and each free sample is a PRM milestone to connect), at these unit-cube radii (from
+        // a fifth of the default lattice step to a few steps).
+        constexpr std::size_t maxFreePointSamples = 2000;
+        constexpr double freePointMinRadius = 0.002, freePointMaxRadius = 0.03;
         // svm_gamma_rule = gap: the quantile of the inner-to-outer free gaps, and the clamp of
         // the kernel's half-value width (unit cube) it gives.
         constexpr double gapQuantile = 0.25, minGapKernelWidth = 0.002, maxGapKernelWidth = 0.5;
@@ -115,6 +120,8 @@ namespace ompl_infeas
                              &InfeasibilityPRM::getRefineTolerance, "0.:1e-9:1.");
         declareParam<int>("inner_samples", this, &InfeasibilityPRM::setInnerSamples,
                           &InfeasibilityPRM::getInnerSamples, "0:100:100000");
+        declareParam<int>("free_point_samples", this, &InfeasibilityPRM::setFreePointSamples,
+                          &InfeasibilityPRM::getFreePointSamples, "0:1:1000");
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
@@ -558,6 +565,21 @@ namespace ompl_infeas
         addMilestones(freeFound, ptc);
         keepCollisions(invalidFound);
         timeCheck_ += since(t2);
+        if (freePointSamples_ > 0 && !freeFound.empty() && !ptc())
+        {
+            // One free point says only that the surface crossed free space there; the samples
+            // around it show the next training how far that free space reaches and where the
+            // obstacle is, so the next surface moves off it rather than a lattice step aside.
+            const auto t3 = Clock::now();
+            learning::PocketSampling sampling;
+            sampling.count = std::min(maxFreePointSamples,
+                                      static_cast<std::size_t>(freePointSamples_) * freeFound.size());
+            sampling.minRadius = freePointMinRadius;
+            sampling.maxRadius = freePointMaxRadius;
+            sampling.seed = rng_.uniformInt(0, std::numeric_limits<int>::max());
+            addSamples(learning::samplesNearClass(freeFound, cycle.lower, cycle.width, sampling), cycle, ptc);
+            timeRoadmap_ += since(t3);
+        }
         freePoints_ += freeFound.size();
         if (!freeFound.empty())
         {
@@ -742,6 +764,18 @@ namespace ompl_infeas
     int InfeasibilityPRM::getInnerSamples() const
     {
         return innerSamples_;
+    }
+
+    void InfeasibilityPRM::setFreePointSamples(int count)
+    {
+        if (count < 0)
+            throw ompl::Exception(getName(), "free_point_samples must be >= 0, got " + std::to_string(count));
+        freePointSamples_ = count;
+    }
+
+    int InfeasibilityPRM::getFreePointSamples() const
+    {
+        return freePointSamples_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

@@ -139,6 +139,12 @@ namespace ompl_infeas
         /// components, checked, and added to the roadmap when free (0: off).
         void setInnerSamples(int count);
         int getInnerSamples() const;
+        /// \brief Configurations drawn around each free point a trace finds (at most 2,000 a
+        /// cycle), checked, and added to the roadmap (free) or to the colliding samples, so that
+        /// the next manifold learns the obstacle's shape where the last one crossed free space
+        /// (0: off).
+        void setFreePointSamples(int count);
+        int getFreePointSamples() const;
         /// \brief Worker threads for tracing and checking (0: all).
         void setThreads(int threads);
         int getThreads() const;
@@ -173,6 +179,7 @@ namespace ompl_infeas
         double edgeBudget_{2e6};
         double refineTolerance_{0.0};
         int innerSamples_{0};
+        int freePointSamples_{0};
         bool svmWarmStart_{true};
         int threads_{0};
         ompl::RNG rng_;

@@ -108,9 +108,15 @@ TEST_CASE("the learning parameters are settable by name and reject bad values", 
     CHECK(planner->params().setParam("inner_samples", "300"));
     CHECK(planner->getInnerSamples() == 300);
     CHECK_THROWS_WITH(planner->setInnerSamples(-1), Catch::Matchers::ContainsSubstring("inner_samples must be >= 0"));
+    CHECK(planner->getFreePointSamples() == 0);
+    CHECK(planner->params().setParam("free_point_samples", "20"));
+    CHECK(planner->getFreePointSamples() == 20);
+    CHECK_THROWS_WITH(planner->setFreePointSamples(-2),
+                      Catch::Matchers::ContainsSubstring("free_point_samples must be >= 0"));
+    CHECK(planner->getFreePointSamples() == 20);
 }
 
-TEST_CASE("with inner samples, a cold SVM start and the gap kernel rule the enclosed goal is still proven",
+TEST_CASE("with inner and free-point samples, a cold SVM start and the gap kernel rule the enclosed goal is still proven",
           "[planner]")
 {
     // The same scene as the default test, with every opt-in learning setting on: they change
@@ -122,6 +128,7 @@ TEST_CASE("with inner samples, a cold SVM start and the gap kernel rule the encl
     REQUIRE(planner->params().setParam("svm_gamma_rule", "gap"));
     REQUIRE(planner->params().setParam("svm_warm_start", "0"));
     REQUIRE(planner->params().setParam("inner_samples", "200"));
+    REQUIRE(planner->params().setParam("free_point_samples", "10"));
     setup->setPlanner(planner);
     const ompl::base::PlannerStatus status = setup->solve(60.0);
     REQUIRE(status == ompl::base::PlannerStatus::INFEASIBLE);
