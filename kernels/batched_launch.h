@@ -37,7 +37,18 @@ namespace ompl_infeas::cuda::detail
         /// Waits for the launch and returns its time in milliseconds.
         double stop()
         {
+            mark();
+            return elapsed();
+        }
+        /// Marks the end of the launch without waiting: a caller that reads a result back next
+        /// waits there once, then asks elapsed().
+        void mark()
+        {
             OMPL_INFEAS_CUDA_CHECK(cudaEventRecord(end_));
+        }
+        /// The time from start() to mark(), in milliseconds, once the launch is done.
+        double elapsed()
+        {
             OMPL_INFEAS_CUDA_CHECK(cudaEventSynchronize(end_));
             float ms = 0.0f;
             OMPL_INFEAS_CUDA_CHECK(cudaEventElapsedTime(&ms, begin_, end_));

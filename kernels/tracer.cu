@@ -193,6 +193,14 @@ namespace ompl_infeas::cuda
                                                       (in.bounds.beyondMargin(x0, x1) ? 2u : 0u));
         }
 
+        // A stage's output count and problem flags, in one allocation: one reset and one read
+        // back a stage (the small pieces of a trace are bound by these round trips).
+        struct PieceStatus
+        {
+            unsigned long long count;
+            int flags;
+        };
+
         constexpr int kBlock = 128;
         constexpr unsigned long long kInitialSlots = 1ULL << 16;
         // Of the free device memory, the share the tables and buffers may take.
@@ -232,16 +240,16 @@ namespace ompl_infeas::cuda
                 test_.refine = request.refine;
                 test_.refineTolerance = request.refineTolerance;
                 test_.refineIterations = request.refineIterations;
-                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&counter_), sizeof(unsigned long long)));
-                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&flags_), sizeof(int)));
+                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&status_), sizeof(PieceStatus)));
+                counter_ = &status_->count;
+                flags_ = &status_->flags;
                 detail::makeTable(tested_, kInitialSlots, false);
                 detail::makeTable(vertices_, kInitialSlots, true);
             }
 
             ~DeviceTrace()
             {
-                (void)cudaFree(counter_);
-                (void)cudaFree(flags_);
+                (void)cudaFree(status_);
             }
 
             DeviceTrace(const DeviceTrace &) = delete;
@@ -320,9 +328,8 @@ namespace ompl_infeas::cuda
                 detail::DeviceBuffer<EdgeKey> &dParents = atLeast(parents_, count);
                 dParents.upload(parents, count);
                 detail::DeviceBuffer<EdgeKey> &candidates = atLeast(candidates_, mostNew);
-                resetCounters();
-                detail::LaunchTimer timer;
-                timer.start();
+                resetStatus();
+                timer_.start();
                 if (seedLevel)
                     admitKernel<<<gridFor(count), kBlock>>>(dParents.data(), count, tested_.view(), candidates.data(),
                                                             counter_, mostNew, flags_);
@@ -330,10 +337,10 @@ namespace ompl_infeas::cuda
                     expandKernel<N><<<gridFor(count), kBlock>>>(dParents.data(), count, tested_.view(),
                                                                candidates.data(), counter_, mostNew, flags_);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("expandKernel");
-                impl_.milliseconds += timer.stop();
+                timer_.mark();
                 ++impl_.launches;
-                const unsigned long long c = readCounter();
-                checkFlags();
+                const unsigned long long c = readStatus();
+                impl_.milliseconds += timer_.elapsed();
                 tested_.size += c;
                 result_.edgesTested += c;
                 if (c == 0)
@@ -341,39 +348,38 @@ namespace ompl_infeas::cuda
 
                 ensureRoom(vertices_, 2 * c, "vertex values");
                 detail::DeviceBuffer<unsigned long long> &slots = atLeast(slots_, 2 * c);
-                resetCounters();
-                timer.start();
+                resetStatus();
+                timer_.start();
                 vertexKernel<N><<<gridFor(c), kBlock>>>(candidates.data(), c, vertices_.view(), slots.data(), counter_,
                                                         flags_);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("vertexKernel");
-                impl_.milliseconds += timer.stop();
-                const unsigned long long v = readCounter();
-                checkFlags();
+                timer_.mark();
+                const unsigned long long v = readStatus();
+                impl_.milliseconds += timer_.elapsed();
                 vertices_.size += v;
                 result_.functionEvaluations += v;
-                if (v > 0)
-                {
-                    timer.start();
-                    evaluateKernel<N><<<gridFor(v), kBlock>>>(map_, function_, vertices_.view(),
-                                                              vertices_.values.data(), slots.data(), v);
-                    OMPL_INFEAS_CUDA_CHECK_LAUNCH("evaluateKernel");
-                    impl_.milliseconds += timer.stop();
-                }
-
+                // The evaluation and the crossing test run back to back: nothing is read between
+                // them, and both are timed as one span.
                 detail::DeviceBuffer<EdgeKey> &keys = atLeast(crossingKeys_, c);
                 detail::DeviceBuffer<double> &points = atLeast(crossingPoints_, c * N);
                 detail::DeviceBuffer<std::uint8_t> &pointFlags = atLeast(crossingFlags_, c);
-                resetCounters();
-                timer.start();
+                resetStatus();
+                timer_.start();
+                if (v > 0)
+                {
+                    evaluateKernel<N><<<gridFor(v), kBlock>>>(map_, function_, vertices_.view(),
+                                                              vertices_.values.data(), slots.data(), v);
+                    OMPL_INFEAS_CUDA_CHECK_LAUNCH("evaluateKernel");
+                }
                 testKernel<N><<<gridFor(c), kBlock>>>(test_, candidates.data(), c, vertices_.view(),
                                                       vertices_.values.data(),
                                                       CrossingsOut{keys.data(), points.data(), pointFlags.data(), counter_},
                                                       flags_);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("testKernel");
-                impl_.milliseconds += timer.stop();
+                timer_.mark();
                 impl_.launches += 3;
-                const auto x = static_cast<std::size_t>(readCounter());
-                checkFlags();
+                const auto x = static_cast<std::size_t>(readStatus());
+                impl_.milliseconds += timer_.elapsed();
                 std::vector<EdgeKey> hKeys(x);
                 std::vector<double> hPoints(x * N);
                 std::vector<std::uint8_t> hFlags(x);
@@ -412,23 +418,23 @@ namespace ompl_infeas::cuda
                 return buffer;
             }
 
-            void resetCounters()
+            // Asynchronous: ordered before the next launch on the default stream.
+            void resetStatus()
             {
-                OMPL_INFEAS_CUDA_CHECK(cudaMemset(counter_, 0, sizeof(unsigned long long)));
-                OMPL_INFEAS_CUDA_CHECK(cudaMemset(flags_, 0, sizeof(int)));
+                OMPL_INFEAS_CUDA_CHECK(cudaMemsetAsync(status_, 0, sizeof(PieceStatus)));
             }
 
-            unsigned long long readCounter()
+            // Waits for the stage, raises its flags as errors, returns its count.
+            unsigned long long readStatus()
             {
-                unsigned long long value = 0;
-                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&value, counter_, sizeof(value), cudaMemcpyDeviceToHost));
-                return value;
+                PieceStatus status{};
+                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&status, status_, sizeof(status), cudaMemcpyDeviceToHost));
+                checkFlags(status.flags);
+                return status.count;
             }
 
-            void checkFlags()
+            void checkFlags(int flags) const
             {
-                int flags = 0;
-                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&flags, flags_, sizeof(flags), cudaMemcpyDeviceToHost));
                 if ((flags & kKeyOverflow) != 0)
                     throw std::out_of_range("DeviceTracer: a vertex's lattice coordinates do not fit a " +
                                             std::to_string(N) + "-D edge key; use a larger lambda or smaller bounds");
@@ -478,8 +484,10 @@ namespace ompl_infeas::cuda
             detail::DeviceBuffer<unsigned long long> slots_;
             detail::DeviceBuffer<double> crossingPoints_;
             detail::DeviceBuffer<std::uint8_t> crossingFlags_;
+            PieceStatus *status_{nullptr};
             unsigned long long *counter_{nullptr};
             int *flags_{nullptr};
+            detail::LaunchTimer timer_;
             detail::TraceResult result_;
         };
     }  // namespace
