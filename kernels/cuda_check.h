@@ -2,6 +2,8 @@
 #ifndef OMPL_INFEAS_KERNELS_CUDA_CHECK_H
 #define OMPL_INFEAS_KERNELS_CUDA_CHECK_H
 
+#include <algorithm>
+#include <cstddef>
 #include <string>
 
 #include <cuda_runtime_api.h>
@@ -39,6 +41,18 @@ namespace ompl_infeas::cuda::detail
             throw CudaError(101, std::string(who) + ": device " + std::to_string(device) + " does not exist (" +
                                      std::to_string(count) + " usable)");
         OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
+    }
+
+    /// The bytes a backend object may hold on the current device: half of the free device
+    /// memory (the planner's other device objects and other processes need the rest) on top of
+    /// the \e held bytes it has already, and no more than \e cap when cap > 0.
+    inline std::size_t deviceMemoryLimit(std::size_t held, std::size_t cap)
+    {
+        constexpr double freeShare = 0.5;
+        std::size_t freeBytes = 0, total = 0;
+        OMPL_INFEAS_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &total));
+        const std::size_t limit = static_cast<std::size_t>(freeShare * static_cast<double>(freeBytes)) + held;
+        return cap > 0 ? std::min(limit, cap) : limit;
     }
 }  // namespace ompl_infeas::cuda::detail
 

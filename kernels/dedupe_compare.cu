@@ -57,9 +57,7 @@ namespace ompl_infeas::cuda::detail
         // Hash: a table sized as DeviceTracer sizes its own (at most half full), then one insert
         // kernel whose inserting threads compact the new keys.
         KeyTableStorage<double> table;
-        unsigned long long slots = 1;
-        while (slots < 2 * n)
-            slots *= 2;
+        const unsigned long long slots = slotsFor(n, 1);
         std::vector<double> hashTimes, sortTimes;
         LaunchTimer timer;
         for (int r = 0; r <= repeats; ++r)

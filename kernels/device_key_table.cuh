@@ -128,16 +128,23 @@ namespace ompl_infeas::cuda::detail
         }
     }  // namespace
 
-    /// The number of slots, a power of two, at which \e table holds \e adding more keys at most
-    /// half full (its own capacity when it already does): linear probing stays short, and no
+    /// The number of slots, \e atLeast doubled as often as needed (a power of two when it is),
+    /// at which a table holds \e keys keys at most half full: linear probing stays short, and no
     /// insert of those keys can fail.
+    inline unsigned long long slotsFor(std::size_t keys, unsigned long long atLeast)
+    {
+        unsigned long long slots = atLeast;
+        while (2 * static_cast<unsigned long long>(keys) > slots)
+            slots *= 2;
+        return slots;
+    }
+
+    /// The slots at which \e table holds \e adding more keys at most half full (its own
+    /// capacity when it already does).
     template <class Value>
     unsigned long long slotsForRoom(const KeyTableStorage<Value> &table, std::size_t adding)
     {
-        unsigned long long slots = table.capacity;
-        while (2 * (table.size + adding) > slots)
-            slots *= 2;
-        return slots;
+        return slotsFor(table.size + adding, table.capacity);
     }
 
     /// Rehashes \e table into \e slots slots on the device. \e flag: one device int for the

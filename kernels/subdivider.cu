@@ -159,9 +159,6 @@ namespace ompl_infeas::cuda
 
         constexpr int kBlock = 128;
         constexpr std::size_t kMaxGrid = 1u << 20;
-        // Of the free device memory, the share one launch may take (the planner's other device
-        // objects and other processes need the rest).
-        constexpr double kFreeShare = 0.5;
     }  // namespace
 
     struct DeviceSubdivider::Impl
@@ -341,10 +338,7 @@ namespace ompl_infeas::cuda
             void remember(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                           detail::KeyTableStorage<double> &processed)
             {
-                unsigned long long slots = 1ULL << 12;
-                while (slots < 2 * static_cast<unsigned long long>(count))  // at most half full
-                    slots *= 2;
-                detail::makeTable(processed, slots, false);
+                detail::makeTable(processed, detail::slotsFor(count, 1ULL << 12), false);
                 if (count == 0)
                     return;
                 detail::DeviceBuffer<std::int32_t> dBases(count * N);
@@ -380,15 +374,11 @@ namespace ompl_infeas::cuda
                 return N * (sizeof(std::int32_t) + sizeof(std::uint8_t)) + static_cast<std::size_t>(output) + 1;
             }
 
-            // Simplices per launch that fit the free memory share and the cap.
+            // Simplices per launch that fit the free memory share and the cap (a launch's
+            // buffers are all it holds).
             std::size_t pieceLimit() const
             {
-                std::size_t freeBytes = 0, total = 0;
-                OMPL_INFEAS_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &total));
-                std::size_t limit = static_cast<std::size_t>(kFreeShare * static_cast<double>(freeBytes));
-                if (cap > 0)
-                    limit = std::min(limit, cap);
-                return std::max<std::size_t>(1, limit / bytesPerSimplex());
+                return std::max<std::size_t>(1, detail::deviceMemoryLimit(0, cap) / bytesPerSimplex());
             }
 
             // One launch over n simplices (global index first); appends its crossings; returns

@@ -203,8 +203,6 @@ namespace ompl_infeas::cuda
 
         constexpr int kBlock = 128;
         constexpr unsigned long long kInitialSlots = 1ULL << 16;
-        // Of the free device memory, the share the tables and buffers may take.
-        constexpr double kFreeShare = 0.5;
 
         struct ArrayView
         {
@@ -458,11 +456,7 @@ namespace ompl_infeas::cuda
                 const bool withValues = table.values.size() > 0;
                 const std::size_t grownBytes = static_cast<std::size_t>(slots) *
                                                detail::KeyTableStorage<double>::bytesPerSlot(withValues);
-                std::size_t freeBytes = 0, total = 0;
-                OMPL_INFEAS_CUDA_CHECK(cudaMemGetInfo(&freeBytes, &total));
-                std::size_t limit = static_cast<std::size_t>(kFreeShare * static_cast<double>(freeBytes)) + bytesInUse();
-                if (impl_.cap > 0)
-                    limit = std::min(limit, impl_.cap);
+                const std::size_t limit = detail::deviceMemoryLimit(bytesInUse(), impl_.cap);
                 if (bytesInUse() + grownBytes > limit)
                     throw CudaError(2, std::string("DeviceTracer: the table of ") + what + " would need " +
                                            std::to_string(grownBytes >> 20) + " MiB more (" +
