@@ -3,7 +3,7 @@
 // side by side in one run.
 //   tracer_bench            the full table (minutes: GUDHI is slow)
 //   tracer_bench --quick    tiny cases, seconds (ctest smoke run)
-//   tracer_bench --six      the N = 6 rows only; --big one large N = 6 sphere with GUDHI
+//   tracer_bench --six      the N = 6 rows only; --big two larger N = 6 surfaces with GUDHI
 // Prints a Markdown table: edges, edges/s per tracer, and the speed-ups over GUDHI. The GPU
 // columns: the whole trace (wall clock, the result on the host) and its kernels alone (CUDA
 // events), each the median of 3 runs after a warm-up; every tracer's edge set must equal GUDHI's
@@ -138,9 +138,9 @@ int main(int argc, char **argv)
         {"rbf2000", 5, 0.4, true},  {"rbf2000", 6, 0.65, true}, {"rbf2000", 7, 0.9, true},  {"sphere", 6, 0.2, false},
         {"rbf200", 6, 0.35, false}, {"rbf2000", 6, 0.35, false},
     };
-    // --big: one large N = 6 surface with GUDHI too (minutes), where the GPU's fixed costs per
-    // level no longer dominate.
-    const std::vector<Case> large = {{"sphere", 6, 0.25, true}};
+    // --big: larger N = 6 surfaces with GUDHI too (a minute each), where the GPU's fixed costs
+    // per level no longer dominate; the planner's traces are larger still (1-3 million edges).
+    const std::vector<Case> large = {{"sphere", 6, 0.25, true}, {"rbf200", 6, 0.45, true}};
     // --six: the N = 6 rows alone (the CUDA issue's target is at N = 6), GUDHI on the small ones.
     const bool six = argc > 1 && std::strcmp(argv[1], "--six") == 0;
     const std::vector<Case> sixes = {{"sphere", 6, 0.4, true},    {"rbf200", 6, 0.65, true}, {"rbf2000", 6, 0.65, true},

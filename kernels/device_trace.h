@@ -5,6 +5,7 @@
 
 #include <cstddef>
 #include <functional>
+#include <memory>
 #include <vector>
 
 #include "device_buffer.h"
@@ -13,9 +14,20 @@
 
 namespace ompl_infeas::cuda::detail
 {
-    /// What a DeviceTracer keeps between traces: the function on the device and the limits.
+    /// The device tables and buffers of a trace (tracer.cu), kept between the traces of one
+    /// DeviceTracer: the pilot traces of the edge budget and the trace after them would
+    /// otherwise pay some fifty allocations and frees each, more than a small trace's kernels.
+    struct TraceScratch;
+    struct TraceScratchDeleter
+    {
+        void operator()(TraceScratch *scratch) const;
+    };
+
+    /// What a DeviceTracer keeps between traces: the function on the device, the limits and
+    /// the scratch memory.
     struct TracerState
     {
+        std::unique_ptr<TraceScratch, TraceScratchDeleter> scratch;
         DeviceBuffer<double> supportVectors, coefficients, centre;
         bool isSphere{false};
         manifold::RbfView rbf{};

@@ -120,13 +120,15 @@ namespace ompl_infeas::cuda
             }
         }
 
-        // M at each queued vertex, into its slot's value.
+        // M at each queued vertex, into its slot's value. The queue's length is read on the device
+        // (the grid covers its bound): the vertex stage, this one and the crossing test then run
+        // without a read back between them.
         template <int N, class Function>
         __global__ void evaluateKernel(coxeter::LatticeMap<N> map, Function function, KeyTableView vertices,
-                                       double *values, const unsigned long long *slots, unsigned long long count)
+                                       double *values, const unsigned long long *slots, const unsigned long long *count)
         {
             const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
-            if (i >= count)
+            if (i >= *count)
                 return;
             const unsigned long long slot = slots[i];
             double x[N];
@@ -145,18 +147,22 @@ namespace ompl_infeas::cuda
             int refineIterations;
         };
 
-        struct CrossingsOut
+        /// One crossing as the host reads it back: the edge, its point, and its bounds flags
+        /// (1: reaches outside the bounds, 2: beyond the margin). One record array is one copy
+        /// back a piece, where three arrays were three.
+        template <int N>
+        struct CrossingRecord
         {
-            EdgeKey *keys;
-            double *points;
-            std::uint8_t *flags;  // 1: reaches outside the bounds, 2: beyond the margin
-            unsigned long long *count;
+            EdgeKey key;
+            double point[N];
+            unsigned flags;
         };
 
         // One thread per candidate: the crossing rule, the point, the bounds flags.
         template <int N, class Function>
         __global__ void testKernel(TestInput<N, Function> in, const EdgeKey *candidates, unsigned long long count,
-                                   KeyTableView vertices, const double *values, CrossingsOut out, int *flags)
+                                   KeyTableView vertices, const double *values, CrossingRecord<N> *out,
+                                   unsigned long long *outCount, int *flags)
         {
             const unsigned long long i = static_cast<unsigned long long>(blockIdx.x) * blockDim.x + threadIdx.x;
             if (i >= count)
@@ -185,19 +191,19 @@ namespace ompl_infeas::cuda
                 tracing::refineCrossing<N>([&function](const double *q) { return manifold::evaluate(function, q); },
                                            x0, f0, x1, f1, in.refineTolerance, in.refineIterations, point);
             }
-            const unsigned long long at = atomicAdd(out.count, 1ULL);
-            out.keys[at] = candidates[i];
+            CrossingRecord<N> &record = out[atomicAdd(outCount, 1ULL)];
+            record.key = candidates[i];
             for (int d = 0; d < N; ++d)
-                out.points[at * N + d] = point[d];
-            out.flags[at] = static_cast<std::uint8_t>((in.bounds.reachesOutside(x0, x1) ? 1u : 0u) |
-                                                      (in.bounds.beyondMargin(x0, x1) ? 2u : 0u));
+                record.point[d] = point[d];
+            record.flags = (in.bounds.reachesOutside(x0, x1) ? 1u : 0u) | (in.bounds.beyondMargin(x0, x1) ? 2u : 0u);
         }
 
-        // A stage's output count and problem flags, in one allocation: one reset and one read
+        // A stage's output counts and problem flags, in one allocation: one reset and one read
         // back a stage (the small pieces of a trace are bound by these round trips).
         struct PieceStatus
         {
-            unsigned long long count;
+            unsigned long long count;     // candidates, then crossings
+            unsigned long long vertices;  // new vertices queued for evaluation
             int flags;
         };
 
@@ -219,14 +225,45 @@ namespace ompl_infeas::cuda
         }
     }  // namespace
 
+    /// The tables and piece buffers of a trace, kept by the DeviceTracer between its traces;
+    /// they only grow, and a trace starts by emptying the tables (a memset on the device).
+    struct detail::TraceScratch
+    {
+        KeyTableStorage<double> tested, vertices;
+        DeviceBuffer<EdgeKey> parents, candidates;
+        DeviceBuffer<unsigned long long> slots;
+        DeviceBuffer<unsigned char> crossings;  // CrossingRecord<N> of the trace's N
+        DeviceBuffer<PieceStatus> status{1};
+        LaunchTimer timer;
+    };
+
+    void detail::TraceScratchDeleter::operator()(TraceScratch *scratch) const
+    {
+        delete scratch;
+    }
+
     namespace
     {
+        // A table kept from an earlier trace is emptied; with \e remake (the tables are over a
+        // memory cap set since), or absent, it is made anew at the initial size.
+        void emptyTable(detail::KeyTableStorage<double> &table, bool withValues, bool remake)
+        {
+            if (table.capacity == 0 || remake)
+            {
+                table = detail::KeyTableStorage<double>();  // free first
+                detail::makeTable(table, kInitialSlots, withValues);
+                return;
+            }
+            OMPL_INFEAS_CUDA_CHECK(cudaMemsetAsync(table.state.data(), 0, table.capacity * sizeof(unsigned)));
+            table.size = 0;
+        }
+
         template <int N, class Function>
         class DeviceTrace
         {
         public:
             DeviceTrace(detail::TracerState &impl, const Function &function, const detail::TraceRequest &request)
-              : impl_(impl), function_(function), request_(request)
+              : impl_(impl), function_(function), request_(request), scratch_(scratchOf(impl))
             {
                 std::copy(request.matrix.begin(), request.matrix.end(), map_.matrix);
                 std::copy(request.inverse.begin(), request.inverse.end(), map_.inverse);
@@ -238,20 +275,11 @@ namespace ompl_infeas::cuda
                 test_.refine = request.refine;
                 test_.refineTolerance = request.refineTolerance;
                 test_.refineIterations = request.refineIterations;
-                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&status_), sizeof(PieceStatus)));
-                counter_ = &status_->count;
-                flags_ = &status_->flags;
-                detail::makeTable(tested_, kInitialSlots, false);
-                detail::makeTable(vertices_, kInitialSlots, true);
+                status_ = scratch_.status.data();
+                const bool overCap = impl.cap > 0 && bytesInUse() > impl.cap;
+                emptyTable(scratch_.tested, false, overCap);
+                emptyTable(scratch_.vertices, true, overCap);
             }
-
-            ~DeviceTrace()
-            {
-                (void)cudaFree(status_);
-            }
-
-            DeviceTrace(const DeviceTrace &) = delete;
-            DeviceTrace &operator=(const DeviceTrace &) = delete;
 
             detail::TraceResult run()
             {
@@ -294,6 +322,13 @@ namespace ompl_infeas::cuda
                 }
             };
 
+            static detail::TraceScratch &scratchOf(detail::TracerState &impl)
+            {
+                if (!impl.scratch)
+                    impl.scratch.reset(new detail::TraceScratch);
+                return *impl.scratch;
+            }
+
             bool stopRequested()
             {
                 if (request_.shouldStop && request_.shouldStop())
@@ -322,88 +357,78 @@ namespace ompl_infeas::cuda
             void runPiece(const EdgeKey *parents, std::size_t count, std::size_t mostNew, bool seedLevel,
                           std::vector<EdgeKey> &next)
             {
-                ensureRoom(tested_, mostNew, "tested edges");
-                detail::DeviceBuffer<EdgeKey> &dParents = atLeast(parents_, count);
+                detail::KeyTableStorage<double> &tested = scratch_.tested, &vertices = scratch_.vertices;
+                detail::LaunchTimer &timer = scratch_.timer;
+                ensureRoom(tested, mostNew, "tested edges");
+                detail::DeviceBuffer<EdgeKey> &dParents = atLeast(scratch_.parents, count);
                 dParents.upload(parents, count);
-                detail::DeviceBuffer<EdgeKey> &candidates = atLeast(candidates_, mostNew);
+                detail::DeviceBuffer<EdgeKey> &candidates = atLeast(scratch_.candidates, mostNew);
                 resetStatus();
-                timer_.start();
+                timer.start();
                 if (seedLevel)
-                    admitKernel<<<gridFor(count), kBlock>>>(dParents.data(), count, tested_.view(), candidates.data(),
-                                                            counter_, mostNew, flags_);
+                    admitKernel<<<gridFor(count), kBlock>>>(dParents.data(), count, tested.view(), candidates.data(),
+                                                            &status_->count, mostNew, &status_->flags);
                 else
-                    expandKernel<N><<<gridFor(count), kBlock>>>(dParents.data(), count, tested_.view(),
-                                                               candidates.data(), counter_, mostNew, flags_);
+                    expandKernel<N><<<gridFor(count), kBlock>>>(dParents.data(), count, tested.view(),
+                                                               candidates.data(), &status_->count, mostNew,
+                                                               &status_->flags);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("expandKernel");
-                timer_.mark();
+                timer.mark();
                 ++impl_.launches;
-                const unsigned long long c = readStatus();
-                impl_.milliseconds += timer_.elapsed();
-                tested_.size += c;
+                const unsigned long long c = readStatus().count;
+                impl_.milliseconds += timer.elapsed();
+                tested.size += c;
                 result_.edgesTested += c;
                 if (c == 0)
                     return;
 
-                ensureRoom(vertices_, 2 * c, "vertex values");
-                detail::DeviceBuffer<unsigned long long> &slots = atLeast(slots_, 2 * c);
+                // The new vertices, their values and the crossing test run back to back: the
+                // evaluation reads its count on the device, and one read back ends the three.
+                ensureRoom(vertices, 2 * c, "vertex values");
+                detail::DeviceBuffer<unsigned long long> &slots = atLeast(scratch_.slots, 2 * c);
+                detail::DeviceBuffer<unsigned char> &records = atLeast(scratch_.crossings, c * sizeof(Record));
+                auto *out = reinterpret_cast<Record *>(records.data());
                 resetStatus();
-                timer_.start();
-                vertexKernel<N><<<gridFor(c), kBlock>>>(candidates.data(), c, vertices_.view(), slots.data(), counter_,
-                                                        flags_);
+                timer.start();
+                vertexKernel<N><<<gridFor(c), kBlock>>>(candidates.data(), c, vertices.view(), slots.data(),
+                                                        &status_->vertices, &status_->flags);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("vertexKernel");
-                timer_.mark();
-                const unsigned long long v = readStatus();
-                impl_.milliseconds += timer_.elapsed();
-                vertices_.size += v;
-                result_.functionEvaluations += v;
-                // The evaluation and the crossing test run back to back: nothing is read between
-                // them, and both are timed as one span.
-                detail::DeviceBuffer<EdgeKey> &keys = atLeast(crossingKeys_, c);
-                detail::DeviceBuffer<double> &points = atLeast(crossingPoints_, c * N);
-                detail::DeviceBuffer<std::uint8_t> &pointFlags = atLeast(crossingFlags_, c);
-                resetStatus();
-                timer_.start();
-                if (v > 0)
-                {
-                    evaluateKernel<N><<<gridFor(v), kBlock>>>(map_, function_, vertices_.view(),
-                                                              vertices_.values.data(), slots.data(), v);
-                    OMPL_INFEAS_CUDA_CHECK_LAUNCH("evaluateKernel");
-                }
-                testKernel<N><<<gridFor(c), kBlock>>>(test_, candidates.data(), c, vertices_.view(),
-                                                      vertices_.values.data(),
-                                                      CrossingsOut{keys.data(), points.data(), pointFlags.data(), counter_},
-                                                      flags_);
+                evaluateKernel<N><<<gridFor(2 * c), kBlock>>>(map_, function_, vertices.view(), vertices.values.data(),
+                                                              slots.data(), &status_->vertices);
+                OMPL_INFEAS_CUDA_CHECK_LAUNCH("evaluateKernel");
+                testKernel<N><<<gridFor(c), kBlock>>>(test_, candidates.data(), c, vertices.view(),
+                                                      vertices.values.data(), out, &status_->count, &status_->flags);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("testKernel");
-                timer_.mark();
+                timer.mark();
                 impl_.launches += 3;
-                const auto x = static_cast<std::size_t>(readStatus());
-                impl_.milliseconds += timer_.elapsed();
-                std::vector<EdgeKey> hKeys(x);
-                std::vector<double> hPoints(x * N);
-                std::vector<std::uint8_t> hFlags(x);
-                keys.download(hKeys.data(), x);
-                points.download(hPoints.data(), x * N);
-                pointFlags.download(hFlags.data(), x);
-                for (std::size_t r = 0; r < x; ++r)
+                const PieceStatus status = readStatus();
+                impl_.milliseconds += timer.elapsed();
+                vertices.size += status.vertices;
+                result_.functionEvaluations += status.vertices;
+                const auto x = static_cast<std::size_t>(status.count);
+                std::vector<Record> found(x);
+                OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(found.data(), out, x * sizeof(Record), cudaMemcpyDeviceToHost));
+                for (const Record &r : found)
                 {
                     if (result_.edges.size() >= request_.maxEdges)
                     {
                         result_.truncated = true;
                         return;
                     }
-                    result_.edges.push_back(hKeys[r]);
-                    result_.points.insert(result_.points.end(), hPoints.begin() + static_cast<std::ptrdiff_t>(r * N),
-                                          hPoints.begin() + static_cast<std::ptrdiff_t>((r + 1) * N));
-                    result_.leavesBounds = result_.leavesBounds || (hFlags[r] & 1u) != 0;
-                    if ((hFlags[r] & 2u) != 0)
+                    result_.edges.push_back(r.key);
+                    result_.points.insert(result_.points.end(), r.point, r.point + N);
+                    result_.leavesBounds = result_.leavesBounds || (r.flags & 1u) != 0;
+                    if ((r.flags & 2u) != 0)
                         ++result_.edgesBeyondBounds;
                     else
-                        next.push_back(hKeys[r]);
+                        next.push_back(r.key);
                 }
             }
 
-            // The piece buffers live for the whole trace and only grow: a cudaMalloc per piece
-            // cost more than the kernels of a small piece.
+            using Record = CrossingRecord<N>;
+
+            // The piece buffers only grow: a cudaMalloc per piece cost more than the kernels of a
+            // small piece.
             template <class T>
             static detail::DeviceBuffer<T> &atLeast(detail::DeviceBuffer<T> &buffer, std::size_t count)
             {
@@ -422,13 +447,13 @@ namespace ompl_infeas::cuda
                 OMPL_INFEAS_CUDA_CHECK(cudaMemsetAsync(status_, 0, sizeof(PieceStatus)));
             }
 
-            // Waits for the stage, raises its flags as errors, returns its count.
-            unsigned long long readStatus()
+            // Waits for the stage and raises its flags as errors.
+            PieceStatus readStatus()
             {
                 PieceStatus status{};
                 OMPL_INFEAS_CUDA_CHECK(cudaMemcpy(&status, status_, sizeof(status), cudaMemcpyDeviceToHost));
                 checkFlags(status.flags);
-                return status.count;
+                return status;
             }
 
             void checkFlags(int flags) const
@@ -443,7 +468,7 @@ namespace ompl_infeas::cuda
 
             std::size_t bytesInUse() const
             {
-                return tested_.bytes() + vertices_.bytes();
+                return scratch_.tested.bytes() + scratch_.vertices.bytes();
             }
 
             // Doubles \e table (rehashing on the device) until \e adding more keys keep it at most
@@ -464,24 +489,17 @@ namespace ompl_infeas::cuda
                                            std::to_string(limit >> 20) +
                                            " MiB the device memory and the cap allow; use a larger lambda or a "
                                            "smaller edge budget");
-                detail::growTable(table, slots, flags_);
+                detail::growTable(table, slots, &status_->flags);
                 ++impl_.launches;
             }
 
             detail::TracerState &impl_;
             Function function_;
             const detail::TraceRequest &request_;
+            detail::TraceScratch &scratch_;
             coxeter::LatticeMap<N> map_{};
             TestInput<N, Function> test_{};
-            detail::KeyTableStorage<double> tested_, vertices_;
-            detail::DeviceBuffer<EdgeKey> parents_, candidates_, crossingKeys_;
-            detail::DeviceBuffer<unsigned long long> slots_;
-            detail::DeviceBuffer<double> crossingPoints_;
-            detail::DeviceBuffer<std::uint8_t> crossingFlags_;
             PieceStatus *status_{nullptr};
-            unsigned long long *counter_{nullptr};
-            int *flags_{nullptr};
-            detail::LaunchTimer timer_;
             detail::TraceResult result_;
         };
     }  // namespace
