@@ -44,6 +44,7 @@ add_library(ompl_infeas
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp
+  proof/facet_certification.cpp
   planner/infeasibility_prm.cpp
   render/canvas.cpp
   render/zero_set.cpp

@@ -206,8 +206,9 @@ namespace ompl_infeas::cli
             {
                 const auto proof = planner->getProof();
                 std::printf("proven infeasible in %.2f s: %zu intersection points, all in collision; closed surface; "
-                            "start and goal separated (%d crossings); level 'vertices'\n",
-                            elapsed, proof->edges.size(), proof->crossings);
+                            "start and goal separated (%d crossings); level '%s'%s\n",
+                            elapsed, proof->edges.size(), proof->crossings, proof->level.c_str(),
+                            proof->level == "certified" ? " (every point of the surface in collision)" : "");
                 if (!proofFile.empty())
                 {
                     proof::saveProof(*proof, proofFile);

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
@@ -12,7 +13,7 @@ namespace ompl_infeas::cli
     {
         if (args.size() != 2)
         {
-            std::cerr << "usage: ompl_infeas verify SCENE PROOF\nexit: 0 valid, 1 invalid, 2 bad input\n";
+            std::cerr << "usage: ompl_infeas verify SCENE PROOF\nprints the level reached: certified (every point of the surface in collision) or vertices (every intersection point)\nexit: 0 valid, 1 invalid, 2 bad input\n";
             return kBadInput;
         }
         try
@@ -26,13 +27,17 @@ namespace ompl_infeas::cli
                 return kBadInput;
             }
             const scene::SceneChecker checker(scene);
+            // The scene's sphere model also certifies the facets between the points.
             const proof::ProofVerdict verdict =
-                proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); });
+                proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); },
+                                   proof::certificationModel(*scene), proof::CertificationOptions{});
             const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(scene->start.data(), scene->dimension());
             const Eigen::VectorXd goal = Eigen::Map<const Eigen::VectorXd>(scene->goal.data(), scene->dimension());
             const bool sameProblem = p.start.isApprox(start, 0.0) && p.goal.isApprox(goal, 0.0);
             std::printf("%s: %zu edges checked, %zu of %zu points in collision\n", args[1].c_str(), verdict.edgesChecked,
                         verdict.pointsInvalid, p.edges.size());
+            for (const std::string &note : verdict.notes)
+                std::printf("  facets: %s\n", note.c_str());
             for (const std::string &reason : verdict.reasons)
                 std::printf("  invalid: %s\n", reason.c_str());
             if (!sameProblem)

@@ -27,6 +27,7 @@
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/roadmap_access.h"
+#include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "ompl_infeas/tracing/edge_budget.h"
@@ -122,6 +123,8 @@ namespace ompl_infeas
                           &InfeasibilityPRM::getInnerSamples, "0:100:100000");
         declareParam<int>("free_point_samples", this, &InfeasibilityPRM::setFreePointSamples,
                           &InfeasibilityPRM::getFreePointSamples, "0:1:1000");
+        declareParam<std::string>("proof_level", this, &InfeasibilityPRM::setProofLevel,
+                                  &InfeasibilityPRM::getProofLevel);
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
@@ -147,6 +150,9 @@ namespace ompl_infeas
         const auto *sceneValidity =
             dynamic_cast<const scene::SceneValidityChecker *>(si_->getStateValidityChecker().get());
         sceneChecker_ = sceneValidity != nullptr ? sceneValidity->checker() : nullptr;
+        if (proofLevel_ == "certified" && !sceneChecker_)
+            throw ompl::Exception(getName(), "proof_level 'certified' needs a scene's problem (its sphere model); "
+                                             "this validity checker is not a scene's: use 'vertices'");
         deviceChecker_.reset();
         if (sceneChecker_ && backend_ != "cpu" && cuda::available())
             deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene());
@@ -630,6 +636,8 @@ namespace ompl_infeas
                 OMPL_ERROR("%s: proof rejected by verifyProof: %s", getName().c_str(), reason.c_str());
             return false;
         }
+        if (proofLevel_ == "certified" && !certify(*p, cycle, ptc))
+            return false;
         proof_ = p;
         outcome_ = "proof";
         return true;
@@ -671,6 +679,37 @@ namespace ompl_infeas
             prm_->addFreeMilestone(state);
         }
         si_->freeState(state);
+    }
+
+    bool InfeasibilityPRM::certify(proof::InfeasibilityProof &p, const Cycle &cycle,
+                                   const ob::PlannerTerminationCondition &ptc)
+    {
+        proof::CertificationModel model;
+        model.view = sceneChecker_->scene().view();
+        model.lower = cycle.lower;
+        model.upper = cycle.lower + cycle.width;
+        proof::CertificationOptions options;
+        options.threads = static_cast<unsigned>(threads_);
+        options.examples = maxFreeMilestones;
+        options.shouldStop = [&ptc] { return ptc(); };
+        const auto t = Clock::now();
+        const proof::FacetCertification c = proof::certifyFacets(p, model, options);
+        timeCheck_ += since(t);
+        if (c.complete())
+        {
+            p.level = "certified";
+            return true;
+        }
+        outcome_ = "proof not certified: " + proof::describe(c);
+        std::vector<std::vector<double>> free, colliding;
+        for (const Eigen::VectorXd &q : c.freeExamples)
+            free.emplace_back(q.data(), q.data() + q.size());
+        for (const Eigen::VectorXd &q : c.uncertifiedExamples)
+            colliding.emplace_back(q.data(), q.data() + q.size());
+        addMilestones(free, ptc);
+        keepCollisions(colliding);
+        freePoints_ += free.size();
+        return false;
     }
 
     void InfeasibilityPRM::keepCollisions(std::vector<std::vector<double>> &colliding)
@@ -776,6 +815,18 @@ namespace ompl_infeas
     int InfeasibilityPRM::getFreePointSamples() const
     {
         return freePointSamples_;
+    }
+
+    void InfeasibilityPRM::setProofLevel(const std::string &level)
+    {
+        if (level != "vertices" && level != "certified")
+            throw ompl::Exception(getName(), "proof_level must be 'vertices' or 'certified', got '" + level + "'");
+        proofLevel_ = level;
+    }
+
+    const std::string &InfeasibilityPRM::getProofLevel() const
+    {
+        return proofLevel_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

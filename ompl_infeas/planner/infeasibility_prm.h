@@ -145,6 +145,14 @@ namespace ompl_infeas
         /// (0: off).
         void setFreePointSamples(int count);
         int getFreePointSamples() const;
+
+        /// \brief The level a proof must reach before solve returns INFEASIBLE: "vertices"
+        /// (default: every intersection point invalid, the paper's level) or "certified" (every
+        /// point of the surface invalid under the scene's sphere model, proof/facet_certification.h;
+        /// only a scene's problem can reach it). Free points found on facets go back to the
+        /// roadmap as the trace's free points do.
+        void setProofLevel(const std::string &level);
+        const std::string &getProofLevel() const;
         /// \brief Worker threads for tracing and checking (0: all).
         void setThreads(int threads);
         int getThreads() const;
@@ -159,6 +167,11 @@ namespace ompl_infeas
         void addMilestones(const std::vector<std::vector<double>> &free,
                            const ompl::base::PlannerTerminationCondition &ptc);
         void keepCollisions(std::vector<std::vector<double>> &colliding);
+        // proof_level certified: certifies the proof's facets (level set on success); the free
+        // points found on them go to the roadmap, the configurations without a witness to the
+        // colliding samples.
+        bool certify(proof::InfeasibilityProof &proof, const Cycle &cycle,
+                     const ompl::base::PlannerTerminationCondition &ptc);
         // Checks configurations; the free ones become milestones, the others colliding samples.
         void addSamples(const std::vector<std::vector<double>> &configurations, const Cycle &cycle,
                         const ompl::base::PlannerTerminationCondition &ptc);
@@ -180,6 +193,7 @@ namespace ompl_infeas
         double refineTolerance_{0.0};
         int innerSamples_{0};
         int freePointSamples_{0};
+        std::string proofLevel_{"vertices"};
         bool svmWarmStart_{true};
         int threads_{0};
         ompl::RNG rng_;

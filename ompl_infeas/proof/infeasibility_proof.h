@@ -45,6 +45,10 @@ namespace ompl_infeas::proof
         int crossings{0};
         /// \brief Solve cycles and samples that led to it.
         int cycles{0};
+        /// \brief The level it claims: "vertices" (every intersection point invalid, the
+        /// paper's level) or "certified" (every point of the surface invalid under the scene's
+        /// sphere model; proof/facet_certification.h). verifyProof checks the claim.
+        std::string level{"vertices"};
 
         manifold::RbfFunction function() const;
         coxeter::CoxeterTriangulation triangulation() const;
@@ -56,12 +60,21 @@ namespace ompl_infeas::proof
     struct ProofVerdict
     {
         bool valid{false};
-        /// \brief "vertices" (the paper's level: every intersection point invalid), or "none".
+        /// \brief "certified" (every point of the surface invalid), "vertices" (the paper's
+        /// level: every intersection point invalid), or "none".
         std::string level{"none"};
+        /// \brief Why the proof is invalid (empty when valid).
         std::vector<std::string> reasons;
+        /// \brief What was checked beyond the reasons: the facet certification's outcome.
+        std::vector<std::string> notes;
         std::size_t edgesChecked{0};
         std::size_t pointsInvalid{0};
+        /// \brief Facets of the surface and how many were certified (0, 0 when not certified).
+        std::size_t facets{0}, facetsCertified{0};
     };
+
+    struct CertificationModel;
+    struct CertificationOptions;
 
     /// \brief Configuration validity as the proof's checker sees it: true when q is valid.
     using ValidityFunction = std::function<bool(const double *q)>;
@@ -71,7 +84,15 @@ namespace ompl_infeas::proof
     /// on it; every point invalid under \e isValid; the surface closed (every fine 2-simplex
     /// coface of a traced edge has its crossing edges traced, except beyond one simplex outside
     /// the unit cube); start and goal separated (odd crossing count, and M(start) M(goal) < 0).
+    /// A proof that claims level certified is invalid here: that claim needs the scene's model
+    /// (the overload below).
     ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid);
+
+    /// \brief verifyProof, then, when the proof holds at level vertices, certifyFacets with the
+    /// scene's sphere model: level "certified" when every facet is certified. A proof that claims
+    /// certified and is not is invalid; one that claims vertices reaches whichever it reaches.
+    ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid,
+                             const CertificationModel &model, const CertificationOptions &options);
 }  // namespace ompl_infeas::proof
 
 #endif

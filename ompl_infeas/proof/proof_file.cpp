@@ -15,7 +15,8 @@ namespace ompl_infeas::proof
 {
     namespace
     {
-        constexpr int kVersion = 1;
+        // 2 added the level line; version 1 files (no level) load as level vertices.
+        constexpr int kVersion = 2;
         static_assert(sizeof(double) == 8, "IEEE doubles");
 
         std::uint64_t fnv1a(const std::string &bytes)
@@ -102,6 +103,7 @@ namespace ompl_infeas::proof
                << "inner_side " << p.innerSide << "\n"
                << "crossings " << p.crossings << "\n"
                << "cycles " << p.cycles << "\n"
+               << "level " << p.level << "\n"
                << "payload_bytes " << payload.size() << "\n"
                << "payload_fnv1a " << fnv1a(payload) << "\n"
                << "end_header\n";
@@ -155,8 +157,9 @@ namespace ompl_infeas::proof
                 throw ProofFileError(path + ": header field '" + key + "' is '" + field(key) + "'; expected a number");
             return v;
         };
-        if (integer("version", 0, 1000000) != kVersion)
-            throw ProofFileError(path + ": format version " + field("version") + " is not supported (expected " +
+        const long version = integer("version", 0, 1000000);
+        if (version != 1 && version != kVersion)
+            throw ProofFileError(path + ": format version " + field("version") + " is not supported (expected 1 or " +
                                  std::to_string(kVersion) + ")");
         InfeasibilityProof p;
         p.dimension = static_cast<int>(integer("dimension", 2, 8));
@@ -171,6 +174,10 @@ namespace ompl_infeas::proof
         p.innerSide = field("inner_side");
         p.crossings = static_cast<int>(integer("crossings", 0, 2000000000));
         p.cycles = static_cast<int>(integer("cycles", 0, 2000000000));
+        p.level = version >= 2 ? field("level") : "vertices";
+        if (p.level != "vertices" && p.level != "certified")
+            throw ProofFileError(path + ": header field 'level' is '" + p.level.substr(0, 40) +
+                                 "'; expected vertices or certified");
         const long bytes = integer("payload_bytes", 0, 1L << 40);
         const int n = p.dimension;
         const long expected = 8L * (5L * n + static_cast<long>(n) * n + sv * n + sv) + 16L * edges + 8L * edges * n;

@@ -7,6 +7,7 @@
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
 #include "ompl_infeas/tracing/separation.h"
@@ -195,24 +196,75 @@ namespace ompl_infeas::proof
         }
     }  // namespace
 
+    namespace
+    {
+        ProofVerdict verifyVertices(const InfeasibilityProof &proof, const ValidityFunction &isValid)
+        {
+            ProofVerdict verdict;
+            Reasons reasons;
+            try
+            {
+                if (structureOk(proof, reasons))
+                    coxeter::dispatchDimension(proof.dimension, [&](auto n) {
+                        verifyGeometry<decltype(n)::value>(proof, isValid, verdict, reasons);
+                    });
+                if (proof.level != "vertices" && proof.level != "certified")
+                    reasons.add("unknown level claimed", proof.level);
+            }
+            catch (const std::exception &e)
+            {
+                reasons.add("the proof's data is unusable", e.what());
+            }
+            verdict.reasons = reasons.list();
+            verdict.valid = reasons.empty();
+            verdict.level = verdict.valid ? "vertices" : "none";
+            return verdict;
+        }
+    }  // namespace
+
     ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid)
     {
-        ProofVerdict verdict;
-        Reasons reasons;
+        ProofVerdict verdict = verifyVertices(proof, isValid);
+        if (verdict.valid && proof.level == "certified")
+        {
+            verdict.valid = false;
+            verdict.level = "none";
+            verdict.reasons.push_back("the proof claims level certified, which only the scene's sphere model can "
+                                      "check (verify it against its scene)");
+        }
+        return verdict;
+    }
+
+    ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid,
+                             const CertificationModel &model, const CertificationOptions &options)
+    {
+        ProofVerdict verdict = verifyVertices(proof, isValid);
+        if (!verdict.valid)
+            return verdict;
         try
         {
-            if (structureOk(proof, reasons))
-                coxeter::dispatchDimension(proof.dimension, [&](auto n) {
-                    verifyGeometry<decltype(n)::value>(proof, isValid, verdict, reasons);
-                });
+            const FacetCertification c = certifyFacets(proof, model, options);
+            verdict.facets = c.facets;
+            verdict.facetsCertified = c.certified;
+            verdict.notes.push_back(describe(c));
+            for (const Eigen::VectorXd &q : c.freeExamples)
+                verdict.notes.push_back("collision-free on a facet " + where(proof.dimension, q.data()));
+            for (const Eigen::VectorXd &q : c.uncertifiedExamples)
+                verdict.notes.push_back("a piece without a witness, centred " + where(proof.dimension, q.data()));
+            if (c.complete())
+                verdict.level = "certified";
         }
         catch (const std::exception &e)
         {
-            reasons.add("the proof's data is unusable", e.what());
+            verdict.notes.push_back(std::string("facet certification failed: ") + e.what());
         }
-        verdict.reasons = reasons.list();
-        verdict.valid = reasons.empty();
-        verdict.level = verdict.valid ? "vertices" : "none";
+        if (proof.level == "certified" && verdict.level != "certified")
+        {
+            verdict.valid = false;
+            verdict.level = "none";
+            verdict.reasons.push_back("the proof claims level certified, but not every facet is: " +
+                                      (verdict.notes.empty() ? std::string() : verdict.notes.front()));
+        }
         return verdict;
     }
 }  // namespace ompl_infeas::proof

@@ -1,0 +1,412 @@
+#include "ompl_infeas/proof/facet_certification.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+#include <stdexcept>
+
+#include "ompl_infeas/core/parallel_for.h"
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/coxeter/edge_key_check.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/scene/sphere_speed.h"
+#include "ompl_infeas/tracing/crossing.h"
+#include "ompl_infeas/tracing/key_table.h"
+
+namespace ompl_infeas::proof
+{
+    namespace
+    {
+        /// A piece of a facet: a simplex (unit coordinates) and M's interpolant at its vertices.
+        template <int N>
+        struct Piece
+        {
+            double x[N + 1][N];
+            double f[N + 1];
+            int depth;
+        };
+
+        enum class PieceVerdict
+        {
+            Certified,
+            OutsideLimits,
+            Free,
+            Split,
+            Uncertified
+        };
+
+        /// What one worker found; merged in slice order.
+        struct Tally
+        {
+            std::size_t certified{0}, freeFacets{0}, uncertified{0}, pieces{0}, outside{0};
+            int deepest{0};
+            std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
+        };
+
+        template <int N>
+        class Certifier
+        {
+        public:
+            Certifier(const InfeasibilityProof &proof, const CertificationModel &model,
+                      const CertificationOptions &options)
+              : proof_(proof), model_(model), options_(options)
+            {
+                const scene::SceneView<double> &view = model.view;
+                // Prismatic travel: the limits, widened by a cube width (pieces reach a little
+                // beyond the cube), so the bound holds wherever a piece can be.
+                double travel[N];
+                for (int i = 0; i < N; ++i)
+                    travel[i] = std::max(std::abs(model.lower(i)), std::abs(model.upper(i))) + std::abs(proof.width(i));
+                unitSpeed_.assign(static_cast<std::size_t>(view.sphereCount) * N, 0.0);
+                for (int k = 0; k < view.sphereCount; ++k)
+                {
+                    double speed[N];
+                    scene::sphereSpeedBounds(view, k, travel, N, speed);
+                    for (int i = 0; i < N; ++i)
+                        unitSpeed_[static_cast<std::size_t>(k) * N + i] = speed[i] * std::abs(proof.width(i));
+                }
+            }
+
+            /// Certifies one facet (the surface inside one fine simplex).
+            void facet(const Piece<N> &simplex, Tally &tally) const
+            {
+                std::vector<Piece<N>> stack{simplex};
+                while (!stack.empty())
+                {
+                    const Piece<N> piece = stack.back();
+                    stack.pop_back();
+                    ++tally.pieces;
+                    tally.deepest = std::max(tally.deepest, piece.depth);
+                    Eigen::VectorXd where;
+                    switch (examine(piece, where))
+                    {
+                        case PieceVerdict::Certified:
+                            break;
+                        case PieceVerdict::OutsideLimits:
+                            ++tally.outside;
+                            break;
+                        case PieceVerdict::Free:
+                            ++tally.freeFacets;
+                            if (tally.freeExamples.size() < options_.examples)
+                                tally.freeExamples.push_back(where);
+                            return;
+                        case PieceVerdict::Uncertified:
+                            ++tally.uncertified;
+                            if (tally.uncertifiedExamples.size() < options_.examples)
+                                tally.uncertifiedExamples.push_back(where);
+                            return;
+                        case PieceVerdict::Split:
+                            split(piece, stack);
+                            break;
+                    }
+                }
+                ++tally.certified;
+            }
+
+        private:
+            // The surface inside the piece is the convex hull of these points: the vertices where
+            // the interpolant is zero and the sign changes along its edges.
+            static int surfacePoints(const Piece<N> &p, double (*out)[N])
+            {
+                int count = 0;
+                for (int a = 0; a <= N; ++a)
+                {
+                    if (p.f[a] == 0.0)
+                        std::copy(p.x[a], p.x[a] + N, out[count++]);
+                    for (int b = a + 1; b <= N; ++b)
+                        if ((p.f[a] < 0.0 && p.f[b] > 0.0) || (p.f[a] > 0.0 && p.f[b] < 0.0))
+                            tracing::crossingPoint<N>(p.x[a], p.x[b], p.f[a], p.f[b], out[count++]);
+                }
+                return count;
+            }
+
+            PieceVerdict examine(const Piece<N> &piece, Eigen::VectorXd &where) const
+            {
+                double points[(N + 1) * (N + 1)][N];
+                const int count = surfacePoints(piece, points);
+                if (count == 0)
+                    return PieceVerdict::Certified;  // the surface misses this piece
+                // Beyond one joint limit at every point, so everywhere on the (convex) piece.
+                for (int i = 0; i < N; ++i)
+                {
+                    bool below = true, above = true;
+                    for (int v = 0; v < count; ++v)
+                    {
+                        const double q = proof_.lower(i) + points[v][i] * proof_.width(i);
+                        below = below && q < model_.lower(i);
+                        above = above && q > model_.upper(i);
+                    }
+                    if (below || above)
+                        return PieceVerdict::OutsideLimits;
+                }
+                double centroid[N] = {};
+                for (int v = 0; v < count; ++v)
+                    for (int i = 0; i < N; ++i)
+                        centroid[i] += points[v][i] / count;
+                // The centroid is nearest the piece's far points; its vertices next.
+                bool freeSeen = false;
+                if (witnessed(centroid, points, count, freeSeen))
+                    return PieceVerdict::Certified;
+                if (freeSeen)
+                {
+                    where = proof_.toConfiguration(centroid);
+                    return PieceVerdict::Free;
+                }
+                for (int v = 0; v < count; ++v)
+                {
+                    if (witnessed(points[v], points, count, freeSeen))
+                        return PieceVerdict::Certified;
+                    if (freeSeen)
+                    {
+                        where = proof_.toConfiguration(points[v]);
+                        return PieceVerdict::Free;
+                    }
+                }
+                if (piece.depth < options_.maxDepth)
+                    return PieceVerdict::Split;
+                where = proof_.toConfiguration(centroid);
+                return PieceVerdict::Uncertified;
+            }
+
+            // Is there a pair whose penetration at w exceeds how far its spheres can move to any
+            // point of the piece? Sets freeSeen when w is a valid configuration.
+            bool witnessed(const double *w, const double (*points)[N], int count, bool &freeSeen) const
+            {
+                const scene::SceneView<double> &s = model_.view;
+                const Eigen::VectorXd q = proof_.toConfiguration(w);
+                scene::RigidTransform<double> poses[scene::kMaxLinks];
+                scene::forwardKinematics(s, q.data(), poses);
+                auto reach = [&](int k) {  // the most sphere k's centre can move within the piece
+                    const double *speed = unitSpeed_.data() + static_cast<std::size_t>(k) * N;
+                    double most = 0.0;
+                    for (int v = 0; v < count; ++v)
+                    {
+                        double d = 0.0;
+                        for (int i = 0; i < N; ++i)
+                            d += speed[i] * std::abs(points[v][i] - w[i]);
+                        most = std::max(most, d);
+                    }
+                    return most;
+                };
+                bool collides = false;
+                for (int k = 0; k < s.sphereCount; ++k)
+                {
+                    double c[3];
+                    scene::sphereCentre(s, poses, k, c);
+                    const double r = s.spheres[k].radius;
+                    double moves = -1.0;  // computed on the first penetration
+                    for (int o = 0; o < s.obstacleCount; ++o)
+                    {
+                        const double depth = -scene::sphereMargin(s.obstacles[o], c, r);
+                        if (depth < 0.0)
+                            continue;
+                        collides = true;
+                        if (moves < 0.0)
+                            moves = reach(k);
+                        if (depth > moves + options_.slack)
+                            return true;
+                    }
+                }
+                for (int p = 0; p < s.selfPairCount; ++p)
+                {
+                    const int a = s.selfPairs[2 * p], b = s.selfPairs[2 * p + 1];
+                    double ca[3], cb[3];
+                    scene::sphereCentre(s, poses, a, ca);
+                    scene::sphereCentre(s, poses, b, cb);
+                    const double d = std::sqrt((ca[0] - cb[0]) * (ca[0] - cb[0]) + (ca[1] - cb[1]) * (ca[1] - cb[1]) +
+                                               (ca[2] - cb[2]) * (ca[2] - cb[2]));
+                    const double depth = s.spheres[a].radius + s.spheres[b].radius - d;
+                    if (depth < 0.0)
+                        continue;
+                    collides = true;
+                    if (depth > reach(a) + reach(b) + options_.slack)
+                        return true;
+                }
+                bool inside = true;
+                for (int i = 0; i < N; ++i)
+                    inside = inside && q(i) >= model_.lower(i) && q(i) <= model_.upper(i);
+                freeSeen = inside && !collides;
+                return false;
+            }
+
+            // Longest-edge bisection; the interpolant is linear, so the midpoint's value is the
+            // mean and the children carry the same surface.
+            static void split(const Piece<N> &p, std::vector<Piece<N>> &stack)
+            {
+                int ea = 0, eb = 1;
+                double longest = -1.0;
+                for (int a = 0; a <= N; ++a)
+                    for (int b = a + 1; b <= N; ++b)
+                    {
+                        double d = 0.0;
+                        for (int i = 0; i < N; ++i)
+                            d += (p.x[a][i] - p.x[b][i]) * (p.x[a][i] - p.x[b][i]);
+                        if (d > longest)
+                        {
+                            longest = d;
+                            ea = a;
+                            eb = b;
+                        }
+                    }
+                double mid[N];
+                for (int i = 0; i < N; ++i)
+                    mid[i] = 0.5 * (p.x[ea][i] + p.x[eb][i]);
+                const double fm = 0.5 * (p.f[ea] + p.f[eb]);
+                for (const int replaced : {ea, eb})
+                {
+                    Piece<N> child = p;
+                    std::copy(mid, mid + N, child.x[replaced]);
+                    child.f[replaced] = fm;
+                    child.depth = p.depth + 1;
+                    stack.push_back(child);
+                }
+            }
+
+            const InfeasibilityProof &proof_;
+            const CertificationModel &model_;
+            const CertificationOptions &options_;
+            std::vector<double> unitSpeed_;  // per sphere, per joint: centre speed per unit-cube step
+        };
+
+        template <int N>
+        FacetCertification certify(const InfeasibilityProof &proof, const CertificationModel &model,
+                                   const CertificationOptions &options)
+        {
+            const manifold::RbfFunction f = proof.function();
+            const coxeter::LatticeMap<N> map = proof.triangulation().latticeMap<N>();
+            const Certifier<N> certifier(proof, model, options);
+            tracing::KeyTable<double> cache;
+            auto valueAt = [&](const coxeter::Vertex<N> &u) {
+                const coxeter::EdgeKey key = coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u, 0});
+                if (const double *hit = cache.find(key))
+                    return *hit;
+                double x[N], value = 0.0;
+                coxeter::cartesian<N>(map, u, x);
+                f.values(x, 1, &value);
+                cache.insert(key, value);
+                return value;
+            };
+            const unsigned threads = resolveThreadCount(options.threads);
+            FacetCertification out;
+            std::vector<Piece<N>> chunk;
+            constexpr std::size_t chunkSize = std::size_t{1} << 15;
+            auto flush = [&] {
+                std::vector<Tally> tallies(threads);
+                parallelFor(
+                    chunk.size(), threads,
+                    [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                        for (std::size_t c = begin; c < end; ++c)
+                            certifier.facet(chunk[c], tallies[slice]);
+                    },
+                    16);
+                for (Tally &t : tallies)
+                {
+                    out.certified += t.certified;
+                    out.freeFacets += t.freeFacets;
+                    out.uncertified += t.uncertified;
+                    out.pieces += t.pieces;
+                    out.piecesOutsideLimits += t.outside;
+                    out.deepest = std::max(out.deepest, t.deepest);
+                    for (Eigen::VectorXd &e : t.freeExamples)
+                        if (out.freeExamples.size() < options.examples)
+                            out.freeExamples.push_back(std::move(e));
+                    for (Eigen::VectorXd &e : t.uncertifiedExamples)
+                        if (out.uncertifiedExamples.size() < options.examples)
+                            out.uncertifiedExamples.push_back(std::move(e));
+                }
+                out.facets += chunk.size();
+                chunk.clear();
+            };
+            // Each fine simplex with a traced edge is certified once, from its smallest traced
+            // crossing edge (closure makes every crossing edge of it traced within the cube).
+            std::vector<coxeter::EdgeKey> crossingKeys;
+            for (const coxeter::EdgeKey &key : proof.edges)
+            {
+                const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
+                coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
+                    Piece<N> piece{};
+                    coxeter::Vertex<N> u[N + 1];
+                    for (int j = 0; j <= N; ++j)
+                    {
+                        u[j] = coxeter::vertexOf<N>(s, j);
+                        piece.f[j] = valueAt(u[j]);
+                    }
+                    crossingKeys.clear();
+                    coxeter::Vertex<N> ua = s.base;
+                    for (int a = 0; a < N; ++a)
+                    {
+                        coxeter::PartMask mask = 0;
+                        for (int b = a + 1; b <= N; ++b)
+                        {
+                            mask = static_cast<coxeter::PartMask>(mask | s.parts[b - 1]);
+                            if (tracing::crosses(piece.f[a], piece.f[b]))
+                                crossingKeys.push_back(coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{ua, mask}));
+                        }
+                        coxeter::addPart<N>(ua, s.parts[a]);
+                    }
+                    std::sort(crossingKeys.begin(), crossingKeys.end());
+                    for (const coxeter::EdgeKey &k : crossingKeys)
+                    {
+                        if (k == key)
+                            break;  // this edge owns the simplex
+                        if (std::binary_search(proof.edges.begin(), proof.edges.end(), k))
+                            return;  // a smaller traced edge owns it
+                    }
+                    for (int j = 0; j <= N; ++j)
+                        coxeter::cartesian<N>(map, u[j], piece.x[j]);
+                    piece.depth = 0;
+                    chunk.push_back(piece);
+                });
+                if (chunk.size() >= chunkSize)
+                {
+                    flush();
+                    if (options.shouldStop && options.shouldStop())
+                    {
+                        out.stopped = true;
+                        return out;
+                    }
+                }
+            }
+            flush();
+            return out;
+        }
+    }  // namespace
+
+    CertificationModel certificationModel(const scene::Scene &scene)
+    {
+        CertificationModel model;
+        model.view = scene.view();
+        const auto n = static_cast<Eigen::Index>(scene.dimension());
+        model.lower = Eigen::Map<const Eigen::VectorXd>(scene.robot.lower.data(), n);
+        model.upper = Eigen::Map<const Eigen::VectorXd>(scene.robot.upper.data(), n);
+        return model;
+    }
+
+    FacetCertification certifyFacets(const InfeasibilityProof &proof, const CertificationModel &model,
+                                     const CertificationOptions &options)
+    {
+        if (model.lower.size() != proof.dimension || model.upper.size() != proof.dimension)
+            throw std::invalid_argument("certifyFacets: the model's joint limits (" +
+                                        std::to_string(model.lower.size()) + ") and the proof (" +
+                                        std::to_string(proof.dimension) + ") disagree in dimension");
+        return coxeter::dispatchDimension(proof.dimension,
+                                          [&](auto n) { return certify<decltype(n)::value>(proof, model, options); });
+    }
+
+    std::string describe(const FacetCertification &c)
+    {
+        std::ostringstream s;
+        s << c.certified << " of " << c.facets << " facets certified";
+        if (c.freeFacets > 0)
+            s << ", " << c.freeFacets << " with a collision-free point";
+        if (c.uncertified > 0)
+            s << ", " << c.uncertified << " without a witness";
+        if (c.stopped)
+            s << ", stopped before the rest";
+        s << " (" << c.pieces << " pieces, " << c.piecesOutsideLimits << " beyond the joint limits, bisection depth "
+          << c.deepest << ")";
+        return s.str();
+    }
+}  // namespace ompl_infeas::proof

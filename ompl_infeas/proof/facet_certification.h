@@ -1,0 +1,90 @@
+#ifndef OMPL_INFEAS_PROOF_FACET_CERTIFICATION_H
+#define OMPL_INFEAS_PROOF_FACET_CERTIFICATION_H
+
+/// \file
+/// \brief The certified level of a proof: every configuration on the traced piecewise-linear
+/// surface, not only its vertices, is invalid under the scene's sphere model.
+
+#include <cstddef>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/scene/scene.h"
+
+namespace ompl_infeas::proof
+{
+    /// \brief What certification needs to know of the problem: the robot's sphere model and
+    /// obstacles (a view, valid while its scene lives) and the joint limits, outside which every
+    /// configuration is invalid. Only a scene's problem has one; a plain validity checker's does not.
+    struct CertificationModel
+    {
+        scene::SceneView<double> view{};
+        Eigen::VectorXd lower, upper;
+    };
+
+    /// \brief The model of a loaded scene (a view of it: keep the scene alive and unchanged).
+    CertificationModel certificationModel(const scene::Scene &scene);
+
+    /// \brief Settings of certifyFacets.
+    struct CertificationOptions
+    {
+        /// Bisections of a fine simplex (the surface inside it unchanged) before a piece whose
+        /// witness margins do not cover it counts as uncertified.
+        int maxDepth{16};
+        /// Witness margin (world units) kept beyond the Lipschitz bound, for rounding.
+        double slack{1e-9};
+        /// Worker threads (0 = all).
+        unsigned threads{0};
+        /// Configurations kept as examples of free facet points and of uncertified pieces.
+        std::size_t examples{3};
+        /// Polled between batches of facets; true ends the certification incomplete.
+        std::function<bool()> shouldStop;
+    };
+
+    /// \brief The outcome of certifying a proof's facets.
+    struct FacetCertification
+    {
+        /// Fine N-simplices the surface passes through (each facet is the surface inside one).
+        std::size_t facets{0};
+        /// Facets every piece of which has a witness.
+        std::size_t certified{0};
+        /// Facets with a collision-free configuration found on them: the proof is not sound
+        /// there, whatever its vertices say.
+        std::size_t freeFacets{0};
+        /// Facets with a piece left without a witness after maxDepth bisections.
+        std::size_t uncertified{0};
+        /// Pieces examined, pieces certified by the joint limits, the deepest bisection used.
+        std::size_t pieces{0}, piecesOutsideLimits{0};
+        int deepest{0};
+        /// Free configurations found on facets, and centroids of uncertified pieces.
+        std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
+
+        /// Stopped by CertificationOptions::shouldStop before every facet was examined.
+        bool stopped{false};
+
+        bool complete() const
+        {
+            return !stopped && facets > 0 && certified == facets;
+        }
+    };
+
+    /// \brief Certifies every facet of \e proof's surface: the zero set of M's linear
+    /// interpolant inside each fine N-simplex that has a traced edge. A piece of a facet (the
+    /// surface inside a bisection of the simplex: the same interpolant, so the same surface) is
+    /// certified by the joint limits when all its vertices are beyond one limit, or by a witness:
+    /// a robot sphere and an obstacle (or two spheres of a self-collision pair) whose penetration
+    /// at one point of the piece exceeds how far the sphere centres can move to any other point
+    /// of it (scene/sphere_speed.h). Pieces without one are bisected at their longest edge.
+    /// Assumes the proof passed verifyProof at level vertices (its edges cross, closed).
+    FacetCertification certifyFacets(const InfeasibilityProof &proof, const CertificationModel &model,
+                                     const CertificationOptions &options = {});
+
+    /// \brief One line that says what certifyFacets found.
+    std::string describe(const FacetCertification &certification);
+}  // namespace ompl_infeas::proof
+
+#endif
