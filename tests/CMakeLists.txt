@@ -58,8 +58,10 @@ ompl_infeas_add_catch_test(render_tests SOURCES render/test_render.cpp LIBS PkgC
 target_compile_definitions(render_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 
-ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp)
-target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
+ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp
+  planner/test_certified_proofs.cpp)
+target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
+  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 
 # Long soaks against false proofs (label "soak", outside the default run: ctest -L soak).
 ompl_infeas_add_catch_test(soak_tests SOURCES planner/test_soak.cpp LABELS soak)

@@ -1,0 +1,208 @@
+// The certified level (certified-proofs issue): sphere speed bounds, facet certification, the
+// level in the proof file and in verify, and the planner's proof_level.
+#include <cmath>
+#include <memory>
+#include <random>
+#include <string>
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/geometric/SimpleSetup.h>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+#include "ompl_infeas/scene/scene_checker.h"
+#include "ompl_infeas/scene/sphere_speed.h"
+
+using namespace ompl_infeas;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    const std::string kScenes = OMPL_INFEAS_SCENE_DIR;
+
+    proof::ValidityFunction validityOf(const scene::SceneChecker &checker)
+    {
+        return [&checker](const double *q) { return !checker.collides(q); };
+    }
+
+    std::vector<double> sphereCentres(const scene::Scene &s, const double *q)
+    {
+        const scene::SceneView<double> view = s.view();
+        scene::RigidTransform<double> poses[scene::kMaxLinks];
+        scene::forwardKinematics(view, q, poses);
+        std::vector<double> out(3 * s.robot.spheres.size());
+        for (int k = 0; k < view.sphereCount; ++k)
+            scene::sphereCentre(view, poses, k, out.data() + 3 * k);
+        return out;
+    }
+}  // namespace
+
+TEST_CASE("sphere speed bounds hold for random configuration pairs of every robot", "[proof][certified]")
+{
+    for (const char *file : {"point2d_enclosed_goal.yaml", "planar3_post.yaml", "ur5_6dof_key.yaml",
+                             "packbot_5dof_key.yaml", "lwa4d_6dof_key.yaml"})
+    {
+        INFO(file);
+        const scene::Scene s = scene::loadScene(kScenes + "/" + file);
+        const int n = s.dimension();
+        std::vector<double> travel(n);
+        for (int i = 0; i < n; ++i)
+            travel[i] = std::max(std::abs(s.robot.lower[i]), std::abs(s.robot.upper[i]));
+        const scene::SceneView<double> view = s.view();
+        std::vector<std::vector<double>> speeds(s.robot.spheres.size(), std::vector<double>(n));
+        for (int k = 0; k < view.sphereCount; ++k)
+            scene::sphereSpeedBounds(view, k, travel.data(), n, speeds[k].data());
+        std::mt19937 rng(7);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        double tightest = 0.0;  // the largest ratio of a move to its bound: the bound is not vacuous
+        for (int trial = 0; trial < 2000; ++trial)
+        {
+            std::vector<double> q(n), r(n);
+            const double step = trial % 2 == 0 ? 1.0 : 0.01;  // far pairs and near pairs
+            for (int i = 0; i < n; ++i)
+            {
+                const double w = s.robot.upper[i] - s.robot.lower[i];
+                q[i] = s.robot.lower[i] + unit(rng) * w;
+                r[i] = std::clamp(q[i] + step * (unit(rng) - 0.5) * w, s.robot.lower[i], s.robot.upper[i]);
+            }
+            const std::vector<double> a = sphereCentres(s, q.data()), b = sphereCentres(s, r.data());
+            for (int k = 0; k < view.sphereCount; ++k)
+            {
+                const double moved = std::hypot(a[3 * k] - b[3 * k], a[3 * k + 1] - b[3 * k + 1], a[3 * k + 2] - b[3 * k + 2]);
+                double bound = 0.0;
+                for (int i = 0; i < n; ++i)
+                    bound += speeds[k][i] * std::abs(q[i] - r[i]);
+                REQUIRE(moved <= bound + 1e-12);
+                if (bound > 0.0)
+                    tightest = std::max(tightest, moved / bound);
+            }
+        }
+        CHECK(tightest > 0.3);
+    }
+}
+
+TEST_CASE("a surface whose facets pass through free space between their vertices passes vertices, fails certified",
+          "[proof][certified]")
+{
+    // The saved paper-level proof of the enclosed goal, and a world built so that exactly its
+    // intersection points collide: a tiny obstacle ball at each, a tiny robot ball.
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
+    CHECK(saved.level == "vertices");  // a version 1 file
+    auto crafted = std::make_shared<scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    for (auto &sphere : crafted->robot.spheres)
+        sphere.radius = 1e-4;
+    crafted->obstacles.clear();
+    crafted->obstacleNames.clear();
+    for (std::size_t e = 0; e < saved.edges.size(); ++e)
+    {
+        const Eigen::VectorXd q = saved.toConfiguration(saved.points.data() + e * 2);
+        const std::vector<double> c = sphereCentres(*crafted, q.data());
+        scene::Obstacle<double> o{};
+        o.type = scene::kSphere;
+        o.pose = scene::identityTransform<double>();
+        std::copy(c.begin(), c.begin() + 3, o.pose.t);
+        o.size[0] = 1e-4;
+        o.bound = 1e-4;
+        crafted->obstacles.push_back(o);
+        crafted->obstacleNames.push_back("dot" + std::to_string(e));
+    }
+    const scene::SceneChecker checker(crafted);
+    const proof::CertificationModel model = proof::certificationModel(*crafted);
+
+    const proof::ProofVerdict plain = proof::verifyProof(saved, validityOf(checker));
+    CHECK(plain.valid);
+    CHECK(plain.level == "vertices");
+    const proof::ProofVerdict checked = proof::verifyProof(saved, validityOf(checker), model, {});
+    CHECK(checked.valid);
+    CHECK(checked.level == "vertices");
+    CHECK(checked.facets > 0);
+    CHECK(checked.facetsCertified < checked.facets);
+    const proof::FacetCertification c = proof::certifyFacets(saved, model);
+    CHECK(c.freeFacets > 0);
+    REQUIRE_FALSE(c.freeExamples.empty());
+    CHECK_FALSE(checker.collides(c.freeExamples.front().data()));  // really free
+
+    // Claiming certified for it is refused, with the model and without.
+    proof::InfeasibilityProof claim = saved;
+    claim.level = "certified";
+    const proof::ProofVerdict refused = proof::verifyProof(claim, validityOf(checker), model, {});
+    CHECK_FALSE(refused.valid);
+    REQUIRE_FALSE(refused.reasons.empty());
+    CHECK_THAT(refused.reasons.back(), Catch::Matchers::ContainsSubstring("claims level certified"));
+    CHECK_FALSE(proof::verifyProof(claim, validityOf(checker)).valid);
+}
+
+TEST_CASE("the real walls: the saved proof's corner facets pass through free space, the rest are certified",
+          "[proof][certified]")
+{
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
+    const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(s);
+    const proof::FacetCertification c = proof::certifyFacets(saved, proof::certificationModel(*s));
+    CHECK(c.facets >= saved.edges.size() / 2);
+    CHECK(c.freeFacets > 0);
+    CHECK(c.certified + c.freeFacets + c.uncertified == c.facets);
+    for (const Eigen::VectorXd &q : c.freeExamples)
+        CHECK_FALSE(checker.collides(q.data()));
+}
+
+TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified, verify and the file agree",
+          "[planner][certified]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);
+    auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    REQUIRE(planner->params().setParam("proof_level", "certified"));
+    setup->setPlanner(planner);
+    REQUIRE(setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    const auto p = planner->getProof();
+    REQUIRE(p);
+    CHECK(p->level == "certified");
+
+    const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(s);
+    const proof::CertificationModel model = proof::certificationModel(*s);
+    const proof::ProofVerdict v = proof::verifyProof(*p, validityOf(checker), model, {});
+    CHECK(v.valid);
+    CHECK(v.level == "certified");
+    CHECK(v.facetsCertified == v.facets);
+
+    const std::string file = "certified_tests_proof.bin";
+    proof::saveProof(*p, file);
+    const proof::InfeasibilityProof loaded = proof::loadProof(file);
+    CHECK(loaded.level == "certified");
+    CHECK(proof::verifyProof(loaded, validityOf(checker), model, {}).level == "certified");
+    // Against the feasible twin the proof is refused at every level.
+    const auto twin = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_open_goal.yaml"));
+    const scene::SceneChecker twinChecker(twin);
+    CHECK_FALSE(proof::verifyProof(loaded, validityOf(twinChecker), proof::certificationModel(*twin), {}).valid);
+}
+
+TEST_CASE("proof_level is settable by name, and certified needs a scene's problem", "[planner][certified]")
+{
+    auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    CHECK(planner->params().setParam("proof_level", "vertices"));
+    CHECK_THROWS_WITH(planner->setProofLevel("facets"), Catch::Matchers::ContainsSubstring("'vertices' or 'certified'"));
+    CHECK(planner->getProofLevel() == "vertices");
+
+    // A plain OMPL checker has no sphere model to certify with: a clear error at setup.
+    auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+    space->setBounds(0.0, 1.0);
+    og::SimpleSetup plain(space);
+    plain.setStateValidityChecker([](const ob::State *) { return true; });
+    auto generic = std::make_shared<InfeasibilityPRM>(plain.getSpaceInformation());
+    REQUIRE(generic->params().setParam("proof_level", "certified"));
+    plain.setPlanner(generic);
+    plain.getSpaceInformation()->setup();
+    CHECK_THROWS_AS(generic->setup(), ompl::Exception);
+}
