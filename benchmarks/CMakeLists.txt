@@ -24,6 +24,9 @@ ompl_infeas_add_benchmark(svm_bench QUICK LIBS libsvm::libsvm)
 ompl_infeas_add_benchmark(rbf_bench QUICK)
 ompl_infeas_add_benchmark(subdivide_bench QUICK)
 ompl_infeas_add_benchmark(ptc_latency QUICK)
+ompl_infeas_add_benchmark(certify_bench QUICK)
+target_compile_definitions(certify_bench PRIVATE
+  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 if(OMPL_INFEAS_HAVE_CUDA)
   # The device's dedupe, two ways; it reaches into the kernels library's internals.
   ompl_infeas_add_benchmark(dedupe_bench QUICK LIBS ompl_infeas_kernels)

@@ -1,0 +1,71 @@
+// The cost of certification beside the plain proof check (certified-proofs issue): for each
+// SCENE PROOF pair, verifyProof at level vertices and certifyFacets, timed side by side in one
+// run (median of 3 after a warm-up; large proofs once), on all threads or --threads N.
+//   certify_bench [--threads N] SCENE PROOF [SCENE PROOF ...]
+//   certify_bench --quick     the saved point-robot proof (ctest smoke run)
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bench_timing.h"
+#include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/scene/scene_checker.h"
+
+using namespace ompl_infeas;
+
+int main(int argc, char **argv)
+{
+    std::vector<std::string> args(argv + 1, argv + argc);
+    unsigned threads = 0;
+    if (args.size() >= 2 && args[0] == "--threads")
+    {
+        threads = static_cast<unsigned>(std::stoul(args[1]));
+        args.erase(args.begin(), args.begin() + 2);
+    }
+    if (args.size() == 1 && args[0] == "--quick")
+        args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
+    if (args.empty() || args.size() % 2 != 0)
+    {
+        std::fprintf(stderr, "usage: certify_bench [--threads N] SCENE PROOF [SCENE PROOF ...] | --quick\n");
+        return 2;
+    }
+    std::printf("| scene | edges | facets | pieces | depth | level | verify (vertices) s | certify s | certify / verify |\n"
+                "|---|---|---|---|---|---|---|---|---|\n");
+    for (std::size_t a = 0; a < args.size(); a += 2)
+    {
+        const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[a]));
+        // The plain check times level vertices, whatever level the file claims.
+        proof::InfeasibilityProof p = proof::loadProof(args[a + 1]);
+        p.level = "vertices";
+        const scene::SceneChecker checker(scene);
+        const proof::CertificationModel model = proof::certificationModel(*scene);
+        proof::CertificationOptions options;
+        options.threads = threads;
+        const int repeats = p.edges.size() > 200000 ? 0 : 3;  // 0: one timed run, no warm-up
+        auto timed = [&](auto &&f) {
+            if (repeats > 0)
+                return bench_timing::medianSeconds(repeats, f);
+            const auto start = std::chrono::steady_clock::now();
+            f();
+            return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        };
+        proof::ProofVerdict verdict;
+        const double verifySeconds = timed([&] {
+            verdict = proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); });
+        });
+        proof::FacetCertification c;
+        const double certifySeconds = timed([&] { c = proof::certifyFacets(p, model, options); });
+        const char *level = !verdict.valid ? "none" : c.complete() ? "certified" : "vertices";
+        std::printf("| %s | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n", scene->name.c_str(), p.edges.size(),
+                    c.facets, c.pieces, c.deepest, level, verifySeconds, certifySeconds,
+                    certifySeconds / std::max(verifySeconds, 1e-9));
+        std::fflush(stdout);
+        if (!verdict.valid)
+            return 1;
+    }
+    return 0;
+}
