@@ -1,6 +1,7 @@
 #include "ompl_infeas/proof/facet_certification.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -277,99 +278,96 @@ namespace ompl_infeas::proof
             const manifold::RbfFunction f = proof.function();
             const coxeter::LatticeMap<N> map = proof.triangulation().latticeMap<N>();
             const Certifier<N> certifier(proof, model, options);
-            tracing::KeyTable<double> cache;
-            auto valueAt = [&](const coxeter::Vertex<N> &u) {
-                const coxeter::EdgeKey key = coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u, 0});
-                if (const double *hit = cache.find(key))
-                    return *hit;
-                double x[N], value = 0.0;
-                coxeter::cartesian<N>(map, u, x);
-                f.values(x, 1, &value);
-                cache.insert(key, value);
-                return value;
-            };
             const unsigned threads = resolveThreadCount(options.threads);
-            FacetCertification out;
-            std::vector<Piece<N>> chunk;
-            constexpr std::size_t chunkSize = std::size_t{1} << 15;
-            auto flush = [&] {
-                std::vector<Tally> tallies(threads);
-                parallelFor(
-                    chunk.size(), threads,
-                    [&](std::size_t begin, std::size_t end, std::size_t slice) {
-                        for (std::size_t c = begin; c < end; ++c)
-                            certifier.facet(chunk[c], tallies[slice]);
-                    },
-                    16);
-                for (Tally &t : tallies)
-                {
-                    out.certified += t.certified;
-                    out.freeFacets += t.freeFacets;
-                    out.uncertified += t.uncertified;
-                    out.pieces += t.pieces;
-                    out.piecesOutsideLimits += t.outside;
-                    out.deepest = std::max(out.deepest, t.deepest);
-                    for (Eigen::VectorXd &e : t.freeExamples)
-                        if (out.freeExamples.size() < options.examples)
-                            out.freeExamples.push_back(std::move(e));
-                    for (Eigen::VectorXd &e : t.uncertifiedExamples)
-                        if (out.uncertifiedExamples.size() < options.examples)
-                            out.uncertifiedExamples.push_back(std::move(e));
-                }
-                out.facets += chunk.size();
-                chunk.clear();
-            };
+            std::vector<Tally> tallies(threads);
+            std::vector<std::size_t> facets(threads, 0);
+            std::atomic<bool> stopped{false};
             // Each fine simplex with a traced edge is certified once, from its smallest traced
-            // crossing edge (closure makes every crossing edge of it traced within the cube).
-            std::vector<coxeter::EdgeKey> crossingKeys;
-            for (const coxeter::EdgeKey &key : proof.edges)
+            // crossing edge (closure makes every crossing edge of it traced within the cube), so
+            // the edges split among the threads with nothing shared but the proof; each thread
+            // caches the values at its own vertices (sorted keys keep its range's cofaces close).
+            parallelFor(
+                proof.edges.size(), threads,
+                [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                    tracing::KeyTable<double> cache;
+                    auto valueAt = [&](const coxeter::Vertex<N> &u) {
+                        const coxeter::EdgeKey key = coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u, 0});
+                        if (const double *hit = cache.find(key))
+                            return *hit;
+                        double x[N], value = 0.0;
+                        coxeter::cartesian<N>(map, u, x);
+                        f.values(x, 1, &value);
+                        cache.insert(key, value);
+                        return value;
+                    };
+                    std::vector<coxeter::EdgeKey> crossingKeys;
+                    for (std::size_t e = begin; e < end; ++e)
+                    {
+                        // The termination condition is polled by one thread only.
+                        if (slice == 0 && (e - begin) % 256 == 0 && options.shouldStop && options.shouldStop())
+                            stopped = true;
+                        if (stopped)
+                            return;
+                        const coxeter::EdgeKey key = proof.edges[e];
+                        const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
+                        coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
+                            Piece<N> piece{};
+                            coxeter::Vertex<N> u[N + 1];
+                            for (int j = 0; j <= N; ++j)
+                            {
+                                u[j] = coxeter::vertexOf<N>(s, j);
+                                piece.f[j] = valueAt(u[j]);
+                            }
+                            crossingKeys.clear();
+                            coxeter::Vertex<N> ua = s.base;
+                            for (int va = 0; va < N; ++va)
+                            {
+                                coxeter::PartMask mask = 0;
+                                for (int vb = va + 1; vb <= N; ++vb)
+                                {
+                                    mask = static_cast<coxeter::PartMask>(mask | s.parts[vb - 1]);
+                                    if (tracing::crosses(piece.f[va], piece.f[vb]))
+                                        crossingKeys.push_back(
+                                            coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{ua, mask}));
+                                }
+                                coxeter::addPart<N>(ua, s.parts[va]);
+                            }
+                            std::sort(crossingKeys.begin(), crossingKeys.end());
+                            for (const coxeter::EdgeKey &k : crossingKeys)
+                            {
+                                if (k == key)
+                                    break;  // this edge owns the simplex
+                                if (std::binary_search(proof.edges.begin(), proof.edges.end(), k))
+                                    return;  // a smaller traced edge owns it
+                            }
+                            for (int j = 0; j <= N; ++j)
+                                coxeter::cartesian<N>(map, u[j], piece.x[j]);
+                            piece.depth = 0;
+                            ++facets[slice];
+                            certifier.facet(piece, tallies[slice]);
+                        });
+                    }
+                },
+                64);
+            FacetCertification out;
+            out.stopped = stopped;
+            for (std::size_t slice = 0; slice < threads; ++slice)
             {
-                const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
-                coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
-                    Piece<N> piece{};
-                    coxeter::Vertex<N> u[N + 1];
-                    for (int j = 0; j <= N; ++j)
-                    {
-                        u[j] = coxeter::vertexOf<N>(s, j);
-                        piece.f[j] = valueAt(u[j]);
-                    }
-                    crossingKeys.clear();
-                    coxeter::Vertex<N> ua = s.base;
-                    for (int a = 0; a < N; ++a)
-                    {
-                        coxeter::PartMask mask = 0;
-                        for (int b = a + 1; b <= N; ++b)
-                        {
-                            mask = static_cast<coxeter::PartMask>(mask | s.parts[b - 1]);
-                            if (tracing::crosses(piece.f[a], piece.f[b]))
-                                crossingKeys.push_back(coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{ua, mask}));
-                        }
-                        coxeter::addPart<N>(ua, s.parts[a]);
-                    }
-                    std::sort(crossingKeys.begin(), crossingKeys.end());
-                    for (const coxeter::EdgeKey &k : crossingKeys)
-                    {
-                        if (k == key)
-                            break;  // this edge owns the simplex
-                        if (std::binary_search(proof.edges.begin(), proof.edges.end(), k))
-                            return;  // a smaller traced edge owns it
-                    }
-                    for (int j = 0; j <= N; ++j)
-                        coxeter::cartesian<N>(map, u[j], piece.x[j]);
-                    piece.depth = 0;
-                    chunk.push_back(piece);
-                });
-                if (chunk.size() >= chunkSize)
-                {
-                    flush();
-                    if (options.shouldStop && options.shouldStop())
-                    {
-                        out.stopped = true;
-                        return out;
-                    }
-                }
+                Tally &t = tallies[slice];
+                out.facets += facets[slice];
+                out.certified += t.certified;
+                out.freeFacets += t.freeFacets;
+                out.uncertified += t.uncertified;
+                out.pieces += t.pieces;
+                out.piecesOutsideLimits += t.outside;
+                out.deepest = std::max(out.deepest, t.deepest);
+                for (Eigen::VectorXd &q : t.freeExamples)
+                    if (out.freeExamples.size() < options.examples)
+                        out.freeExamples.push_back(std::move(q));
+                for (Eigen::VectorXd &q : t.uncertifiedExamples)
+                    if (out.uncertifiedExamples.size() < options.examples)
+                        out.uncertifiedExamples.push_back(std::move(q));
             }
-            flush();
             return out;
         }
     }  // namespace
