@@ -12,6 +12,7 @@
 #include "ompl_infeas/coxeter/edge_key_check.h"
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/proof/vertex_values.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
@@ -289,17 +290,7 @@ namespace ompl_infeas::proof
             parallelFor(
                 proof.edges.size(), threads,
                 [&](std::size_t begin, std::size_t end, std::size_t slice) {
-                    tracing::KeyTable<double> cache;
-                    auto valueAt = [&](const coxeter::Vertex<N> &u) {
-                        const coxeter::EdgeKey key = coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u, 0});
-                        if (const double *hit = cache.find(key))
-                            return *hit;
-                        double x[N], value = 0.0;
-                        coxeter::cartesian<N>(map, u, x);
-                        f.values(x, 1, &value);
-                        cache.insert(key, value);
-                        return value;
-                    };
+                    detail::VertexValues<N> valueAt(f, map);
                     std::vector<coxeter::EdgeKey> crossingKeys;
                     for (std::size_t e = begin; e < end; ++e)
                     {

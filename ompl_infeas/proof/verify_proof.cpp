@@ -8,6 +8,7 @@
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/vertex_values.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/key_table.h"
 #include "ompl_infeas/tracing/separation.h"
@@ -120,17 +121,7 @@ namespace ompl_infeas::proof
             const manifold::RbfFunction f = p.function();
             const coxeter::CoxeterTriangulation t = p.triangulation();
             const coxeter::LatticeMap<N> map = t.latticeMap<N>();
-            tracing::KeyTable<double> cache;
-            auto valueAt = [&](const coxeter::Vertex<N> &u) {
-                const coxeter::EdgeKey key = coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u, 0});
-                if (const double *hit = cache.find(key))
-                    return *hit;
-                double x[N], value = 0.0;
-                coxeter::cartesian<N>(map, u, x);
-                f.values(x, 1, &value);
-                cache.insert(key, value);
-                return value;
-            };
+            detail::VertexValues<N> valueAt(f, map);
             // One coarse simplex beyond the unit cube, as the planner's closure stops there.
             double margin[N];
             coxeter::simplexExtent<N>(map, margin);
