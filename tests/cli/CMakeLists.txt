@@ -28,6 +28,16 @@ ompl_infeas_add_cli_test(verify-valid ARGS "verify|${scenes}/point2d_enclosed_go
 ompl_infeas_add_cli_test(verify-other-scene ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/enclosed.proof"
   EXIT 1 OUTPUT "is valid \\(collision-free\\).*verdict: INVALID")
 set_tests_properties("cli: verify-valid" "cli: verify-other-scene" PROPERTIES DEPENDS "cli: prove-infeasible")
+# The saved paper-level proof (format version 1): valid at level vertices, two facets through free space.
+ompl_infeas_add_cli_test(verify-level-vertices
+  ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof"
+  EXIT 0 OUTPUT "facets: 116 of 118 facets certified, 2 with a collision-free point.*verdict: VALID \\(level vertices\\)")
+ompl_infeas_add_cli_test(prove-certified
+  ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--quiet|--set|proof_level=certified|--proof|${CMAKE_CURRENT_BINARY_DIR}/certified.proof"
+  EXIT 10 OUTPUT "proven infeasible.*level 'certified'.*proof written")
+ompl_infeas_add_cli_test(verify-certified ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/certified.proof"
+  EXIT 0 OUTPUT "facets: [0-9]+ of [0-9]+ facets certified \\([0-9]+ pieces.*verdict: VALID \\(level certified\\)")
+set_tests_properties("cli: verify-certified" PROPERTIES DEPENDS "cli: prove-certified")
 ompl_infeas_add_cli_test(prove-bad-scene ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/bad/unknown_joint.yaml" EXIT 2
   OUTPUT "robot.active_joints\\[1\\]")
 ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|soon" EXIT 2
