@@ -21,6 +21,18 @@ option(BUILD_SHARED_LIBS "Build libompl_infeas as a shared library" ON)
 option(OMPL_INFEAS_BUILD_TESTS "Build the test suite" ON)
 option(OMPL_INFEAS_BUILD_BENCHMARKS "Build the benchmarks (need FCL)" ON)
 option(OMPL_INFEAS_WERROR "Treat compiler warnings as errors" OFF)
+option(OMPL_INFEAS_FUZZ "Build the libFuzzer targets (clang; everything under ASan and UBSan)" OFF)
+if(OMPL_INFEAS_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID MATCHES "Clang")
+    message(FATAL_ERROR "OMPL_INFEAS_FUZZ needs clang (libFuzzer); the compiler is ${CMAKE_CXX_COMPILER_ID}: "
+                        "configure with -DCMAKE_CXX_COMPILER=clang++ (scripts/fuzz does)")
+  endif()
+  # Coverage for the fuzzer in every target of ours, and the sanitizers that turn silent memory
+  # and undefined-behaviour bugs into reported crashes.
+  add_compile_options($<$<COMPILE_LANGUAGE:CXX>:-fsanitize=fuzzer-no-link,address,undefined>
+                      $<$<COMPILE_LANGUAGE:CXX>:-fno-sanitize-recover=undefined> -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 
 set(OMPL_INFEAS_CUDA AUTO CACHE STRING "CUDA backend: AUTO (when nvcc is found), ON (required) or OFF")
 set_property(CACHE OMPL_INFEAS_CUDA PROPERTY STRINGS AUTO ON OFF)

@@ -80,6 +80,7 @@ endif()
 target_compile_definitions(cuda_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 
 add_subdirectory(cli)
+add_subdirectory(fuzz)
 add_subdirectory(downstream)
 
 # The set-up scripts' OMPL cache check (skipped when OMPL was not built by scripts/build-ompl).

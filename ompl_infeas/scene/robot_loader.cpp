@@ -268,8 +268,11 @@ namespace ompl_infeas::scene::detail
                 throw SceneError(path + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
             }
             const YamlFields f(path);
+            // yaml-cpp throws on indexing a scalar or a sequence, so every level is checked first.
+            if (!doc.IsMap())
+                f.fail(doc, "collision_spheres", "expected a mapping at the top level (collision_spheres: ...)");
             YAML::Node spheres = doc["collision_spheres"];
-            if (!spheres && doc["robot_cfg"] && doc["robot_cfg"]["kinematics"])
+            if (!spheres && doc["robot_cfg"].IsMap() && doc["robot_cfg"]["kinematics"].IsMap())
                 spheres = doc["robot_cfg"]["kinematics"]["collision_spheres"];
             if (!spheres || !spheres.IsMap())
                 f.fail(doc, "collision_spheres", "expected a mapping from link name to a list of spheres");
