@@ -1,7 +1,7 @@
 // The cost of certification beside the plain proof check (certified-proofs issue): for each
 // SCENE PROOF pair, verifyProof at level vertices and certifyFacets, timed side by side in one
 // run (median of 3 after a warm-up; large proofs once), on all threads or --threads N.
-//   certify_bench [--threads N] SCENE PROOF [SCENE PROOF ...]
+//   certify_bench [--threads N] [--max-failures N] [--max-pieces N] SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)
 #include <chrono>
 #include <cstdio>
@@ -21,9 +21,15 @@ int main(int argc, char **argv)
 {
     std::vector<std::string> args(argv + 1, argv + argc);
     unsigned threads = 0;
-    if (args.size() >= 2 && args[0] == "--threads")
+    std::size_t maxFailures = 0, maxPieces = proof::CertificationOptions{}.maxPiecesPerFacet;
+    while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--max-failures" || args[0] == "--max-pieces"))
     {
-        threads = static_cast<unsigned>(std::stoul(args[1]));
+        if (args[0] == "--threads")
+            threads = static_cast<unsigned>(std::stoul(args[1]));
+        else if (args[0] == "--max-failures")
+            maxFailures = std::stoul(args[1]);
+        else
+            maxPieces = std::stoul(args[1]);
         args.erase(args.begin(), args.begin() + 2);
     }
     if (args.size() == 1 && args[0] == "--quick")
@@ -33,8 +39,8 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "usage: certify_bench [--threads N] SCENE PROOF [SCENE PROOF ...] | --quick\n");
         return 2;
     }
-    std::printf("| scene | edges | facets | pieces | depth | level | verify (vertices) s | certify s | certify / verify |\n"
-                "|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | edges | facets examined | certified | free | no witness | pieces | depth | level | verify "
+                "(vertices) s | certify s | certify / verify |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (std::size_t a = 0; a < args.size(); a += 2)
     {
         const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[a]));
@@ -45,6 +51,8 @@ int main(int argc, char **argv)
         const proof::CertificationModel model = proof::certificationModel(*scene);
         proof::CertificationOptions options;
         options.threads = threads;
+        options.maxFailures = maxFailures;
+        options.maxPiecesPerFacet = maxPieces;
         const int repeats = p.edges.size() > 200000 ? 0 : 3;  // 0: one timed run, no warm-up
         auto timed = [&](auto &&f) {
             if (repeats > 0)
@@ -60,8 +68,9 @@ int main(int argc, char **argv)
         proof::FacetCertification c;
         const double certifySeconds = timed([&] { c = proof::certifyFacets(p, model, options); });
         const char *level = !verdict.valid ? "none" : c.complete() ? "certified" : "vertices";
-        std::printf("| %s | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n", scene->name.c_str(), p.edges.size(),
-                    c.facets, c.pieces, c.deepest, level, verifySeconds, certifySeconds,
+        std::printf("| %s | %zu | %zu%s | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n", scene->name.c_str(),
+                    p.edges.size(), c.facets, c.stopped ? " (stopped)" : "", c.certified, c.freeFacets, c.uncertified,
+                    c.pieces, c.deepest, level, verifySeconds, certifySeconds,
                     certifySeconds / std::max(verifySeconds, 1e-9));
         std::fflush(stdout);
         if (!verdict.valid)

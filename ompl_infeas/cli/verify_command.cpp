@@ -27,10 +27,13 @@ namespace ompl_infeas::cli
                 return kBadInput;
             }
             const scene::SceneChecker checker(scene);
-            // The scene's sphere model also certifies the facets between the points.
+            // The scene's sphere model also certifies the facets between the points; after 1,000
+            // failed facets the answer (level vertices at most) is clear.
+            proof::CertificationOptions certification;
+            certification.maxFailures = 1000;
             const proof::ProofVerdict verdict =
                 proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); },
-                                   proof::certificationModel(*scene), proof::CertificationOptions{});
+                                   proof::certificationModel(*scene), certification);
             const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(scene->start.data(), scene->dimension());
             const Eigen::VectorXd goal = Eigen::Map<const Eigen::VectorXd>(scene->goal.data(), scene->dimension());
             const bool sameProblem = p.start.isApprox(start, 0.0) && p.goal.isApprox(goal, 0.0);

@@ -691,6 +691,7 @@ namespace ompl_infeas
         proof::CertificationOptions options;
         options.threads = static_cast<unsigned>(threads_);
         options.examples = maxFreeMilestones;
+        options.maxFailures = maxFreeMilestones;  // as a trace stops at this many free points
         options.shouldStop = [&ptc] { return ptc(); };
         const auto t = Clock::now();
         const proof::FacetCertification c = proof::certifyFacets(p, model, options);

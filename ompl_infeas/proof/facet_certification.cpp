@@ -71,10 +71,11 @@ namespace ompl_infeas::proof
                 }
             }
 
-            /// Certifies one facet (the surface inside one fine simplex).
-            void facet(const Piece<N> &simplex, Tally &tally) const
+            /// Certifies one facet (the surface inside one fine simplex); false when it is not.
+            bool facet(const Piece<N> &simplex, Tally &tally) const
             {
                 std::vector<Piece<N>> stack{simplex};
+                std::size_t examined = 0;
                 while (!stack.empty())
                 {
                     const Piece<N> piece = stack.back();
@@ -82,7 +83,10 @@ namespace ompl_infeas::proof
                     ++tally.pieces;
                     tally.deepest = std::max(tally.deepest, piece.depth);
                     Eigen::VectorXd where;
-                    switch (examine(piece, where))
+                    // Bisection doubles the pieces at each level, so a facet gets a budget too.
+                    const bool mayBisect =
+                        piece.depth < options_.maxDepth && ++examined + stack.size() < options_.maxPiecesPerFacet;
+                    switch (examine(piece, mayBisect, where))
                     {
                         case PieceVerdict::Certified:
                             break;
@@ -93,18 +97,19 @@ namespace ompl_infeas::proof
                             ++tally.freeFacets;
                             if (tally.freeExamples.size() < options_.examples)
                                 tally.freeExamples.push_back(where);
-                            return;
+                            return false;
                         case PieceVerdict::Uncertified:
                             ++tally.uncertified;
                             if (tally.uncertifiedExamples.size() < options_.examples)
                                 tally.uncertifiedExamples.push_back(where);
-                            return;
+                            return false;
                         case PieceVerdict::Split:
                             split(piece, stack);
                             break;
                     }
                 }
                 ++tally.certified;
+                return true;
             }
 
         private:
@@ -124,7 +129,7 @@ namespace ompl_infeas::proof
                 return count;
             }
 
-            PieceVerdict examine(const Piece<N> &piece, Eigen::VectorXd &where) const
+            PieceVerdict examine(const Piece<N> &piece, bool mayBisect, Eigen::VectorXd &where) const
             {
                 double points[(N + 1) * (N + 1)][N];
                 const int count = surfacePoints(piece, points);
@@ -166,7 +171,7 @@ namespace ompl_infeas::proof
                         return PieceVerdict::Free;
                     }
                 }
-                if (piece.depth < options_.maxDepth)
+                if (mayBisect)
                     return PieceVerdict::Split;
                 where = proof_.toConfiguration(centroid);
                 return PieceVerdict::Uncertified;
@@ -283,6 +288,7 @@ namespace ompl_infeas::proof
             std::vector<Tally> tallies(threads);
             std::vector<std::size_t> facets(threads, 0);
             std::atomic<bool> stopped{false};
+            std::atomic<std::size_t> failures{0};
             // Each fine simplex with a traced edge is certified once, from its smallest traced
             // crossing edge (closure makes every crossing edge of it traced within the cube), so
             // the edges split among the threads with nothing shared but the proof; each thread
@@ -335,7 +341,9 @@ namespace ompl_infeas::proof
                                 coxeter::cartesian<N>(map, u[j], piece.x[j]);
                             piece.depth = 0;
                             ++facets[slice];
-                            certifier.facet(piece, tallies[slice]);
+                            if (!certifier.facet(piece, tallies[slice]) && options.maxFailures > 0 &&
+                                ++failures >= options.maxFailures)
+                                stopped = true;  // the proof cannot reach certified: enough said
                         });
                     }
                 },

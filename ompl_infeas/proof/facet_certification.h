@@ -35,6 +35,11 @@ namespace ompl_infeas::proof
         /// Bisections of a fine simplex (the surface inside it unchanged) before a piece whose
         /// witness margins do not cover it counts as uncertified.
         int maxDepth{16};
+        /// Pieces one facet may be split into before it counts as uncertified (bisection
+        /// doubles them per level: without a cap one facet of a 5-D proof can take minutes).
+        std::size_t maxPiecesPerFacet{256};
+        /// Failed facets (free or uncertified) after which certification stops (0: examine all).
+        std::size_t maxFailures{0};
         /// Witness margin (world units) kept beyond the Lipschitz bound, for rounding.
         double slack{1e-9};
         /// Worker threads (0 = all).
@@ -63,7 +68,8 @@ namespace ompl_infeas::proof
         /// Free configurations found on facets, and centroids of uncertified pieces.
         std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
 
-        /// Stopped by CertificationOptions::shouldStop before every facet was examined.
+        /// Stopped before every facet was examined: by CertificationOptions::shouldStop, or
+        /// after maxFailures failed facets.
         bool stopped{false};
 
         bool complete() const
