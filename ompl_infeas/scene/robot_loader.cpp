@@ -256,8 +256,8 @@ namespace ompl_infeas::scene::detail
 
         void loadSphereFile(Tree &tree, const std::string &path)
         {
-            if (!fs::exists(path))
-                throw SceneError(path + ": sphere file not found");
+            if (!isFile(path))
+                throw SceneError(path + ": sphere file not found (or not a regular file)");
             YAML::Node doc;
             try
             {
@@ -332,8 +332,8 @@ namespace ompl_infeas::scene::detail
         f.onlyKeys(robot, {"urdf", "spheres", "active_joints", "fixed_joints", "limits", "self_collision", "attached"},
                    "robot");
         const std::string urdfFile = resolve(sceneDirectory, f.text(urdfNode, "robot.urdf"));
-        if (!fs::exists(urdfFile))
-            f.fail(urdfNode, "robot.urdf", "file '" + urdfFile + "' not found");
+        if (!isFile(urdfFile))
+            f.fail(urdfNode, "robot.urdf", "file '" + urdfFile + "' not found (or not a regular file)");
         const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(urdfFile);
         if (!model)
             f.fail(urdfNode, "robot.urdf", "'" + urdfFile + "' is not a URDF that urdfdom can parse");

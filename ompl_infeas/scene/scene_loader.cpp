@@ -138,8 +138,8 @@ namespace ompl_infeas::scene
 
     Scene loadScene(const std::string &path)
     {
-        if (!fs::exists(path))
-            throw SceneError(path + ": scene file not found");
+        if (!detail::isFile(path))
+            throw SceneError(path + ": scene file not found (or not a regular file)");
         YAML::Node doc;
         try
         {

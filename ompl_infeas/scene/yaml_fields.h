@@ -4,8 +4,10 @@
 // Reading typed fields from yaml-cpp nodes with errors that name the file, the field path, its
 // line and column, and what was expected. Internal to the scene loader.
 
+#include <filesystem>
 #include <initializer_list>
 #include <string>
+#include <system_error>
 #include <vector>
 
 #include <yaml-cpp/yaml.h>
@@ -14,6 +16,14 @@
 
 namespace ompl_infeas::scene::detail
 {
+    /// True when \e path names a regular file. Never throws: a name too long for the file
+    /// system, or one that cannot be looked up, is simply not a file we can read.
+    inline bool isFile(const std::string &path)
+    {
+        std::error_code ignored;
+        return std::filesystem::is_regular_file(path, ignored);
+    }
+
     class YamlFields
     {
     public:
