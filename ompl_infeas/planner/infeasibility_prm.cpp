@@ -820,7 +820,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setProofLevel(const std::string &level)
     {
-        if (level != "vertices" && level != "certified")
+        if (!proof::isProofLevel(level))
             throw ompl::Exception(getName(), "proof_level must be 'vertices' or 'certified', got '" + level + "'");
         proofLevel_ = level;
     }

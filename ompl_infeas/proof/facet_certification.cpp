@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
-#include <limits>
 #include <sstream>
 #include <stdexcept>
 
@@ -15,7 +14,6 @@
 #include "ompl_infeas/proof/vertex_values.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "ompl_infeas/tracing/crossing.h"
-#include "ompl_infeas/tracing/key_table.h"
 
 namespace ompl_infeas::proof
 {

@@ -56,6 +56,12 @@ namespace ompl_infeas::proof
         Eigen::VectorXd toUnit(const Eigen::VectorXd &q) const;
     };
 
+    /// \brief Is \e level one a proof can claim: "vertices" or "certified"?
+    inline bool isProofLevel(const std::string &level)
+    {
+        return level == "vertices" || level == "certified";
+    }
+
     /// \brief The verdict of verifyProof: valid or not, the level reached, and why.
     struct ProofVerdict
     {

@@ -175,7 +175,7 @@ namespace ompl_infeas::proof
         p.crossings = static_cast<int>(integer("crossings", 0, 2000000000));
         p.cycles = static_cast<int>(integer("cycles", 0, 2000000000));
         p.level = version >= 2 ? field("level") : "vertices";
-        if (p.level != "vertices" && p.level != "certified")
+        if (!isProofLevel(p.level))
             throw ProofFileError(path + ": header field 'level' is '" + p.level.substr(0, 40) +
                                  "'; expected vertices or certified");
         const long bytes = integer("payload_bytes", 0, 1L << 40);

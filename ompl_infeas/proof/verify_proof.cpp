@@ -10,7 +10,6 @@
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/vertex_values.h"
 #include "ompl_infeas/tracing/crossing.h"
-#include "ompl_infeas/tracing/key_table.h"
 #include "ompl_infeas/tracing/separation.h"
 
 namespace ompl_infeas::proof
@@ -199,7 +198,7 @@ namespace ompl_infeas::proof
                     coxeter::dispatchDimension(proof.dimension, [&](auto n) {
                         verifyGeometry<decltype(n)::value>(proof, isValid, verdict, reasons);
                     });
-                if (proof.level != "vertices" && proof.level != "certified")
+                if (!isProofLevel(proof.level))
                     reasons.add("unknown level claimed", proof.level);
             }
             catch (const std::exception &e)
@@ -211,18 +210,21 @@ namespace ompl_infeas::proof
             verdict.level = verdict.valid ? "vertices" : "none";
             return verdict;
         }
+
+        // A proof that claims a level it does not reach is invalid at every level.
+        void refuseClaim(ProofVerdict &verdict, const std::string &why)
+        {
+            verdict.valid = false;
+            verdict.level = "none";
+            verdict.reasons.push_back("the proof claims level certified, " + why);
+        }
     }  // namespace
 
     ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid)
     {
         ProofVerdict verdict = verifyVertices(proof, isValid);
         if (verdict.valid && proof.level == "certified")
-        {
-            verdict.valid = false;
-            verdict.level = "none";
-            verdict.reasons.push_back("the proof claims level certified, which only the scene's sphere model can "
-                                      "check (verify it against its scene)");
-        }
+            refuseClaim(verdict, "which only the scene's sphere model can check (verify it against its scene)");
         return verdict;
     }
 
@@ -250,12 +252,8 @@ namespace ompl_infeas::proof
             verdict.notes.push_back(std::string("facet certification failed: ") + e.what());
         }
         if (proof.level == "certified" && verdict.level != "certified")
-        {
-            verdict.valid = false;
-            verdict.level = "none";
-            verdict.reasons.push_back("the proof claims level certified, but not every facet is: " +
-                                      (verdict.notes.empty() ? std::string() : verdict.notes.front()));
-        }
+            refuseClaim(verdict, "but not every facet is: " +
+                                     (verdict.notes.empty() ? std::string() : verdict.notes.front()));
         return verdict;
     }
 }  // namespace ompl_infeas::proof
