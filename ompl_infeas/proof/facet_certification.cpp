@@ -306,15 +306,20 @@ namespace ompl_infeas::proof
                         const coxeter::EdgeKey key = proof.edges[e];
                         const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
                         coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
+                            // Vertices u_j = u_{j-1} + e(P_{j-1}); the edge from u_a to u_b has
+                            // base u_a and mask P_a u ... u P_{b-1} (coxeter::forEachEdge's rule,
+                            // here with the end values at hand).
                             Piece<N> piece{};
                             coxeter::Vertex<N> u[N + 1];
-                            for (int j = 0; j <= N; ++j)
+                            u[0] = s.base;
+                            for (int j = 1; j <= N; ++j)
                             {
-                                u[j] = coxeter::vertexOf<N>(s, j);
-                                piece.f[j] = valueAt(u[j]);
+                                u[j] = u[j - 1];
+                                coxeter::addPart<N>(u[j], s.parts[j - 1]);
                             }
+                            for (int j = 0; j <= N; ++j)
+                                piece.f[j] = valueAt(u[j]);
                             crossingKeys.clear();
-                            coxeter::Vertex<N> ua = s.base;
                             for (int va = 0; va < N; ++va)
                             {
                                 coxeter::PartMask mask = 0;
@@ -323,9 +328,8 @@ namespace ompl_infeas::proof
                                     mask = static_cast<coxeter::PartMask>(mask | s.parts[vb - 1]);
                                     if (tracing::crosses(piece.f[va], piece.f[vb]))
                                         crossingKeys.push_back(
-                                            coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{ua, mask}));
+                                            coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u[va], mask}));
                                 }
-                                coxeter::addPart<N>(ua, s.parts[va]);
                             }
                             std::sort(crossingKeys.begin(), crossingKeys.end());
                             for (const coxeter::EdgeKey &k : crossingKeys)
