@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <memory>
 #include <string>
@@ -25,8 +26,7 @@ namespace
 
         Fixture()
         {
-            const char *tmp = std::getenv("TMPDIR");
-            std::string pattern = (tmp != nullptr ? std::string(tmp) : std::string("/tmp")) + "/fuzz_proof_XXXXXX";
+            std::string pattern = (std::filesystem::temp_directory_path() / "fuzz_proof_XXXXXX").string();
             const int fd = mkstemp(pattern.data());
             if (fd >= 0)
                 close(fd);

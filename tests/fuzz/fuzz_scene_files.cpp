@@ -37,8 +37,7 @@ namespace
 
         Workspace()
         {
-            const char *tmp = std::getenv("TMPDIR");
-            std::string pattern = (tmp != nullptr ? std::string(tmp) : std::string("/tmp")) + "/fuzz_scene_XXXXXX";
+            std::string pattern = (fs::temp_directory_path() / "fuzz_scene_XXXXXX").string();
             dir = mkdtemp(pattern.data());
             fs::copy(fs::path(OMPL_INFEAS_SCENE_DIR) / "robots", dir / "robots", fs::copy_options::recursive);
             scene = dir / "scene.yaml";
