@@ -8,7 +8,8 @@ add_library(ompl_infeas_kernels STATIC
   tracer.cu
   tracer.cpp
   dedupe_compare.cu
-  key_hash.cu)
+  key_hash.cu
+  fault_injection.cpp)
 set_target_properties(ompl_infeas_kernels PROPERTIES
   POSITION_INDEPENDENT_CODE ON
   CUDA_RESOLVE_DEVICE_SYMBOLS ON

@@ -12,6 +12,11 @@
 
 namespace ompl_infeas::cuda::detail
 {
+    /// cudaMalloc, unless a test planned this allocation to fail (cuda/fault_injection.h).
+    cudaError_t deviceMalloc(void **pointer, std::size_t bytes);
+    /// cudaGetLastError after a launch, unless a test planned this launch to fail.
+    cudaError_t launchStatus();
+
     inline void check(cudaError_t status, const char *call, const char *file, int line)
     {
         if (status == cudaSuccess)
@@ -27,7 +32,7 @@ namespace ompl_infeas::cuda::detail
 #define OMPL_INFEAS_CUDA_CHECK(call) ::ompl_infeas::cuda::detail::check((call), #call, __FILE__, __LINE__)
 // After a <<<...>>> launch: a bad configuration shows up in cudaGetLastError, a fault on sync.
 #define OMPL_INFEAS_CUDA_CHECK_LAUNCH(name) \
-    ::ompl_infeas::cuda::detail::check(cudaGetLastError(), "launch of " name, __FILE__, __LINE__)
+    ::ompl_infeas::cuda::detail::check(::ompl_infeas::cuda::detail::launchStatus(), "launch of " name, __FILE__, __LINE__)
 
 namespace ompl_infeas::cuda::detail
 {

@@ -17,7 +17,7 @@ namespace ompl_infeas::cuda::detail
         explicit DeviceBuffer(std::size_t count) : count_(count)
         {
             if (count_ > 0)
-                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&data_), count_ * sizeof(T)));
+                OMPL_INFEAS_CUDA_CHECK(deviceMalloc(reinterpret_cast<void **>(&data_), count_ * sizeof(T)));
         }
         DeviceBuffer(const DeviceBuffer &) = delete;
         DeviceBuffer &operator=(const DeviceBuffer &) = delete;

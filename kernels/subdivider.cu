@@ -226,8 +226,8 @@ namespace ompl_infeas::cuda
                     OMPL_INFEAS_CUDA_CHECK(cudaFuncSetAttribute(subdivideKernel<N>,
                                                                 cudaFuncAttributeMaxDynamicSharedMemorySize,
                                                                 static_cast<int>(sharedBytes_)));
-                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&counter_), sizeof(unsigned long long)));
-                OMPL_INFEAS_CUDA_CHECK(cudaMalloc(reinterpret_cast<void **>(&keyOverflow_), sizeof(int)));
+                OMPL_INFEAS_CUDA_CHECK(detail::deviceMalloc(reinterpret_cast<void **>(&counter_), sizeof(unsigned long long)));
+                OMPL_INFEAS_CUDA_CHECK(detail::deviceMalloc(reinterpret_cast<void **>(&keyOverflow_), sizeof(int)));
             }
 
             ~SubdividerN() override

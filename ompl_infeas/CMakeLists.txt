@@ -56,7 +56,8 @@ add_library(ompl_infeas
 add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp cuda/collision_checker_unavailable.cpp
-    cuda/rbf_evaluator_unavailable.cpp cuda/subdivider_unavailable.cpp cuda/tracer_unavailable.cpp)
+    cuda/rbf_evaluator_unavailable.cpp cuda/subdivider_unavailable.cpp cuda/tracer_unavailable.cpp
+    cuda/fault_injection_unavailable.cpp)
 endif()
 set_target_properties(ompl_infeas PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})
