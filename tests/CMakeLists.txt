@@ -59,7 +59,7 @@ target_compile_definitions(render_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 
 ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp
-  planner/test_certified_proofs.cpp)
+  planner/test_certified_proofs.cpp planner/test_termination.cpp)
 target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 
@@ -70,12 +70,12 @@ target_compile_definitions(soak_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_S
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
-    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp
+    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp
     LIBS ompl_infeas_kernels)
   target_include_directories(cuda_tests PRIVATE "${PROJECT_SOURCE_DIR}/kernels")
 else()
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
-    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp)
+    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp)
 endif()
 target_compile_definitions(cuda_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 

@@ -130,6 +130,9 @@ namespace ompl_infeas
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
                              "0.:100000.:1e9");
         declareParam<int>("threads", this, &InfeasibilityPRM::setThreads, &InfeasibilityPRM::getThreads, "0:1:1024");
+        // OMPL's benchmark samples progress properties from another thread while solve runs.
+        addPlannerProgressProperty("stage STRING", [this] { return std::string(getStage()); });
+        addPlannerProgressProperty("cycles INTEGER", [this] { return std::to_string(cycles_.load()); });
     }
 
     InfeasibilityPRM::~InfeasibilityPRM() = default;
@@ -154,10 +157,7 @@ namespace ompl_infeas
             throw ompl::Exception(getName(), "proof_level 'certified' needs a scene's problem (its sphere model); "
                                              "this validity checker is not a scene's: use 'vertices'");
         deviceChecker_.reset();
-        if (sceneChecker_ && backend_ != "cpu" && cuda::available())
-            deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene());
-        // Values at fine vertices on the GPU for any problem, generic checkers included.
-        useDeviceTracing_ = backend_ != "cpu" && cuda::available();
+        attachDevice();
         if (prm_)
             return;
         // PRM runs on a space of its own with the same dimension, bounds and names (states are
@@ -183,6 +183,40 @@ namespace ompl_infeas
             offsetFraction_(i) = rng.uniformReal(0.0, 1.0);
     }
 
+    void InfeasibilityPRM::attachDevice()
+    {
+        // Values at fine vertices on the GPU for any problem, generic checkers included.
+        useDeviceTracing_ = backend_ != "cpu" && cuda::available();
+        if (!useDeviceTracing_ || !sceneChecker_ || deviceCheckerFailed_)
+            deviceChecker_.reset();
+        deviceCheckerFailed_ = false;
+        if (!useDeviceTracing_ || !sceneChecker_)
+            return;
+        if (!deviceChecker_)
+            deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene());
+    }
+
+    void InfeasibilityPRM::deviceFailed(const std::exception &error, const char *what)
+    {
+        lastDeviceError_ = std::string(what) + ": " + error.what();
+        if (backend_ == "cuda")
+        {
+            OMPL_ERROR("%s: %s; backend 'cuda': the solve ends", getName().c_str(), lastDeviceError_.c_str());
+            throw;
+        }
+        OMPL_ERROR("%s: %s; this solve goes on on the CPU", getName().c_str(), lastDeviceError_.c_str());
+    }
+
+    const std::string &InfeasibilityPRM::getLastDeviceError() const
+    {
+        return lastDeviceError_;
+    }
+
+    const char *InfeasibilityPRM::getStage() const
+    {
+        return stage_.load();
+    }
+
     void InfeasibilityPRM::clear()
     {
         ob::Planner::clear();
@@ -200,6 +234,7 @@ namespace ompl_infeas
         lastLambda_ = 0.0;
         innerSide_.clear();
         timeRoadmap_ = timeLearn_ = timeSeeds_ = timeTriangulate_ = timeCheck_ = timeToProof_ = 0;
+        lastDeviceError_.clear();
     }
 
     std::shared_ptr<const proof::InfeasibilityProof> InfeasibilityPRM::getProof() const
@@ -239,9 +274,33 @@ namespace ompl_infeas
         prm_->setProblemDefinition(internal);
         if (!prm_->isSetup())
             prm_->setup();
+        // The stage reads "idle" again on every way out of this solve.
+        struct StageReset
+        {
+            std::atomic<const char *> &stage;
+            ~StageReset()
+            {
+                stage = "idle";
+            }
+        } stageReset{stage_};
+        try
+        {
+            // A CUDA error in an earlier solve dropped the GPU objects; this solve tries again.
+            attachDevice();
+        }
+        catch (const cuda::CudaError &e)
+        {
+            lastDeviceError_ = std::string("the GPU objects could not be made again: ") + e.what();
+            OMPL_ERROR("%s: %s", getName().c_str(), lastDeviceError_.c_str());
+            if (backend_ == "cuda")
+                return ob::PlannerStatus::ABORT;
+            deviceChecker_.reset();
+            useDeviceTracing_ = false;
+        }
         while (!ptc())
         {
             ++cycles_;
+            stage_ = "roadmap";
             const auto t = Clock::now();
             const ob::PlannerStatus status = prm_->solve(
                 ob::plannerOrTerminationCondition(ptc, ob::timedPlannerTerminationCondition(roadmapSlice_)));
@@ -262,7 +321,18 @@ namespace ompl_infeas
             // A proof separates one start from one goal state; other queries only plan.
             if (goalState == nullptr || pdef_->getStartStateCount() != 1 || ptc())
                 continue;
-            const bool proven = runCycle(ptc, cycle);
+            bool proven = false;
+            try
+            {
+                proven = runCycle(ptc, cycle);
+            }
+            catch (const cuda::CudaError &)
+            {
+                // Backend "cuda" and the GPU failed (deviceFailed logged why): nothing of the
+                // cycle was kept, the roadmap is as the last slice left it.
+                prm_->getProblemDefinition()->clearSolutionPaths();
+                return ob::PlannerStatus::ABORT;
+            }
             report();
             if (proven)
             {
@@ -297,6 +367,7 @@ namespace ompl_infeas
             prm_->components(startSide, goalSide, rest);
             timeRoadmap_ += since(t0);
         }
+        stage_ = "learn";
         const bool innerIsStart = learning::startIsInner(startSide, goalSide, cycle.lower, cycle.width);
         std::vector<std::vector<double>> &inner = innerIsStart ? startSide : goalSide;
         std::vector<std::vector<double>> &outer = rest;
@@ -367,6 +438,7 @@ namespace ompl_infeas
             return false;
 
         t = Clock::now();
+        stage_ = "seeds";
         const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
         // Seeds start from training rows of both classes (the outer ones nearest the inner class
         // among them), so they land on every side of the surface.
@@ -382,6 +454,7 @@ namespace ompl_infeas
             return false;
 
         t = Clock::now();
+        stage_ = "triangulate";
         // Automatic lambda: a few fine simplices across the gap between the classes, so that
         // a pocket around a handful of samples is still crossed by fine edges, and a few across
         // the kernel's width, which bounds how sharply the surface bends.
@@ -417,7 +490,7 @@ namespace ompl_infeas
             }
             catch (const cuda::CudaError &e)
             {
-                OMPL_WARN("%s: GPU tracing unavailable (%s); tracing on the CPU", getName().c_str(), e.what());
+                deviceFailed(e, "GPU tracing unavailable, tracing on the CPU");
             }
         }
         if (edgeBudget_ > 0.0)
@@ -434,7 +507,7 @@ namespace ompl_infeas
             }
             catch (const cuda::CudaError &e)
             {
-                OMPL_ERROR("%s: GPU tracing failed, tracing again on the CPU: %s", getName().c_str(), e.what());
+                deviceFailed(e, "GPU tracing failed, tracing again on the CPU");
                 tracingOptions.traceWith = nullptr;
                 choice = chooseLambda();
             }
@@ -468,6 +541,7 @@ namespace ompl_infeas
             tracingOptions.maxEdges = std::min(tracingOptions.maxEdges, traceCap);
         auto checkBatch = [&](const double *points, std::size_t count, const std::uint8_t *collides) {
             const auto checkStart = Clock::now();
+            stage_ = "check";
             std::vector<double> configurations(count * n);
             for (std::size_t k = 0; k < count; ++k)
                 for (int i = 0; i < n; ++i)
@@ -489,8 +563,12 @@ namespace ompl_infeas
                     invalidFound.push_back(std::move(q));
             }
             checkSeconds += since(checkStart);
+            // Polled here too (the check itself is not): a stop ends the trace, which is then
+            // truncated, no proof.
+            const bool stop = ptc();
+            stage_ = "triangulate";
             pointsSeen += count;
-            return freeFound.size() >= maxFreeMilestones || pointsSeen > traceCap;
+            return stop || freeFound.size() >= maxFreeMilestones || pointsSeen > traceCap;
         };
         batch.afterBatch = checkBatch;
         // With the CUDA backend the fine stage of batch triangulation (values at the template's
@@ -508,7 +586,7 @@ namespace ompl_infeas
                     learned.function.view(), cuda::subdivisionGeometry(fine, subdivision_, unit));
                 if (memoryCapMb_ > 0.0)
                     deviceSubdivider->setMemoryCap(static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
-                if (deviceChecker_)
+                if (deviceChecker_ && !deviceCheckerFailed_)
                     deviceSubdivider->checkPointsWith(deviceChecker_.get(), cycle.lower.data(), cycle.width.data());
                 batch.batchSize = 4096;  // a device launch wants many simplices; still polled per batch
                 batch.subdivideBatch = [&deviceSubdivider](const std::int32_t *bases, const std::uint8_t *orders,
@@ -537,7 +615,7 @@ namespace ompl_infeas
                 }
                 catch (const cuda::CudaError &e2)
                 {
-                    OMPL_ERROR("%s: GPU evaluation unavailable, tracing on the CPU: %s", getName().c_str(), e2.what());
+                    deviceFailed(e2, "GPU evaluation unavailable, tracing on the CPU");
                     useDeviceTracing_ = false;
                 }
             }
@@ -549,7 +627,7 @@ namespace ompl_infeas
         }
         catch (const cuda::CudaError &e)
         {
-            OMPL_ERROR("%s: GPU evaluation failed, tracing again on the CPU: %s", getName().c_str(), e.what());
+            deviceFailed(e, "GPU batch triangulation failed, tracing again on the CPU");
             useDeviceTracing_ = false;
             freeFound.clear();
             invalidFound.clear();
@@ -568,6 +646,7 @@ namespace ompl_infeas
         // Free points go into the roadmap on the solve thread, between PRM slices; the invalid
         // ones join the outer class of the next training.
         const auto t2 = Clock::now();
+        stage_ = "roadmap";
         addMilestones(freeFound, ptc);
         keepCollisions(invalidFound);
         timeCheck_ += since(t2);
@@ -627,6 +706,7 @@ namespace ompl_infeas
         p->crossings = separation.crossings;
         p->cycles = cycles_;
         // Soundness first: the claim leaves the planner only if an independent check agrees.
+        stage_ = "verify";
         const proof::ProofVerdict verdict =
             proof::verifyProof(*p, [this](const double *q) { return validConfiguration(q); });
         outcome_ = "proof rejected by verifyProof";
@@ -694,6 +774,7 @@ namespace ompl_infeas
         options.maxFailures = maxFreeMilestones;  // as a trace stops at this many free points
         options.shouldStop = [&ptc] { return ptc(); };
         const auto t = Clock::now();
+        stage_ = "certify";
         const proof::FacetCertification c = proof::certifyFacets(p, model, options);
         timeCheck_ += since(t);
         if (c.complete())
@@ -733,7 +814,7 @@ namespace ompl_infeas
             const double *q = configurations;
             std::vector<std::uint8_t> collides(count, 1);
             bool done = false;
-            if (deviceChecker_)
+            if (deviceChecker_ && !deviceCheckerFailed_)
             {
                 try
                 {
@@ -742,9 +823,10 @@ namespace ompl_infeas
                 }
                 catch (const cuda::CudaError &e)
                 {
-                    // The CPU checker gives the same verdicts; the solve goes on without the GPU.
-                    OMPL_ERROR("%s: GPU collision checks failed, continuing on the CPU: %s", getName().c_str(), e.what());
-                    deviceChecker_.reset();
+                    // The CPU checker gives the same verdicts. The device checker stays until
+                    // the next solve: a device subdivider of this cycle may still point to it.
+                    deviceCheckerFailed_ = true;
+                    deviceFailed(e, "GPU collision checks failed, checking on the CPU");
                 }
             }
             if (!done)
@@ -866,7 +948,7 @@ namespace ompl_infeas
             prm_->getPlannerData(data);
         data.properties["proof found BOOLEAN"] = proof_ ? "1" : "0";
         data.properties["time to proof REAL"] = std::to_string(proof_ ? timeToProof_ : 0.0);
-        data.properties["cycles INTEGER"] = std::to_string(cycles_);
+        data.properties["cycles INTEGER"] = std::to_string(cycles_.load());
         data.properties["support vectors INTEGER"] = std::to_string(supportVectors_);
         data.properties["traced edges INTEGER"] = std::to_string(tracedEdges_);
         data.properties["intersection points INTEGER"] = std::to_string(tracedEdges_);
@@ -876,6 +958,10 @@ namespace ompl_infeas
         data.properties["time seeds REAL"] = std::to_string(timeSeeds_);
         data.properties["time triangulate REAL"] = std::to_string(timeTriangulate_);
         data.properties["time check REAL"] = std::to_string(timeCheck_);
+        // One line without semicolons: OMPL's benchmark log separates values with them.
+        std::string deviceError = lastDeviceError_;
+        std::replace_if(deviceError.begin(), deviceError.end(), [](char c) { return c == ';' || c == '\n'; }, ',');
+        data.properties["last device error STRING"] = deviceError;
     }
 
     void InfeasibilityPRM::setLambda(double lambda)

@@ -1,7 +1,9 @@
 #ifndef OMPL_INFEAS_PLANNER_INFEASIBILITY_PRM_H
 #define OMPL_INFEAS_PLANNER_INFEASIBILITY_PRM_H
 
+#include <atomic>
 #include <cstdint>
+#include <exception>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -157,8 +159,23 @@ namespace ompl_infeas
         void setThreads(int threads);
         int getThreads() const;
 
+        /// \brief The last CUDA error a solve met since clear() (empty when none). With backend
+        /// "auto" that solve went on on the CPU; with "cuda" it returned PlannerStatus::ABORT.
+        /// Either way the GPU objects are made again at the next solve.
+        const std::string &getLastDeviceError() const;
+        /// \brief The stage the planner is in: "idle", "roadmap", "learn", "seeds",
+        /// "triangulate", "check", "verify" or "certify". Safe to read from any thread (a
+        /// termination condition, a progress display); also the progress property "stage".
+        const char *getStage() const;
+
     private:
         struct Cycle;
+        // The GPU objects of backend cuda or auto (a device checker for a scene's problem, and
+        // device tracing), made at setup and again at a solve after a CUDA error dropped them.
+        void attachDevice();
+        // A CUDA error while solving: logged and kept for getLastDeviceError(). With backend
+        // "cuda" it is rethrown, and solve returns ABORT; otherwise the caller goes on on the CPU.
+        void deviceFailed(const std::exception &error, const char *what);
         bool runCycle(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle);
         void report() const;
         bool validConfiguration(const double *q) const;
@@ -211,13 +228,16 @@ namespace ompl_infeas
         /// Values at fine vertices on the GPU (backend cuda or auto with a device; off after a
         /// CUDA error).
         bool useDeviceTracing_{false};
+        bool deviceCheckerFailed_{false};  // a CUDA error in its checks: the CPU checks until the next solve
+        std::string lastDeviceError_;
+        std::atomic<const char *> stage_{"idle"};
         Eigen::VectorXd offsetFraction_;  // the lattice offset in units of the coarse simplex
         // Automatic kernel width grows while the SVM puts start and goal on one side: a small
         // inner class (a goal pocket with one sample) needs a narrow kernel to be enclosed.
         double gammaBoost_{1.0};
 
         // Statistics of the last solve, for planner data and benchmarks.
-        int cycles_{0};
+        std::atomic<int> cycles_{0};  // read by the "cycles" progress property while solving
         std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0}, innerMilestones_{0};
         double lastGamma_{0};
         double lastLambda_{0};

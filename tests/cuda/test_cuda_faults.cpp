@@ -1,0 +1,218 @@
+// Faults on the GPU (the hardening issue): an out-of-memory in the middle of batch
+// triangulation gives smaller launches and the same surface; a CUDA error mid-solve ends that
+// solve clearly (backend cuda) or moves it to the CPU (backend auto), and the next solve works.
+// The faults are injected (cuda/fault_injection.h); each test clears them on every way out.
+#include <cstdlib>
+#include <memory>
+#include <string>
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+#include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_infeas/cuda/cuda_error.h"
+#include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/fault_injection.h"
+#include "ompl_infeas/cuda/subdivider.h"
+#include "ompl_infeas/cuda/subdivision_geometry.h"
+#include "ompl_infeas/manifold/implicit_function.h"
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+#include "ompl_infeas/scene/scene_checker.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
+
+using namespace ompl_infeas;
+namespace ob = ompl::base;
+
+namespace
+{
+    struct ClearFaultsOnExit
+    {
+        ClearFaultsOnExit()
+        {
+            cuda::testing::clearFaults();
+        }
+        ~ClearFaultsOnExit()
+        {
+            cuda::testing::clearFaults();
+        }
+    };
+
+    std::string sceneFile(const std::string &name)
+    {
+        const char *dir = std::getenv("OMPL_INFEAS_SCENES");
+        return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
+    }
+
+    // A closed 3-D RBF surface (two bumps inside a negative bias) and a seed on it.
+    struct BumpSurface
+    {
+        manifold::RbfFunction f;
+        Eigen::MatrixXd seeds;
+    };
+
+    BumpSurface bumpSurface()
+    {
+        Eigen::MatrixXd sv(2, 3);
+        sv << 0.5, 0.5, 0.5, 0.55, 0.45, 0.5;
+        Eigen::VectorXd coefficients(2);
+        coefficients << 1.0, 0.5;
+        BumpSurface s{manifold::RbfFunction(sv, coefficients, 8.0, -0.6), Eigen::MatrixXd(1, 3)};
+        double lo = 0.5, hi = 1.0;
+        for (int i = 0; i < 80; ++i)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (s.f.value(Eigen::Vector3d(mid, 0.5, 0.5)) > 0.0 ? lo : hi) = mid;
+        }
+        s.seeds.row(0) = Eigen::RowVector3d(lo, 0.5, 0.5);
+        return s;
+    }
+
+    // The planner on \e name with \e backend, solved for up to \e seconds.
+    struct Solve
+    {
+        ompl::geometric::SimpleSetupPtr setup;
+        std::shared_ptr<InfeasibilityPRM> planner;
+    };
+
+    Solve planner(const std::string &name, const std::string &backend)
+    {
+        auto setup = scene::makeSimpleSetup(sceneFile(name));
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        planner->setBackend(backend);
+        setup->setPlanner(planner);
+        setup->setup();
+        return {setup, planner};
+    }
+
+    bool verifiesOnTheCpu(const Solve &s, const std::string &name)
+    {
+        const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile(name)));
+        const scene::SceneChecker checker(scene);
+        return proof::verifyProof(*s.planner->getProof(), [&checker](const double *q) { return !checker.collides(q); })
+            .valid;
+    }
+}  // namespace
+
+TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launches, the same surface",
+          "[cuda][faults]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    const ClearFaultsOnExit guard;
+    const BumpSurface s = bumpSurface();
+    const auto fine = coxeter::CoxeterTriangulation::coxeter(3, 0.02, Eigen::Vector3d(0.0011, 0.0023, 0.0007));
+    const tracing::BoundsBox unit{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
+    cuda::DeviceSubdivider gpu(s.f.view(), cuda::subdivisionGeometry(fine, 3, unit));
+    tracing::BatchOptions options;
+    options.k = 3;
+    options.batchSize = 64;
+    int calls = 0, faultAt = -1;
+    std::size_t launches = 0;
+    options.subdivideBatch = [&](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
+                                 tracing::FineCrossingBatch &out) {
+        // The first two device allocations of this batch's launch fail: the subdivider halves
+        // its launch twice and goes on.
+        if (++calls == faultAt)
+            cuda::testing::failAllocations(0, 2);
+        gpu.subdivide(bases, orders, count, out);
+        launches += gpu.lastLaunches();
+    };
+    const tracing::BatchTriangulation clean = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    const std::size_t cleanLaunches = launches;
+    REQUIRE(calls > 4);
+    REQUIRE(clean.fine.edges.size() > 1000);
+    CHECK(cuda::testing::faultsFired() == 0);
+
+    faultAt = calls / 2;
+    calls = 0;
+    launches = 0;
+    const tracing::BatchTriangulation faulted = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    CHECK(cuda::testing::faultsFired() == 2);
+    CHECK(launches > cleanLaunches);
+    CHECK(faulted.fine.edges == clean.fine.edges);
+    CHECK(faulted.fine.points == clean.fine.points);
+
+    // Out of memory whatever the launch's size: a clear error, and the subdivider still works.
+    cuda::testing::clearFaults();
+    faultAt = 1;
+    calls = 0;
+    options.subdivideBatch = [&](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
+                                 tracing::FineCrossingBatch &out) {
+        if (++calls == faultAt)
+            cuda::testing::failAllocations(0, 1000000);
+        gpu.subdivide(bases, orders, count, out);
+    };
+    try
+    {
+        (void)tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+        FAIL("every allocation failed, yet batch triangulation returned");
+    }
+    catch (const cuda::CudaError &e)
+    {
+        CHECK(e.outOfMemory());
+        CHECK_THAT(std::string(e.what()), Catch::Matchers::ContainsSubstring("cudaErrorMemoryAllocation"));
+    }
+    cuda::testing::clearFaults();
+    faultAt = -1;
+    CHECK(tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options).fine.edges == clean.fine.edges);
+}
+
+TEST_CASE("a CUDA error mid-solve with backend cuda ends the solve with ABORT; the next solve proves",
+          "[cuda][faults][planner]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    const ClearFaultsOnExit guard;
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(1);
+    const Solve s = planner("point2d_enclosed_goal.yaml", "cuda");
+    cuda::testing::failLaunch(5);
+    const ob::PlannerStatus failed = s.setup->solve(120.0);
+    CHECK(cuda::testing::faultsFired() == 1);
+    CHECK(failed == ob::PlannerStatus::ABORT);
+    CHECK_THAT(s.planner->getLastDeviceError(), Catch::Matchers::ContainsSubstring("cudaErrorLaunchFailure"));
+    CHECK(std::string(s.planner->getStage()) == "idle");
+    CHECK_FALSE(s.setup->haveSolutionPath());
+
+    cuda::testing::clearFaults();
+    s.setup->getPlanner()->clear();
+    CHECK(s.planner->getLastDeviceError().empty());
+    REQUIRE(s.setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    CHECK(cuda::testing::launchesSeen() > 0);  // on the GPU again
+    CHECK(s.planner->getLastDeviceError().empty());
+    CHECK(verifiesOnTheCpu(s, "point2d_enclosed_goal.yaml"));
+}
+
+TEST_CASE("a CUDA error mid-solve with backend auto moves the solve to the CPU; the next solve is on the GPU again",
+          "[cuda][faults][planner]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    const ClearFaultsOnExit guard;
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    ompl::RNG::setSeed(2);
+    const Solve s = planner("point2d_enclosed_goal.yaml", "auto");
+    cuda::testing::failLaunch(5);
+    REQUIRE(s.setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    CHECK(cuda::testing::faultsFired() == 1);
+    CHECK_THAT(s.planner->getLastDeviceError(), Catch::Matchers::ContainsSubstring("cudaErrorLaunchFailure"));
+    CHECK(verifiesOnTheCpu(s, "point2d_enclosed_goal.yaml"));
+
+    // Every allocation out of memory for the whole solve: the CPU does all of it, the same way.
+    s.setup->getPlanner()->clear();
+    cuda::testing::clearFaults();
+    cuda::testing::failAllocations(0, 1000000000);
+    REQUIRE(s.setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    CHECK(cuda::testing::faultsFired() > 0);
+    CHECK_THAT(s.planner->getLastDeviceError(), Catch::Matchers::ContainsSubstring("cudaErrorMemoryAllocation"));
+    CHECK(verifiesOnTheCpu(s, "point2d_enclosed_goal.yaml"));
+
+    s.setup->getPlanner()->clear();
+    cuda::testing::clearFaults();
+    REQUIRE(s.setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    CHECK(s.planner->getLastDeviceError().empty());
+    CHECK(cuda::testing::launchesSeen() > 0);
+    CHECK(cuda::testing::faultsFired() == 0);
+}
