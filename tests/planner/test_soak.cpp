@@ -1,7 +1,12 @@
-// Soak against false proofs (ctest label "soak"): at least 1,000 runs on feasible problems and
-// 200 on infeasible ones are the hardening issue's target; this file holds the planner issue's
-// part: 50 runs of every feasible twin and 200 random narrow passages (2-D to 4-D), never
-// INFEASIBLE; and 50 proofs of the point robot's room, every one verified.
+// Soak against false proofs (ctest label "soak", outside the default run): the hardening
+// issue's 1,000 runs or more on feasible problems, never INFEASIBLE (50 runs of each of the 13
+// feasible twins, 21 minute-long runs of the held-object twins, 400 random narrow passages from
+// 2-D to 6-D with plain OMPL checkers), and 200 or more on infeasible ones, every proof verified
+// (the point robot's room at both levels, and random 2-D shells with plain OMPL checkers).
+// Each test case is its own ctest test, so `ctest -L soak -j2` spreads them.
+#include <algorithm>
+#include <cmath>
+#include <memory>
 #include <random>
 #include <string>
 #include <utility>
@@ -12,10 +17,13 @@
 
 #include "narrow_passage.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/scene/ompl_setup.h"
+#include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas;
 namespace ob = ompl::base;
+namespace og = ompl::geometric;
 
 namespace
 {
@@ -43,19 +51,78 @@ namespace
         WARN(label << ": " << total << " runs, " << paths << " paths, 0 INFEASIBLE");
     }
 
+    // Runs \e count random narrow passages of the given dimensions (in turn) for 2 s each.
+    void soakNarrowPassages(const std::vector<int> &dimensions, int count, unsigned seed, const std::string &label)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        std::mt19937 rng(seed);
+        int paths = 0;
+        for (int r = 0; r < count; ++r)
+        {
+            const int n = dimensions[static_cast<std::size_t>(r) % dimensions.size()];
+            auto setup = narrowPassage(n, rng);
+            setup->setPlanner(std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation()));
+            const ob::PlannerStatus status = setup->solve(2.0);
+            INFO("problem " << r << ", " << n << "-D");
+            REQUIRE(status != ob::PlannerStatus::INFEASIBLE);
+            paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
+        }
+        WARN(label << ": " << count << " runs, " << paths << " paths, 0 INFEASIBLE");
+    }
+
+    proof::ValidityFunction validityOf(const og::SimpleSetup &setup)
+    {
+        return [si = setup.getSpaceInformation()](const double *q) {
+            ob::ScopedState<> s(si->getStateSpace());
+            for (unsigned i = 0; i < si->getStateDimension(); ++i)
+                s[i] = q[i];
+            return si->satisfiesBounds(s.get()) && si->isValid(s.get());
+        };
+    }
+
+    // A random infeasible 2-D problem with a plain OMPL checker: in [-1, 1]^2 the goal sits
+    // inside a closed square shell (invalid where the max-norm distance to the goal is in
+    // [inner, inner + thickness]); the start is outside it.
+    og::SimpleSetupPtr randomShell(std::mt19937 &rng)
+    {
+        std::uniform_real_distribution<double> u(0.0, 1.0);
+        const double cx = -0.2 + 0.4 * u(rng), cy = -0.2 + 0.4 * u(rng);
+        const double inner = 0.1 + 0.1 * u(rng), thickness = 0.12 + 0.15 * u(rng);
+        auto space = std::make_shared<ob::RealVectorStateSpace>(2);
+        space->setBounds(-1.0, 1.0);
+        auto setup = std::make_shared<og::SimpleSetup>(space);
+        setup->setStateValidityChecker([=](const ob::State *s) {
+            const double *q = s->as<ob::RealVectorStateSpace::StateType>()->values;
+            const double d = std::max(std::abs(q[0] - cx), std::abs(q[1] - cy));
+            return d < inner || d > inner + thickness;
+        });
+        ob::ScopedState<> start(space), goal(space);
+        start[0] = -0.9;
+        start[1] = -0.9 + 1.8 * u(rng);
+        goal[0] = cx;
+        goal[1] = cy;
+        setup->setStartAndGoalStates(start, goal);
+        return setup;
+    }
+
     const std::vector<std::string> heldTwins = {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml",
                                                 "packbot_5dof_ball_open.yaml", "lwa4d_6dof_ball_open.yaml",
                                                 "ur5_6dof_key_open.yaml", "packbot_5dof_key_open.yaml",
                                                 "lwa4d_6dof_key_open.yaml"};
 }  // namespace
 
-TEST_CASE("soak: 50 runs of every feasible twin, never INFEASIBLE", "[soak]")
+TEST_CASE("soak: 50 runs of each small and UR5 twin, never INFEASIBLE", "[soak]")
 {
-    std::vector<std::string> twins = {"point2d_open_goal.yaml",       "planar3_post_far.yaml",
-                                      "ur5_5dof_cup_open.yaml",       "ur5_6dof_cup_open.yaml",
-                                      "packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml"};
-    twins.insert(twins.end(), heldTwins.begin(), heldTwins.end());
-    soakTwins(twins, 50, 2.0, {}, "feasible twins");
+    soakTwins({"point2d_open_goal.yaml", "planar3_post_far.yaml", "ur5_5dof_cup_open.yaml", "ur5_6dof_cup_open.yaml",
+               "ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml", "ur5_6dof_key_open.yaml"},
+              50, 2.0, {}, "small and UR5 twins");
+}
+
+TEST_CASE("soak: 50 runs of each PackBot and LWA4D twin, never INFEASIBLE", "[soak]")
+{
+    soakTwins({"packbot_5dof_crate_open.yaml", "lwa4d_6dof_shelf_open.yaml", "packbot_5dof_ball_open.yaml",
+               "lwa4d_6dof_ball_open.yaml", "packbot_5dof_key_open.yaml", "lwa4d_6dof_key_open.yaml"},
+              50, 2.0, {}, "PackBot and LWA4D twins");
 }
 
 // Two seconds rarely reach a trace in five or six dimensions; a minute with the time-to-proof
@@ -67,28 +134,21 @@ TEST_CASE("soak: minute-long runs of the held-object scenes' twins with the benc
     soakTwins(heldTwins, 3, 60.0, {{"inner_samples", "500"}}, "held-object twins, 60 s runs");
 }
 
-TEST_CASE("soak: 200 random narrow passages, never INFEASIBLE", "[soak]")
+TEST_CASE("soak: 200 random narrow passages in 2-D to 4-D, never INFEASIBLE", "[soak]")
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    std::mt19937 rng(2026);
-    int paths = 0;
-    for (int r = 0; r < 200; ++r)
-    {
-        auto setup = narrowPassage(2 + r % 3, rng);
-        setup->setPlanner(std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation()));
-        const ob::PlannerStatus status = setup->solve(2.0);
-        INFO("problem " << r);
-        REQUIRE(status != ob::PlannerStatus::INFEASIBLE);
-        paths += status == ob::PlannerStatus::EXACT_SOLUTION ? 1 : 0;
-    }
-    WARN("narrow passages: 200 runs, " << paths << " paths, 0 INFEASIBLE");
+    soakNarrowPassages({2, 3, 4}, 200, 2026, "narrow passages, 2-D to 4-D");
 }
 
-TEST_CASE("soak: 50 proofs of the point robot's room, every one verified", "[soak]")
+TEST_CASE("soak: 200 random narrow passages in 5-D and 6-D, never INFEASIBLE", "[soak]")
+{
+    soakNarrowPassages({5, 6}, 200, 2027, "narrow passages, 5-D and 6-D");
+}
+
+TEST_CASE("soak: 100 proofs of the point robot's room, every one verified", "[soak]")
 {
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     int proofs = 0;
-    for (int r = 0; r < 50; ++r)
+    for (int r = 0; r < 100; ++r)
     {
         auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
         auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
@@ -98,15 +158,65 @@ TEST_CASE("soak: 50 proofs of the point robot's room, every one verified", "[soa
         REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
         if (status != ob::PlannerStatus::INFEASIBLE)
             continue;
-        const auto si = setup->getSpaceInformation();
-        REQUIRE(proof::verifyProof(*planner->getProof(), [si](const double *q) {
-                    ob::ScopedState<> s(si->getStateSpace());
-                    s[0] = q[0];
-                    s[1] = q[1];
-                    return si->satisfiesBounds(s.get()) && si->isValid(s.get());
-                }).valid);
+        const proof::ProofVerdict verdict = proof::verifyProof(*planner->getProof(), validityOf(*setup));
+        INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
+        REQUIRE(verdict.valid);
         ++proofs;
     }
-    WARN("room: 50 runs, " << proofs << " proofs, all verified");
-    CHECK(proofs >= 45);
+    WARN("room: 100 runs, " << proofs << " proofs, all verified");
+    CHECK(proofs >= 90);
+}
+
+TEST_CASE("soak: 50 certified proofs of the point robot's room, every one certified by verify", "[soak]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    const auto room = std::make_shared<const scene::Scene>(
+        scene::loadScene(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(room);
+    const proof::CertificationModel model = proof::certificationModel(*room);
+    int proofs = 0;
+    for (int r = 0; r < 50; ++r)
+    {
+        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        REQUIRE(planner->params().setParam("proof_level", "certified"));
+        setup->setPlanner(planner);
+        const ob::PlannerStatus status = setup->solve(60.0);
+        INFO("run " << r);
+        REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
+        if (status != ob::PlannerStatus::INFEASIBLE)
+            continue;
+        const proof::ProofVerdict verdict = proof::verifyProof(
+            *planner->getProof(), [&checker](const double *q) { return !checker.collides(q); }, model, {});
+        INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
+        REQUIRE(verdict.valid);
+        REQUIRE(verdict.level == "certified");
+        ++proofs;
+    }
+    WARN("room, certified: 50 runs, " << proofs << " proofs, all certified");
+    CHECK(proofs >= 40);
+}
+
+TEST_CASE("soak: 100 random 2-D shells with plain OMPL checkers, every proof verified", "[soak]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+    std::mt19937 rng(2028);
+    int proofs = 0;
+    for (int r = 0; r < 100; ++r)
+    {
+        auto setup = randomShell(rng);
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        setup->setPlanner(planner);
+        const ob::PlannerStatus status = setup->solve(60.0);
+        INFO("shell " << r);
+        REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
+        if (status != ob::PlannerStatus::INFEASIBLE)
+            continue;
+        const proof::ProofVerdict verdict = proof::verifyProof(*planner->getProof(), validityOf(*setup));
+        INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
+        REQUIRE(verdict.valid);
+        ++proofs;
+    }
+    WARN("random shells: 100 runs, " << proofs << " proofs, all verified");
+    CHECK(proofs >= 80);
 }
