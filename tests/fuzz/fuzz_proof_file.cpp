@@ -15,6 +15,7 @@
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
+#include "scene_dir.h"
 
 namespace
 {
@@ -32,7 +33,7 @@ namespace
                 close(fd);
             file = pattern;
             scene = std::make_shared<const ompl_infeas::scene::Scene>(
-                ompl_infeas::scene::loadScene(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml"));
+                ompl_infeas::scene::loadScene(fuzzSceneDir() + "/point2d_enclosed_goal.yaml"));
             checker = std::make_unique<ompl_infeas::scene::SceneChecker>(scene);
         }
         ~Fixture()

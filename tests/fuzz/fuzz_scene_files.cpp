@@ -13,6 +13,7 @@
 #include <unistd.h>
 
 #include "ompl_infeas/scene/scene.h"
+#include "scene_dir.h"
 
 namespace
 {
@@ -39,11 +40,11 @@ namespace
         {
             std::string pattern = (fs::temp_directory_path() / "fuzz_scene_XXXXXX").string();
             dir = mkdtemp(pattern.data());
-            fs::copy(fs::path(OMPL_INFEAS_SCENE_DIR) / "robots", dir / "robots", fs::copy_options::recursive);
+            fs::copy(fs::path(fuzzSceneDir()) / "robots", dir / "robots", fs::copy_options::recursive);
             scene = dir / "scene.yaml";
             urdf = dir / "robots/ur5/ur5.urdf";
             spheres = dir / "robots/ur5/spheres.yaml";
-            sceneText = readFile(fs::path(OMPL_INFEAS_SCENE_DIR) / "ur5_5dof_ball.yaml");
+            sceneText = readFile(fs::path(fuzzSceneDir()) / "ur5_5dof_ball.yaml");
             urdfText = readFile(urdf);
             spheresText = readFile(spheres);
         }
