@@ -1,6 +1,7 @@
 // How soon solve() returns after its termination condition fires: InfeasibilityPRM on shipped
 // scenes, stopped at random moments of a solve (so that every stage gets hit: roadmap, learning,
-// seeds, tracing, checking), reporting the overrun (return time minus stop time) per scene.
+// seeds, tracing, checking), reporting the overrun (return time minus stop time) per scene, and
+// per stage the planner was in when the condition fired (InfeasibilityPRM::getStage()).
 // The planner's target is 0.2 s (the planner issue); this measures it, it does not assert it.
 //   ptc_latency [--quick] [RUNS]
 #include <algorithm>
@@ -8,6 +9,8 @@
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
+#include <map>
+#include <mutex>
 #include <random>
 #include <string>
 #include <vector>
@@ -31,24 +34,47 @@ int main(int argc, char **argv)
     std::mt19937 rng(17);
     std::uniform_real_distribution<double> stopAt(quick ? 0.2 : 0.5, quick ? 1.0 : 8.0);
     std::printf("%-26s %5s | %9s %9s %9s | %s\n", "scene", "runs", "median s", "p90 s", "max s", "over 0.2 s");
+    std::map<std::string, std::vector<double>> byStage;  // over all scenes
     for (const std::string &name : scenes)
     {
         std::vector<double> overrun;
         for (int r = 0; r < runs; ++r)
         {
             auto setup = ompl_infeas::scene::makeSimpleSetup(std::string(OMPL_INFEAS_SCENE_DIR "/") + name);
-            setup->setPlanner(std::make_shared<ompl_infeas::InfeasibilityPRM>(setup->getSpaceInformation()));
+            auto planner = std::make_shared<ompl_infeas::InfeasibilityPRM>(setup->getSpaceInformation());
+            setup->setPlanner(planner);
             setup->setup();
             const double limit = stopAt(rng);
             const auto begin = std::chrono::steady_clock::now();
-            setup->solve(ompl::base::timedPlannerTerminationCondition(limit));
+            const auto deadline = begin + std::chrono::duration<double>(limit);
+            // The stage at the first evaluation past the deadline (any thread may evaluate it).
+            std::once_flag once;
+            std::string stage = "none";
+            const ompl::base::PlannerTerminationCondition ptc([&] {
+                if (std::chrono::steady_clock::now() < deadline)
+                    return false;
+                std::call_once(once, [&] { stage = planner->getStage(); });
+                return true;
+            });
+            setup->solve(ptc);
             const double elapsed = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
             overrun.push_back(std::max(0.0, elapsed - limit));
+            byStage[stage].push_back(overrun.back());
         }
         std::sort(overrun.begin(), overrun.end());
         const auto over = std::count_if(overrun.begin(), overrun.end(), [](double o) { return o > 0.2; });
         std::printf("%-26s %5d | %9.3f %9.3f %9.3f | %ld\n", name.c_str(), runs, overrun[overrun.size() / 2],
                     overrun[std::min(overrun.size() - 1, overrun.size() * 9 / 10)], overrun.back(),
+                    static_cast<long>(over));
+    }
+    std::printf("\n%-26s %5s | %9s %9s %9s | %s\n", "stage when it fired", "runs", "median s", "p90 s", "max s",
+                "over 0.2 s");
+    for (auto &[stage, values] : byStage)
+    {
+        std::sort(values.begin(), values.end());
+        const auto over = std::count_if(values.begin(), values.end(), [](double o) { return o > 0.2; });
+        std::printf("%-26s %5zu | %9.3f %9.3f %9.3f | %ld\n", stage.c_str(), values.size(), values[values.size() / 2],
+                    values[std::min(values.size() - 1, values.size() * 9 / 10)], values.back(),
                     static_cast<long>(over));
     }
     return 0;
