@@ -1,6 +1,9 @@
 // Fuzz target: the proof file loader, and verify on what it loads. Bad input must be a
 // ProofFileError with a message; a loaded proof of the point robot's size is verified (with
 // facet certification) against its scene, which must give a verdict, never throw or crash.
+// An input whose length is even gets its payload checksum made right before loading, so that
+// mutated payloads reach verifyProof (a random mutation almost never keeps the checksum); odd
+// lengths keep the loader's checksum test in play.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -9,6 +12,7 @@
 #include <fstream>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include <unistd.h>
 
@@ -19,6 +23,30 @@
 
 namespace
 {
+    // The input with its header's payload_fnv1a value replaced by the checksum of what follows
+    // end_header (64-bit FNV-1a, as docs/proof-format.md says); unchanged without those.
+    std::string withPayloadChecksum(std::string text)
+    {
+        const std::string endHeader = "end_header\n", key = "\npayload_fnv1a ";
+        const std::size_t end = text.find(endHeader);
+        if (end == std::string::npos)
+            return text;
+        const std::size_t field = text.rfind(key, end);
+        if (field == std::string::npos)
+            return text;
+        const std::size_t valueBegin = field + key.size();
+        const std::size_t valueEnd = text.find('\n', valueBegin);
+        if (valueEnd == std::string::npos || valueEnd > end)
+            return text;
+        std::uint64_t h = 14695981039346656037ULL;
+        for (std::size_t i = end + endHeader.size(); i < text.size(); ++i)
+        {
+            h ^= static_cast<unsigned char>(text[i]);
+            h *= 1099511628211ULL;
+        }
+        return text.replace(valueBegin, valueEnd - valueBegin, std::to_string(h));
+    }
+
     struct Fixture
     {
         std::string file;
@@ -47,8 +75,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     static Fixture f;
     {
+        std::string text(reinterpret_cast<const char *>(data), size);
+        if (size % 2 == 0)
+            text = withPayloadChecksum(std::move(text));
         std::ofstream out(f.file, std::ios::binary | std::ios::trunc);
-        out.write(reinterpret_cast<const char *>(data), static_cast<std::streamsize>(size));
+        out.write(text.data(), static_cast<std::streamsize>(text.size()));
     }
     ompl_infeas::proof::InfeasibilityProof p;
     try
