@@ -109,13 +109,17 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     options.k = 3;
     options.batchSize = 64;
     int calls = 0, faultAt = -1;
+    bool armed = false;
     std::size_t launches = 0;
     options.subdivideBatch = [&](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                                  tracing::FineCrossingBatch &out) {
-        // The first two device allocations of this batch's launch fail: the subdivider halves
-        // its launch twice and goes on.
-        if (++calls == faultAt)
+        // The first two device allocations of a batch's launch (one of four simplices or more)
+        // fail: the subdivider halves its launch twice and goes on.
+        if (++calls >= faultAt && faultAt > 0 && !armed && count >= 4)
+        {
             cuda::testing::failAllocations(0, 2);
+            armed = true;
+        }
         gpu.subdivide(bases, orders, count, out);
         launches += gpu.lastLaunches();
     };
@@ -128,7 +132,9 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     faultAt = calls / 2;
     calls = 0;
     launches = 0;
+    armed = false;
     const tracing::BatchTriangulation faulted = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    REQUIRE(armed);
     CHECK(cuda::testing::faultsFired() == 2);
     CHECK(launches > cleanLaunches);
     CHECK(faulted.fine.edges == clean.fine.edges);
