@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/coxeter/edge_key.h"
 #include "ompl_infeas/coxeter/edge_key_check.h"
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
@@ -133,6 +134,19 @@ namespace ompl_infeas::proof
             for (std::size_t e = 0; e < p.edges.size(); ++e)
             {
                 const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(p.edges[e]);
+                // The vertices of the edge's cofaces are within one step of its base in every
+                // coordinate; a base at the key's limits (no traced surface gets there) would
+                // take them past what a key, or an int, holds.
+                bool inRange = true;
+                for (int i = 0; i < N; ++i)
+                    inRange = inRange && edge.base.c[i] > coxeter::edgeKeyMinCoordinate<N>() &&
+                              edge.base.c[i] < coxeter::edgeKeyMaxCoordinate<N>();
+                if (!inRange)
+                {
+                    r.add("a traced edge's lattice coordinates are at the edge key's limits",
+                          where(N, p.points.data() + e * N));
+                    continue;
+                }
                 const coxeter::Vertex<N> w = coxeter::edgeEnd<N>(edge);
                 const double f0 = valueAt(edge.base), f1 = valueAt(w);
                 double x0[N], x1[N], expected[N];
@@ -171,7 +185,11 @@ namespace ompl_infeas::proof
                 });
             }
             const tracing::Separation s = tracing::countCrossings(f, t, p.edges, p.toUnit(p.start), p.toUnit(p.goal));
-            if (!s.decided)
+            if (s.pathTooLong)
+                r.add("separation undecided", "the lattice path from start to goal has more than " +
+                                                  std::to_string(tracing::kMaxSeparationSteps) +
+                                                  " steps (lambda or the matrix is not a planner's)");
+            else if (!s.decided)
                 r.add("separation undecided", "start, goal or the path between them lies on M = 0");
             else if (s.crossings != p.crossings)
                 r.add("crossing count differs from the proof's", std::to_string(s.crossings));

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/coxeter/edge_key_check.h"
@@ -80,6 +81,14 @@ namespace ompl_infeas::tracing
             Separation s;
             if (!anchor<N>(f, map, start, from) || !anchor<N>(f, map, goal, to))
                 return s;
+            long long steps = 0;
+            for (int i = 0; i < N; ++i)
+                steps += std::llabs(static_cast<long long>(to.c[i]) - from.c[i]);
+            if (steps > kMaxSeparationSteps)
+            {
+                s.pathTooLong = true;
+                return s;
+            }
             coxeter::Vertex<N> v = from;
             if (valueAt<N>(f, map, v) == 0.0)
                 return s;

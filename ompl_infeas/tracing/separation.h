@@ -19,12 +19,21 @@ namespace ompl_infeas::tracing
         bool decided{false};
         /// \brief Traced edges the path crosses; odd means start and goal are on different sides.
         int crossings{0};
+        /// \brief True when the lattice path would have more than kMaxSeparationSteps steps (then
+        /// not decided): a damaged or crafted triangulation, not one the planner makes.
+        bool pathTooLong{false};
 
         bool separated() const
         {
             return decided && crossings % 2 == 1;
         }
     };
+
+    /// \brief The longest lattice path countCrossings walks. The planner's lattices are at
+    /// lambda >= 0.002 over the unit cube, a few thousand steps from start to goal at most; a
+    /// proof file whose lambda or matrix puts them a billion steps apart would otherwise take
+    /// hours to check.
+    constexpr long long kMaxSeparationSteps = 1'000'000;
 
     /// \brief Counts, mod 2 exactly, how often a path from \e start to \e goal crosses the
     /// piecewise-linear surface of the traced (sorted) \e edges: the surface is the zero set of

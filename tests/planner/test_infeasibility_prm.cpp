@@ -13,6 +13,7 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/coxeter/edge_key.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -302,6 +303,23 @@ TEST_CASE("verifyProof rejects tampered proofs; proof files round-trip and detec
         proof::InfeasibilityProof oneSide = *run.proof;  // start and goal on one side
         oneSide.goal = Eigen::Vector2d(-0.7, 0.8);
         CHECK_THAT(reasons(oneSide), Catch::Matchers::ContainsSubstring("same side"));
+    }
+    {
+        // Damage the fuzzer found (tests/fuzz/corpus/proof_file): a lattice 10^7 times finer
+        // puts start and goal billions of lattice steps apart; checking the path would take
+        // hours, so it is refused, and the proof with it.
+        proof::InfeasibilityProof fine = *run.proof;
+        fine.matrix *= 1e-7;
+        fine.lambda *= 1e-7;
+        CHECK_THAT(reasons(fine), Catch::Matchers::ContainsSubstring("steps (lambda or the matrix is not a planner's)"));
+    }
+    {
+        // An edge at the key's limits: its cofaces' vertices would overflow; refused by name.
+        // Both coordinates at the limit: the largest key, so the edges stay sorted.
+        proof::InfeasibilityProof edge = *run.proof;
+        const auto most = static_cast<std::int32_t>(coxeter::edgeKeyMaxCoordinate<2>());
+        REQUIRE(coxeter::packEdgeKey<2>(coxeter::Edge<2>{coxeter::Vertex<2>{{most, most}}, 1}, edge.edges.back()));
+        CHECK_THAT(reasons(edge), Catch::Matchers::ContainsSubstring("lattice coordinates are at the edge key's limits"));
     }
     const std::string file = "planner_tests_proof.bin";
     proof::saveProof(*run.proof, file);
