@@ -6,6 +6,7 @@
 // Each test case is its own ctest test, so `ctest -L soak -j2` spreads them.
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <memory>
 #include <random>
 #include <string>
@@ -105,6 +106,36 @@ namespace
         return setup;
     }
 
+    using Verifier = std::function<proof::ProofVerdict(const proof::InfeasibilityProof &, const og::SimpleSetup &)>;
+
+    // Solves \e count infeasible problems (\e make gives run r's) for 60 s each with the given
+    // settings: none may get a path, every proof must pass \e verify. Returns the proofs.
+    int soakProofs(int count, const std::string &label, const std::function<og::SimpleSetupPtr(int)> &make,
+                   const std::vector<std::pair<std::string, std::string>> &settings, const Verifier &verify)
+    {
+        ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+        int proofs = 0;
+        for (int r = 0; r < count; ++r)
+        {
+            const og::SimpleSetupPtr setup = make(r);
+            auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+            for (const auto &[name, value] : settings)
+                REQUIRE(planner->params().setParam(name, value));
+            setup->setPlanner(planner);
+            const ob::PlannerStatus status = setup->solve(60.0);
+            INFO(label << " run " << r);
+            REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
+            if (status != ob::PlannerStatus::INFEASIBLE)
+                continue;
+            const proof::ProofVerdict verdict = verify(*planner->getProof(), *setup);
+            INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
+            REQUIRE(verdict.valid);
+            ++proofs;
+        }
+        WARN(label << ": " << count << " runs, " << proofs << " proofs, all verified");
+        return proofs;
+    }
+
     const std::vector<std::string> heldTwins = {"ur5_5dof_ball_open.yaml", "ur5_6dof_ball_open.yaml",
                                                 "packbot_5dof_ball_open.yaml", "lwa4d_6dof_ball_open.yaml",
                                                 "ur5_6dof_key_open.yaml", "packbot_5dof_key_open.yaml",
@@ -146,77 +177,43 @@ TEST_CASE("soak: 200 random narrow passages in 5-D and 6-D, never INFEASIBLE", "
 
 TEST_CASE("soak: 100 proofs of the point robot's room, every one verified", "[soak]")
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
-    int proofs = 0;
-    for (int r = 0; r < 100; ++r)
-    {
-        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
-        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-        setup->setPlanner(planner);
-        const ob::PlannerStatus status = setup->solve(60.0);
-        INFO("run " << r);
-        REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
-        if (status != ob::PlannerStatus::INFEASIBLE)
-            continue;
-        const proof::ProofVerdict verdict = proof::verifyProof(*planner->getProof(), validityOf(*setup));
-        INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
-        REQUIRE(verdict.valid);
-        ++proofs;
-    }
-    WARN("room: 100 runs, " << proofs << " proofs, all verified");
+    const int proofs = soakProofs(
+        100, "room", [](int) { return scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml"); },
+        {}, [](const proof::InfeasibilityProof &p, const og::SimpleSetup &setup) {
+            return proof::verifyProof(p, validityOf(setup));
+        });
     CHECK(proofs >= 90);
 }
 
 TEST_CASE("soak: 50 certified proofs of the point robot's room, every one certified by verify", "[soak]")
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const auto room = std::make_shared<const scene::Scene>(
         scene::loadScene(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml"));
     const scene::SceneChecker checker(room);
     const proof::CertificationModel model = proof::certificationModel(*room);
-    int proofs = 0;
-    for (int r = 0; r < 50; ++r)
-    {
-        auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
-        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-        REQUIRE(planner->params().setParam("proof_level", "certified"));
-        setup->setPlanner(planner);
-        const ob::PlannerStatus status = setup->solve(60.0);
-        INFO("run " << r);
-        REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
-        if (status != ob::PlannerStatus::INFEASIBLE)
-            continue;
-        const proof::ProofVerdict verdict = proof::verifyProof(
-            *planner->getProof(), [&checker](const double *q) { return !checker.collides(q); }, model, {});
-        INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
-        REQUIRE(verdict.valid);
-        REQUIRE(verdict.level == "certified");
-        ++proofs;
-    }
-    WARN("room, certified: 50 runs, " << proofs << " proofs, all certified");
+    const int proofs = soakProofs(
+        50, "room, certified",
+        [](int) { return scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml"); },
+        {{"proof_level", "certified"}}, [&](const proof::InfeasibilityProof &p, const og::SimpleSetup &) {
+            proof::ProofVerdict v = proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); },
+                                                       model, {});
+            if (v.valid && v.level != "certified")
+            {
+                v.valid = false;
+                v.reasons.push_back("verify reached level " + v.level + ", not certified");
+            }
+            return v;
+        });
     CHECK(proofs >= 40);
 }
 
 TEST_CASE("soak: 100 random 2-D shells with plain OMPL checkers, every proof verified", "[soak]")
 {
-    ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     std::mt19937 rng(2028);
-    int proofs = 0;
-    for (int r = 0; r < 100; ++r)
-    {
-        auto setup = randomShell(rng);
-        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-        setup->setPlanner(planner);
-        const ob::PlannerStatus status = setup->solve(60.0);
-        INFO("shell " << r);
-        REQUIRE(status != ob::PlannerStatus::EXACT_SOLUTION);
-        if (status != ob::PlannerStatus::INFEASIBLE)
-            continue;
-        const proof::ProofVerdict verdict = proof::verifyProof(*planner->getProof(), validityOf(*setup));
-        INFO((verdict.reasons.empty() ? std::string() : verdict.reasons.front()));
-        REQUIRE(verdict.valid);
-        ++proofs;
-    }
-    WARN("random shells: 100 runs, " << proofs << " proofs, all verified");
+    const int proofs = soakProofs(
+        100, "random shells", [&rng](int) { return randomShell(rng); }, {},
+        [](const proof::InfeasibilityProof &p, const og::SimpleSetup &setup) {
+            return proof::verifyProof(p, validityOf(setup));
+        });
     CHECK(proofs >= 80);
 }
