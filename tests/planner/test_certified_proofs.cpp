@@ -19,6 +19,7 @@
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/scene/sphere_speed.h"
+#include "test_time.h"
 
 using namespace ompl_infeas;
 namespace ob = ompl::base;
@@ -163,7 +164,7 @@ TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified
     auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
     REQUIRE(planner->params().setParam("proof_level", "certified"));
     setup->setPlanner(planner);
-    REQUIRE(setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
     const auto p = planner->getProof();
     REQUIRE(p);
     CHECK(p->level == "certified");

@@ -18,6 +18,7 @@
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
+#include "test_time.h"
 
 using namespace ompl_infeas;
 namespace ob = ompl::base;
@@ -44,7 +45,7 @@ namespace
         if (!collidingLabels.empty())
             REQUIRE(planner->params().setParam("colliding_labels", collidingLabels));
         setup->setPlanner(planner);
-        const ob::PlannerStatus status = setup->solve(seconds);
+        const ob::PlannerStatus status = setup->solve(test_support::proofSeconds(seconds));
         return {status, planner->getProof(), setup};
     }
 
@@ -131,7 +132,7 @@ TEST_CASE("with inner and free-point samples, a cold SVM start and the gap kerne
     REQUIRE(planner->params().setParam("inner_samples", "200"));
     REQUIRE(planner->params().setParam("free_point_samples", "10"));
     setup->setPlanner(planner);
-    const ompl::base::PlannerStatus status = setup->solve(60.0);
+    const ompl::base::PlannerStatus status = setup->solve(test_support::proofSeconds(60.0));
     REQUIRE(status == ompl::base::PlannerStatus::INFEASIBLE);
     REQUIRE(planner->getProof() != nullptr);
     CHECK(proof::verifyProof(*planner->getProof(), validity(setup)).valid);
@@ -188,7 +189,7 @@ TEST_CASE("a generic OMPL problem: a 4-D hypercube shell around the goal is prov
     CHECK(planner->getLambda() == 0.03);
     setup.setPlanner(planner);
     // 80-350 s in fresh-clone runs on 2 cores; one on a loaded machine needed more than 300 s.
-    REQUIRE(setup.solve(900.0) == ob::PlannerStatus::INFEASIBLE);
+    REQUIRE(setup.solve(test_support::proofSeconds(900.0)) == ob::PlannerStatus::INFEASIBLE);
     const auto proof = planner->getProof();
     REQUIRE(proof);
     const proof::ProofVerdict verdict = proof::verifyProof(*proof, [si = setup.getSpaceInformation()](const double *q) {

@@ -17,6 +17,7 @@
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
+#include "test_time.h"
 
 using namespace ompl_infeas;
 namespace ob = ompl::base;
@@ -89,7 +90,7 @@ TEST_CASE("the termination condition fired in each stage ends the solve soon and
             CHECK_FALSE(setup->haveSolutionPath());
     }
     // Stopped six times, the planner (its roadmap kept) still proves the room.
-    REQUIRE(setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
     CHECK(verifies(*planner));
 }
 
@@ -102,7 +103,7 @@ TEST_CASE("clear() before setup, twice in a row and between solves is harmless",
     planner->clear();  // nothing to clear yet: no roadmap, no setup
     planner->clear();
     setup->setPlanner(planner);
-    REQUIRE(setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
     REQUIRE(planner->getProof());
     CHECK(verifies(*planner));
     planner->clear();
@@ -112,6 +113,6 @@ TEST_CASE("clear() before setup, twice in a row and between solves is harmless",
     planner->getPlannerData(data);
     CHECK(data.properties["cycles INTEGER"] == "0");
     CHECK(data.properties["proof found BOOLEAN"] == "0");
-    REQUIRE(setup->solve(120.0) == ob::PlannerStatus::INFEASIBLE);
+    REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
     CHECK(verifies(*planner));
 }
