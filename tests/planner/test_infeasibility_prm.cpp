@@ -62,7 +62,9 @@ namespace
 
 TEST_CASE("the point robot's enclosed goal is proven infeasible, and the proof verifies", "[planner]")
 {
-    const Run run = plan("point2d_enclosed_goal.yaml", 30.0, 1);
+    // About 5 s on an idle 2-core VM and 10-20 s beside other work; a CI run beside a sanitizer
+    // run needed more than 30 s, so the budget leaves room for a loaded machine.
+    const Run run = plan("point2d_enclosed_goal.yaml", 90.0, 1);
     REQUIRE(run.status == ob::PlannerStatus::INFEASIBLE);
     REQUIRE(run.proof);
     CHECK_FALSE(run.setup->haveSolutionPath());
