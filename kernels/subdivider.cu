@@ -298,11 +298,43 @@ namespace ompl_infeas::cuda
                 milliseconds = 0.0;
                 if (count == 0)
                     return;
+                // The processed set is one table (every edge asks it); an out-of-memory there is
+                // an error. The edges are independent, so their launch splits as subdivide's does.
                 detail::KeyTableStorage<double> processed;
                 remember(processedBases, processedOrders, processedCount, processed);
-                detail::DeviceBuffer<coxeter::EdgeKey> dEdges(count);
-                dEdges.upload(edges, count);
-                std::size_t capacity = count / 4 + 1024;
+                // A launch's buffers against the free memory and the cap, as subdivide's: an edge's
+                // key, and room for a found simplex (a quarter of the edges find one, and more is
+                // a rerun).
+                const std::size_t perEdge = sizeof(coxeter::EdgeKey) + N * (sizeof(std::int32_t) + sizeof(std::uint8_t));
+                std::size_t done = 0;
+                std::size_t piece = std::clamp<std::size_t>(detail::deviceMemoryLimit(0, cap) / perEdge, 1, count);
+                while (done < count)
+                {
+                    const std::size_t n = std::min(piece, count - done);
+                    try
+                    {
+                        uncoveredPiece(edges + done, n, processed, bases, orders);
+                    }
+                    catch (const CudaError &e)
+                    {
+                        if (!e.outOfMemory() || n == 1)
+                            throw;
+                        piece = std::max<std::size_t>(1, n / 2);
+                        continue;
+                    }
+                    done += n;
+                }
+            }
+
+        private:
+            // The closure test over n edges; appends what it found only once all of it is on the
+            // host, so that a piece that fails leaves the results as they were.
+            void uncoveredPiece(const coxeter::EdgeKey *edges, std::size_t n, detail::KeyTableStorage<double> &processed,
+                                std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders)
+            {
+                detail::DeviceBuffer<coxeter::EdgeKey> dEdges(n);
+                dEdges.upload(edges, n);
+                std::size_t capacity = n / 4 + 1024;
                 for (;;)
                 {
                     detail::DeviceBuffer<std::int32_t> dBases(capacity * N);
@@ -311,9 +343,9 @@ namespace ompl_infeas::cuda
                     OMPL_INFEAS_CUDA_CHECK(cudaMemset(keyOverflow_, 0, sizeof(int)));
                     detail::LaunchTimer timer;
                     timer.start();
-                    uncoveredKernel<N><<<static_cast<unsigned>((count + kBlock - 1) / kBlock), kBlock>>>(
-                        dEdges.data(), count, in_.k, processed.view(), dBases.data(), dOrders.data(), counter_,
-                        capacity, keyOverflow_);
+                    uncoveredKernel<N><<<static_cast<unsigned>((n + kBlock - 1) / kBlock), kBlock>>>(
+                        dEdges.data(), n, in_.k, processed.view(), dBases.data(), dOrders.data(), counter_, capacity,
+                        keyOverflow_);
                     OMPL_INFEAS_CUDA_CHECK_LAUNCH("uncoveredKernel");
                     milliseconds += timer.stop();
                     ++launches;
@@ -325,15 +357,16 @@ namespace ompl_infeas::cuda
                         continue;
                     }
                     const auto m = static_cast<std::size_t>(total);
-                    bases.resize(m * N);
-                    orders.resize(m * N);
-                    dBases.download(bases.data(), m * N);
-                    dOrders.download(orders.data(), m * N);
+                    std::vector<std::int32_t> pieceBases(m * N);
+                    std::vector<std::uint8_t> pieceOrders(m * N);
+                    dBases.download(pieceBases.data(), m * N);
+                    dOrders.download(pieceOrders.data(), m * N);
+                    bases.insert(bases.end(), pieceBases.begin(), pieceBases.end());
+                    orders.insert(orders.end(), pieceOrders.begin(), pieceOrders.end());
                     return;
                 }
             }
 
-        private:
             // A set of the given coarse simplices on the device, for the closure test.
             void remember(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                           detail::KeyTableStorage<double> &processed)

@@ -57,7 +57,9 @@ namespace ompl_infeas::cuda
         /// for each fine edge, the least coarse simplex holding one of its fine 2-simplex cofaces
         /// where no coarse simplex holding that coface's coarse face is among the \e processed
         /// ones (the shared tracing::forEachUncoveredCoface), as bases and orders (N each),
-        /// possibly repeated.
+        /// possibly repeated. The processed set is one device table (an out-of-memory there is
+        /// a CudaError); the edges run in launches sized as subdivide's, halved on an
+        /// out-of-memory answer, with the same simplices whatever the split.
         void uncovered(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
                        const std::uint8_t *processedOrders, std::size_t processedCount,
                        std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders);
@@ -68,9 +70,9 @@ namespace ompl_infeas::cuda
         void checkPointsWith(DeviceCollisionChecker *checker, const double *lower, const double *width);
         /// \brief Device bytes one launch may use at most (0: only the free memory limits it).
         void setMemoryCap(std::size_t bytes);
-        /// \brief Launches made by the last subdivide call (more than one when split or rerun).
+        /// \brief Launches made by the last subdivide or uncovered call (more than one when split or rerun).
         std::size_t lastLaunches() const;
-        /// \brief Kernel time of the last subdivide call, from CUDA events, in milliseconds.
+        /// \brief Kernel time of the last subdivide or uncovered call, from CUDA events, in milliseconds.
         double lastKernelMilliseconds() const;
 
         struct Impl;

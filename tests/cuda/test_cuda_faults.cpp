@@ -165,6 +165,77 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     CHECK(tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options).fine.edges == clean.fine.edges);
 }
 
+TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surface", "[cuda][faults]")
+{
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    const ClearFaultsOnExit guard;
+    const BumpSurface s = bumpSurface();
+    const auto fine = coxeter::CoxeterTriangulation::coxeter(3, 0.02, Eigen::Vector3d(0.0011, 0.0023, 0.0007));
+    const tracing::BoundsBox unit{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
+    cuda::DeviceSubdivider gpu(s.f.view(), cuda::subdivisionGeometry(fine, 3, unit));
+    tracing::BatchOptions options;
+    options.k = 3;
+    options.batchSize = 64;
+    options.subdivideBatch = [&gpu](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
+                                    tracing::FineCrossingBatch &out) { gpu.subdivide(bases, orders, count, out); };
+    // The clean run finds a closure call of one launch over four edges or more, and how many
+    // allocations its processed set took (all but the launch's last three: edges, bases,
+    // orders). The faulted run fails the first two allocations of that launch.
+    int calls = 0, chosen = -1;
+    std::size_t setAllocations = 0, launches = 0;
+    bool faulting = false, oomEverywhere = false;
+    options.uncoveredBatch = [&](const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *pb,
+                                 const std::uint8_t *po, std::size_t processed, std::vector<std::int32_t> &bases,
+                                 std::vector<std::uint8_t> &orders) {
+        ++calls;
+        const std::size_t before = cuda::testing::allocationsSeen();
+        if (faulting && calls == chosen)
+            cuda::testing::failAllocations(setAllocations, 2);
+        if (oomEverywhere)
+            cuda::testing::failAllocations(0, 1000000);
+        gpu.uncovered(edges, count, pb, po, processed, bases, orders);
+        launches += gpu.lastLaunches();
+        if (!faulting && chosen < 0 && count >= 4 && gpu.lastLaunches() == 1)
+        {
+            chosen = calls;
+            setAllocations = cuda::testing::allocationsSeen() - before - 3;
+        }
+    };
+    const tracing::BatchTriangulation clean = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    REQUIRE(chosen > 0);
+    REQUIRE(clean.statistics.closureRounds > 0);
+    const std::size_t cleanLaunches = launches;
+
+    cuda::testing::clearFaults();
+    faulting = true;
+    calls = 0;
+    launches = 0;
+    const tracing::BatchTriangulation faulted = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    CHECK(cuda::testing::faultsFired() == 2);
+    CHECK(launches > cleanLaunches);  // the quarters of the launch that failed
+    CHECK(faulted.fine.edges == clean.fine.edges);
+    CHECK(faulted.fine.points == clean.fine.points);
+    CHECK(faulted.statistics.closureSimplices == clean.statistics.closureSimplices);
+
+    // No room even for the processed set: a clear error, and the subdivider still works.
+    cuda::testing::clearFaults();
+    faulting = false;
+    oomEverywhere = true;
+    try
+    {
+        (void)tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+        FAIL("every allocation of the closure test failed, yet batch triangulation returned");
+    }
+    catch (const cuda::CudaError &e)
+    {
+        CHECK(e.outOfMemory());
+    }
+    cuda::testing::clearFaults();
+    oomEverywhere = false;
+    CHECK(tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options).fine.edges == clean.fine.edges);
+}
+
 TEST_CASE("a CUDA error mid-solve with backend cuda ends the solve with ABORT; the next solve proves",
           "[cuda][faults][planner]")
 {
