@@ -4,6 +4,8 @@
 //   tracer_bench            the full table (minutes: GUDHI is slow)
 //   tracer_bench --quick    tiny cases, seconds (ctest smoke run)
 //   tracer_bench --six      the N = 6 rows only; --big two larger N = 6 surfaces with GUDHI
+//   tracer_bench MODE --only FUNCTION   the rows of one function (sphere, rbf200, rbf2000) only,
+//                           so that a slow row can have a device call of its own
 // Prints a Markdown table: edges, edges/s per tracer, and the speed-ups over GUDHI. The GPU
 // columns: the whole trace (wall clock, the result on the host) and its kernels alone (CUDA
 // events), each the median of 3 runs after a warm-up; every tracer's edge set must equal GUDHI's
@@ -153,9 +155,20 @@ int main(int argc, char **argv)
                 cuda::available() ? cuda::queryDevices().devices.front().name.c_str() : "none");
     std::printf("| function | N | lambda | edges | GUDHI | ours, 1 thread | ours, all threads | GPU | GPU kernels | "
                 "speed-up 1 thread | speed-up all | speed-up GPU |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    bool ok = true;
+    const char *only = argc > 3 && std::strcmp(argv[2], "--only") == 0 ? argv[3] : nullptr;
+    bool ok = true, any = false;
     for (const Case &c : quick ? small : big ? large : six ? sixes : full)
+    {
+        if (only != nullptr && std::strcmp(c.function, only) != 0)
+            continue;
+        any = true;
         ok = coxeter::dispatchDimension(c.n, [&](auto n) { return runCase<decltype(n)::value>(c, quick ? 1 : 3); }) &&
              ok;
+    }
+    if (!any)
+    {
+        std::fprintf(stderr, "tracer_bench: no row has the function '%s' (sphere, rbf200 or rbf2000)\n", only);
+        return 2;
+    }
     return ok ? 0 : 1;
 }
