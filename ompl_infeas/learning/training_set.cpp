@@ -71,15 +71,17 @@ namespace ompl_infeas::learning
         TrainingSet set;
         // Both classes indexed once, and only when one of them is thinned by distance.
         std::optional<UnitCloud> innerCloud, outerCloud;
-        if (caps.nearestFirst && !inner.empty() && !outer.empty() &&
-            (inner.size() > caps.inner || outer.size() > caps.outer))
+        const bool innerByDistance = (caps.nearestFirst || caps.innerBoundaryFirst) && inner.size() > caps.inner;
+        const bool outerByDistance = caps.nearestFirst && outer.size() > caps.outer;
+        if (!inner.empty() && !outer.empty() && (innerByDistance || outerByDistance))
         {
             innerCloud.emplace(inner, lower, width);
             outerCloud.emplace(outer, lower, width);
         }
-        const std::vector<std::size_t> innerPick =
-            innerCloud && inner.size() > caps.inner ? nearestFirst(*innerCloud, *outerCloud, caps.inner, caps.farShare)
-                                                    : evenlySpaced(inner.size(), caps.inner);
+        const double innerFar = caps.nearestFirst ? caps.farShare : caps.innerFarShare;
+        const std::vector<std::size_t> innerPick = innerCloud && innerByDistance
+                                                       ? nearestFirst(*innerCloud, *outerCloud, caps.inner, innerFar)
+                                                       : evenlySpaced(inner.size(), caps.inner);
         set.inner.resize(static_cast<Eigen::Index>(innerPick.size()), n);
         for (std::size_t r = 0; r < innerPick.size(); ++r)
             set.inner.row(static_cast<Eigen::Index>(r)) = toUnit(inner[innerPick[r]], lower, width).transpose();
@@ -90,8 +92,8 @@ namespace ompl_infeas::learning
         }
 
         const std::vector<std::size_t> outerPick =
-            outerCloud && outer.size() > caps.outer ? nearestFirst(*outerCloud, *innerCloud, caps.outer, caps.farShare)
-                                                    : evenlySpaced(outer.size(), caps.outer);
+            outerCloud && outerByDistance ? nearestFirst(*outerCloud, *innerCloud, caps.outer, caps.farShare)
+                                          : evenlySpaced(outer.size(), caps.outer);
         set.outer.resize(static_cast<Eigen::Index>(outerPick.size()), n);
         for (std::size_t r = 0; r < outerPick.size(); ++r)
             set.outer.row(static_cast<Eigen::Index>(r)) = toUnit(outer[outerPick[r]], lower, width).transpose();

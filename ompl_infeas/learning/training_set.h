@@ -30,6 +30,14 @@ namespace ompl_infeas::learning
         /// the boundary all lie in the obstacle band.
         bool nearestFirst{false};
         double farShare{0.1};
+        /// \brief Thin the inner class alone nearest-first (its rows nearest the outer class,
+        /// then \e innerFarShare of its cap spread evenly over the rest); the outer class stays
+        /// evenly thinned unless nearestFirst. The free manifold points a cycle returns lie at
+        /// the surface that missed them, next to its colliding points: evenly thinned, a class
+        /// ten times its cap trains on a tenth of them, and the next surface misses the rest
+        /// again (docs/planner.md, "The training rows").
+        bool innerBoundaryFirst{false};
+        double innerFarShare{0.3};
     };
 
     /// \brief Every stride-th index of [0, count), at most \e cap of them, spread over the whole

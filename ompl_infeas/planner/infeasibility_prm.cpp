@@ -26,6 +26,7 @@
 #include "ompl_infeas/learning/pocket_samples.h"
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
+#include "ompl_infeas/planner/collision_memory.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -73,6 +74,10 @@ namespace ompl_infeas
 
         constexpr double maxGammaBoost = 4096.0;
         constexpr std::size_t maxFreeMilestones = 2000, maxManifoldCollisions = 20000;
+        // kept_collisions = recent: of each trace's colliding points a uniform sample of this
+        // many is kept, so that the kept points are those of the last few surfaces
+        // (collision_memory.h); the sampled ones are kept whole, up to the cap.
+        constexpr std::size_t collisionsPerTrace = 5000;
         constexpr double minAutoLambda = 0.002, maxAutoLambda = 0.05;
         // The coarsest pilot trace of the edge budget (tracing/edge_budget.h).
         constexpr double pilotLambda = 0.2;
@@ -94,7 +99,10 @@ namespace ompl_infeas
         Eigen::VectorXd lower, width, start, goal;  // configuration coordinates
     };
 
-    InfeasibilityPRM::InfeasibilityPRM(const ob::SpaceInformationPtr &si) : ob::Planner(si, "InfeasibilityPRM")
+    InfeasibilityPRM::InfeasibilityPRM(const ob::SpaceInformationPtr &si)
+      : ob::Planner(si, "InfeasibilityPRM")
+      , traceCollisions_(std::make_unique<detail::CollisionMemory>(maxManifoldCollisions, collisionsPerTrace))
+      , sampledCollisions_(std::make_unique<detail::CollisionMemory>(maxManifoldCollisions, maxManifoldCollisions))
     {
         specs_.approximateSolutions = false;
         specs_.multithreaded = true;
@@ -130,6 +138,14 @@ namespace ompl_infeas
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
                              "0.:100000.:1e9");
         declareParam<int>("threads", this, &InfeasibilityPRM::setThreads, &InfeasibilityPRM::getThreads, "0:1:1024");
+        declareParam<std::string>("kept_collisions", this, &InfeasibilityPRM::setKeptCollisions,
+                                  &InfeasibilityPRM::getKeptCollisions);
+        declareParam<std::string>("inner_thinning", this, &InfeasibilityPRM::setInnerThinning,
+                                  &InfeasibilityPRM::getInnerThinning);
+        declareParam<int>("svm_inner_rows", this, &InfeasibilityPRM::setSvmInnerRows,
+                          &InfeasibilityPRM::getSvmInnerRows, "1:500:1000000");
+        declareParam<int>("svm_outer_rows", this, &InfeasibilityPRM::setSvmOuterRows,
+                          &InfeasibilityPRM::getSvmOuterRows, "1:500:1000000");
         // OMPL's benchmark samples progress properties from another thread while solve runs.
         addPlannerProgressProperty("stage STRING", [this] { return std::string(getStage()); });
         addPlannerProgressProperty("cycles INTEGER", [this] { return std::to_string(cycles_.load()); });
@@ -224,7 +240,8 @@ namespace ompl_infeas
             prm_->clear();
         if (recorder_)
             recorder_->clear();
-        manifoldCollisions_.clear();
+        traceCollisions_->clear();
+        sampledCollisions_->clear();
         previousManifold_.reset();
         proof_.reset();
         cycles_ = 0;
@@ -388,14 +405,16 @@ namespace ompl_infeas
             for (const std::vector<double> &q : invalid)
                 (freeClass->nearerToInner(q) ? inner : outer).push_back(q);
             sampledOuter = outer.size();
-            for (const std::vector<double> &q : manifoldCollisions_)
-                (freeClass->nearerToInner(q) ? inner : outer).push_back(q);
+            for (const detail::CollisionMemory *memory : {traceCollisions_.get(), sampledCollisions_.get()})
+                for (const std::vector<double> &q : memory->kept())
+                    (freeClass->nearerToInner(q) ? inner : outer).push_back(q);
         }
         else
         {
             outer.insert(outer.end(), invalid.begin(), invalid.end());
             sampledOuter = outer.size();
-            outer.insert(outer.end(), manifoldCollisions_.begin(), manifoldCollisions_.end());
+            for (const detail::CollisionMemory *memory : {traceCollisions_.get(), sampledCollisions_.get()})
+                outer.insert(outer.end(), memory->kept().begin(), memory->kept().end());
         }
         outcome_ = "no classes yet";
         if (inner.empty() || outer.empty())
@@ -403,6 +422,9 @@ namespace ompl_infeas
 
         learning::TrainingCaps caps;
         caps.nearestFirst = collidingLabels_ == "nearest";
+        caps.innerBoundaryFirst = innerThinning_ == "boundary";
+        caps.inner = static_cast<std::size_t>(svmInnerRows_);
+        caps.outer = static_cast<std::size_t>(svmOuterRows_);
         const learning::TrainingSet training =
             learning::selectTrainingSet(inner, outer, cycle.lower, cycle.width, caps, sampledOuter);
         learning::SvmOptions svm;
@@ -529,7 +551,8 @@ namespace ompl_infeas
         // Points are checked batch by batch as they are traced: once enough are free the cycle
         // cannot end in a proof, so the rest of the trace would only cost time.
         const unsigned workers = resolveThreadCount(static_cast<unsigned>(threads_));
-        std::vector<std::vector<double>> freeFound, invalidFound;
+        std::vector<std::vector<double>> freeFound;
+        traceCollisions_->beginTrace(traceSeed());
         double checkSeconds = 0.0;
         // The budget's prediction can be far off (a surface coarser than the coarsest pilot
         // truncates it: 55 million edges at lambda 0.08 on ur5_6dof_ball), so a trace that runs
@@ -559,8 +582,8 @@ namespace ompl_infeas
                     if (freeFound.size() < maxFreeMilestones)
                         freeFound.push_back(std::move(q));
                 }
-                else if (invalidFound.size() < maxManifoldCollisions)
-                    invalidFound.push_back(std::move(q));
+                else
+                    traceCollisions_->offer(q);
             }
             checkSeconds += since(checkStart);
             // Polled here too (the check itself is not): a stop ends the trace, which is then
@@ -630,7 +653,7 @@ namespace ompl_infeas
             deviceFailed(e, "GPU batch triangulation failed, tracing again on the CPU");
             useDeviceTracing_ = false;
             freeFound.clear();
-            invalidFound.clear();
+            traceCollisions_->beginTrace(traceSeed());
             checkSeconds = 0.0;
             tracingOptions.traceWith = nullptr;
             batch.evaluateValues = nullptr;
@@ -648,7 +671,7 @@ namespace ompl_infeas
         const auto t2 = Clock::now();
         stage_ = "roadmap";
         addMilestones(freeFound, ptc);
-        keepCollisions(invalidFound);
+        traceCollisions_->commitTrace();
         timeCheck_ += since(t2);
         if (freePointSamples_ > 0 && !freeFound.empty() && !ptc())
         {
@@ -794,14 +817,37 @@ namespace ompl_infeas
         return false;
     }
 
-    void InfeasibilityPRM::keepCollisions(std::vector<std::vector<double>> &colliding)
+    void InfeasibilityPRM::keepCollisions(const std::vector<std::vector<double>> &colliding)
     {
-        for (std::vector<double> &q : colliding)
-        {
-            if (manifoldCollisions_.size() >= maxManifoldCollisions)
-                break;
-            manifoldCollisions_.push_back(std::move(q));
-        }
+        // "first" keeps everything in one store, the traces' and the sampled alike; "recent"
+        // keeps the sampled ones whole (a reservoir as large as the memory) beside the traces'.
+        detail::CollisionMemory &memory = keptCollisions_ == "first" ? *traceCollisions_ : *sampledCollisions_;
+        memory.beginTrace(0);
+        for (const std::vector<double> &q : colliding)
+            memory.offer(q);
+        memory.commitTrace();
+    }
+
+    std::uint64_t InfeasibilityPRM::traceSeed()
+    {
+        // Only "recent" draws (its reservoir): "first" leaves the planner's random stream as it was.
+        return keptCollisions_ == "recent" ? static_cast<std::uint64_t>(rng_.uniformInt(0, std::numeric_limits<int>::max()))
+                                           : 0;
+    }
+
+    void InfeasibilityPRM::setKeptCollisions(const std::string &policy)
+    {
+        if (policy != "first" && policy != "recent")
+            throw ompl::Exception(getName(), "kept_collisions must be 'first' or 'recent', got '" + policy + "'");
+        keptCollisions_ = policy;
+        const auto p = policy == "first" ? detail::CollisionMemory::Policy::first : detail::CollisionMemory::Policy::recent;
+        traceCollisions_->setPolicy(p);
+        sampledCollisions_->setPolicy(p);
+    }
+
+    const std::string &InfeasibilityPRM::getKeptCollisions() const
+    {
+        return keptCollisions_;
     }
 
     std::vector<std::uint8_t> InfeasibilityPRM::checkPoints(const double *unitPoints, const double *configurations,
@@ -898,6 +944,42 @@ namespace ompl_infeas
     int InfeasibilityPRM::getFreePointSamples() const
     {
         return freePointSamples_;
+    }
+
+    void InfeasibilityPRM::setInnerThinning(const std::string &rule)
+    {
+        if (rule != "even" && rule != "boundary")
+            throw ompl::Exception(getName(), "inner_thinning must be 'even' or 'boundary', got '" + rule + "'");
+        innerThinning_ = rule;
+    }
+
+    const std::string &InfeasibilityPRM::getInnerThinning() const
+    {
+        return innerThinning_;
+    }
+
+    void InfeasibilityPRM::setSvmInnerRows(int rows)
+    {
+        if (rows < 1)
+            throw ompl::Exception(getName(), "svm_inner_rows must be >= 1, got " + std::to_string(rows));
+        svmInnerRows_ = rows;
+    }
+
+    int InfeasibilityPRM::getSvmInnerRows() const
+    {
+        return svmInnerRows_;
+    }
+
+    void InfeasibilityPRM::setSvmOuterRows(int rows)
+    {
+        if (rows < 1)
+            throw ompl::Exception(getName(), "svm_outer_rows must be >= 1, got " + std::to_string(rows));
+        svmOuterRows_ = rows;
+    }
+
+    int InfeasibilityPRM::getSvmOuterRows() const
+    {
+        return svmOuterRows_;
     }
 
     void InfeasibilityPRM::setProofLevel(const std::string &level)

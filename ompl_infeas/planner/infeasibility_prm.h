@@ -21,6 +21,7 @@ namespace ompl_infeas
     {
         class RoadmapPRM;
         class RecordingValidityChecker;
+        class CollisionMemory;
     }  // namespace detail
     namespace scene
     {
@@ -155,6 +156,24 @@ namespace ompl_infeas
         /// roadmap as the trace's free points do.
         void setProofLevel(const std::string &level);
         const std::string &getProofLevel() const;
+        /// \brief Which colliding manifold points the next trainings keep (outer rows): "first"
+        /// (default: the first 20,000, sampled configurations' included, and no later ones) or
+        /// "recent" (a uniform sample of 5,000 of each trace's, the last four traces' worth, and
+        /// the sampled ones beside them). Setting it drops the points kept so far. See
+        /// docs/planner.md, "The training rows".
+        void setKeptCollisions(const std::string &policy);
+        const std::string &getKeptCollisions() const;
+        /// \brief How the inner class is thinned to svm_inner_rows for training: "even" (every
+        /// k-th row, the default) or "boundary" (its rows nearest the outer class first, 30% of
+        /// the rows spread over the rest; see docs/planner.md, "The training rows").
+        void setInnerThinning(const std::string &rule);
+        const std::string &getInnerThinning() const;
+        /// \brief The most rows of each class one training uses (defaults 3,000 inner and 8,000
+        /// outer; the training's cost grows with the square of the rows).
+        void setSvmInnerRows(int rows);
+        int getSvmInnerRows() const;
+        void setSvmOuterRows(int rows);
+        int getSvmOuterRows() const;
         /// \brief Worker threads for tracing and checking (0: all).
         void setThreads(int threads);
         int getThreads() const;
@@ -183,7 +202,9 @@ namespace ompl_infeas
         // samples of the next trainings (up to the cap; moved from).
         void addMilestones(const std::vector<std::vector<double>> &free,
                            const ompl::base::PlannerTerminationCondition &ptc);
-        void keepCollisions(std::vector<std::vector<double>> &colliding);
+        void keepCollisions(const std::vector<std::vector<double>> &colliding);
+        // The seed of a trace's reservoir (kept_collisions).
+        std::uint64_t traceSeed();
         // proof_level certified: certifies the proof's facets (level set on success); the free
         // points found on them go to the roadmap, the configurations without a witness to the
         // colliding samples.
@@ -213,12 +234,17 @@ namespace ompl_infeas
         std::string proofLevel_{"vertices"};
         bool svmWarmStart_{true};
         int threads_{0};
+        std::string innerThinning_{"even"};
+        std::string keptCollisions_{"first"};
+        int svmInnerRows_{3000};
+        int svmOuterRows_{8000};
         ompl::RNG rng_;
 
         std::shared_ptr<detail::RecordingValidityChecker> recorder_;
         ompl::base::SpaceInformationPtr recordingSi_;
         std::shared_ptr<detail::RoadmapPRM> prm_;
-        std::vector<std::vector<double>> manifoldCollisions_;
+        // The colliding points of the last traces, and the colliding sampled configurations.
+        std::unique_ptr<detail::CollisionMemory> traceCollisions_, sampledCollisions_;
         std::optional<manifold::RbfFunction> previousManifold_;  // the last trained, for warm starts
         std::shared_ptr<const proof::InfeasibilityProof> proof_;
         std::function<void(const CycleReport &)> cycleCallback_;

@@ -206,6 +206,38 @@ TEST_CASE("nearest-first thinning keeps the rows nearest the other class and spr
     CHECK(learning::selectTrainingSet(inner, outer, lower, width, caps).outer(1, 0) > 0.05);
 }
 
+TEST_CASE("boundary-first thinning of the inner class keeps its rows nearest the outer class", "[learning]")
+{
+    const Eigen::VectorXd lower = Eigen::VectorXd::Zero(1), width = Eigen::VectorXd::Ones(1);
+    // Inner rows at 0.001 .. 0.1 (the outer class at 1.0: the last ones are the boundary),
+    // outer rows spread over [0.5, 1.0]: more than its cap, and thinned evenly all the same.
+    std::vector<std::vector<double>> inner, outer;
+    for (int k = 1; k <= 100; ++k)
+        inner.push_back({0.001 * k});
+    for (int k = 0; k <= 50; ++k)
+        outer.push_back({0.5 + 0.01 * k});
+    learning::TrainingCaps caps;
+    caps.inner = 20;
+    caps.outer = 10;
+    caps.innerBoundaryFirst = true;
+    caps.innerFarShare = 0.25;
+    const learning::TrainingSet set = learning::selectTrainingSet(inner, outer, lower, width, caps);
+    REQUIRE(set.inner.rows() == 20);
+    // 5 spread over the 85 farthest (in input order, first), then the 15 nearest 0.5.
+    for (int r = 0; r < 5; ++r)
+        CHECK(set.inner(r, 0) < 0.086);
+    for (int r = 5; r < 20; ++r)
+        CHECK(std::abs(set.inner(r, 0) - 0.001 * (86 + r - 5)) < 1e-12);
+    // The outer class is thinned evenly: every fifth-or-so row, the first one kept.
+    CHECK(set.outer.rows() <= 10);
+    CHECK(std::abs(set.outer(0, 0) - 0.5) < 1e-12);
+    CHECK(set.outer(1, 0) > 0.52);
+    // Without the option the inner class is thinned evenly too.
+    caps.innerBoundaryFirst = false;
+    CHECK(learning::selectTrainingSet(inner, outer, lower, width, caps).inner(19, 0) < 0.1);
+    CHECK(std::abs(learning::selectTrainingSet(inner, outer, lower, width, caps).inner(0, 0) - 0.001) < 1e-12);
+}
+
 TEST_CASE("the unit cloud's nearest distances equal a brute-force search", "[learning]")
 {
     std::mt19937 rng(5);

@@ -118,6 +118,25 @@ TEST_CASE("the learning parameters are settable by name and reject bad values", 
     CHECK_THROWS_WITH(planner->setFreePointSamples(-2),
                       Catch::Matchers::ContainsSubstring("free_point_samples must be >= 0"));
     CHECK(planner->getFreePointSamples() == 20);
+    CHECK(planner->getKeptCollisions() == "first");
+    CHECK(planner->params().setParam("kept_collisions", "recent"));
+    CHECK(planner->getKeptCollisions() == "recent");
+    CHECK_THROWS_WITH(planner->setKeptCollisions("all"), Catch::Matchers::ContainsSubstring("'first' or 'recent'"));
+    CHECK(planner->getKeptCollisions() == "recent");
+    CHECK(planner->getInnerThinning() == "even");
+    CHECK(planner->params().setParam("inner_thinning", "boundary"));
+    CHECK(planner->getInnerThinning() == "boundary");
+    CHECK_THROWS_WITH(planner->setInnerThinning("nearest"), Catch::Matchers::ContainsSubstring("'even' or 'boundary'"));
+    CHECK_THROWS(planner->params().setParam("inner_thinning", "random"));
+    CHECK(planner->getInnerThinning() == "boundary");
+    CHECK(planner->getSvmInnerRows() == 3000);
+    CHECK(planner->getSvmOuterRows() == 8000);
+    CHECK(planner->params().setParam("svm_inner_rows", "12000"));
+    CHECK(planner->params().setParam("svm_outer_rows", "16000"));
+    CHECK(planner->getSvmInnerRows() == 12000);
+    CHECK(planner->getSvmOuterRows() == 16000);
+    CHECK_THROWS_WITH(planner->setSvmOuterRows(0), Catch::Matchers::ContainsSubstring("svm_outer_rows must be >= 1"));
+    CHECK(planner->getSvmOuterRows() == 16000);
 }
 
 TEST_CASE("with inner and free-point samples, a cold SVM start and the gap kernel rule the enclosed goal is still proven",
@@ -133,6 +152,9 @@ TEST_CASE("with inner and free-point samples, a cold SVM start and the gap kerne
     REQUIRE(planner->params().setParam("svm_warm_start", "0"));
     REQUIRE(planner->params().setParam("inner_samples", "200"));
     REQUIRE(planner->params().setParam("free_point_samples", "10"));
+    REQUIRE(planner->params().setParam("inner_thinning", "boundary"));
+    REQUIRE(planner->params().setParam("kept_collisions", "recent"));
+    REQUIRE(planner->params().setParam("svm_inner_rows", "400"));  // thinned from the early cycles on
     setup->setPlanner(planner);
     const ompl::base::PlannerStatus status = setup->solve(test_support::proofSeconds(60.0));
     REQUIRE(status == ompl::base::PlannerStatus::INFEASIBLE);
