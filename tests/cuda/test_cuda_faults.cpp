@@ -69,6 +69,30 @@ namespace
         return s;
     }
 
+    // The bump surface's batch triangulation in the unit cube (lambda 0.02, k 3, small batches)
+    // with a device subdivider for it: the out-of-memory tests' set-up.
+    struct BumpTrace
+    {
+        BumpSurface surface = bumpSurface();
+        coxeter::CoxeterTriangulation fine =
+            coxeter::CoxeterTriangulation::coxeter(3, 0.02, Eigen::Vector3d(0.0011, 0.0023, 0.0007));
+        tracing::BoundsBox unit{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
+        cuda::DeviceSubdivider gpu{surface.f.view(), cuda::subdivisionGeometry(fine, 3, unit)};
+        tracing::BatchOptions options = smallBatches();
+
+        static tracing::BatchOptions smallBatches()
+        {
+            tracing::BatchOptions o;
+            o.k = 3;
+            o.batchSize = 64;
+            return o;
+        }
+        tracing::BatchTriangulation trace() const
+        {
+            return tracing::batchTriangulate(surface.f, fine, surface.seeds, unit, {}, options);
+        }
+    };
+
     // The planner on \e name with \e backend, solved for up to \e seconds.
     struct Solve
     {
@@ -101,13 +125,9 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     if (!cuda::available())
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
     const ClearFaultsOnExit guard;
-    const BumpSurface s = bumpSurface();
-    const auto fine = coxeter::CoxeterTriangulation::coxeter(3, 0.02, Eigen::Vector3d(0.0011, 0.0023, 0.0007));
-    const tracing::BoundsBox unit{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
-    cuda::DeviceSubdivider gpu(s.f.view(), cuda::subdivisionGeometry(fine, 3, unit));
-    tracing::BatchOptions options;
-    options.k = 3;
-    options.batchSize = 64;
+    BumpTrace bump;
+    cuda::DeviceSubdivider &gpu = bump.gpu;
+    tracing::BatchOptions &options = bump.options;
     int calls = 0, faultAt = -1;
     bool armed = false;
     std::size_t launches = 0;
@@ -123,7 +143,7 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
         gpu.subdivide(bases, orders, count, out);
         launches += gpu.lastLaunches();
     };
-    const tracing::BatchTriangulation clean = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    const tracing::BatchTriangulation clean = bump.trace();
     const std::size_t cleanLaunches = launches;
     REQUIRE(calls > 4);
     REQUIRE(clean.fine.edges.size() > 1000);
@@ -133,7 +153,7 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     calls = 0;
     launches = 0;
     armed = false;
-    const tracing::BatchTriangulation faulted = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    const tracing::BatchTriangulation faulted = bump.trace();
     REQUIRE(armed);
     CHECK(cuda::testing::faultsFired() == 2);
     CHECK(launches > cleanLaunches);
@@ -152,7 +172,7 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     };
     try
     {
-        (void)tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+        (void)bump.trace();
         FAIL("every allocation failed, yet batch triangulation returned");
     }
     catch (const cuda::CudaError &e)
@@ -162,7 +182,7 @@ TEST_CASE("an out-of-memory in the middle of batch triangulation: smaller launch
     }
     cuda::testing::clearFaults();
     faultAt = -1;
-    CHECK(tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options).fine.edges == clean.fine.edges);
+    CHECK(bump.trace().fine.edges == clean.fine.edges);
 }
 
 TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surface", "[cuda][faults]")
@@ -170,13 +190,9 @@ TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surf
     if (!cuda::available())
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
     const ClearFaultsOnExit guard;
-    const BumpSurface s = bumpSurface();
-    const auto fine = coxeter::CoxeterTriangulation::coxeter(3, 0.02, Eigen::Vector3d(0.0011, 0.0023, 0.0007));
-    const tracing::BoundsBox unit{Eigen::VectorXd::Zero(3), Eigen::VectorXd::Ones(3)};
-    cuda::DeviceSubdivider gpu(s.f.view(), cuda::subdivisionGeometry(fine, 3, unit));
-    tracing::BatchOptions options;
-    options.k = 3;
-    options.batchSize = 64;
+    BumpTrace bump;
+    cuda::DeviceSubdivider &gpu = bump.gpu;
+    tracing::BatchOptions &options = bump.options;
     options.subdivideBatch = [&gpu](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                                     tracing::FineCrossingBatch &out) { gpu.subdivide(bases, orders, count, out); };
     // The clean run finds a closure call of one launch over four edges or more, and how many
@@ -202,7 +218,7 @@ TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surf
             setAllocations = cuda::testing::allocationsSeen() - before - 3;
         }
     };
-    const tracing::BatchTriangulation clean = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    const tracing::BatchTriangulation clean = bump.trace();
     REQUIRE(chosen > 0);
     REQUIRE(clean.statistics.closureRounds > 0);
     const std::size_t cleanLaunches = launches;
@@ -211,7 +227,7 @@ TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surf
     faulting = true;
     calls = 0;
     launches = 0;
-    const tracing::BatchTriangulation faulted = tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+    const tracing::BatchTriangulation faulted = bump.trace();
     CHECK(cuda::testing::faultsFired() == 2);
     CHECK(launches > cleanLaunches);  // the quarters of the launch that failed
     CHECK(faulted.fine.edges == clean.fine.edges);
@@ -224,7 +240,7 @@ TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surf
     oomEverywhere = true;
     try
     {
-        (void)tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options);
+        (void)bump.trace();
         FAIL("every allocation of the closure test failed, yet batch triangulation returned");
     }
     catch (const cuda::CudaError &e)
@@ -233,7 +249,7 @@ TEST_CASE("an out-of-memory in the closure test: smaller launches, the same surf
     }
     cuda::testing::clearFaults();
     oomEverywhere = false;
-    CHECK(tracing::batchTriangulate(s.f, fine, s.seeds, unit, {}, options).fine.edges == clean.fine.edges);
+    CHECK(bump.trace().fine.edges == clean.fine.edges);
 }
 
 TEST_CASE("a CUDA error mid-solve with backend cuda ends the solve with ABORT; the next solve proves",
