@@ -5,6 +5,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <random>
+#include <utility>
 #include <vector>
 
 namespace ompl_infeas::detail
@@ -49,24 +50,25 @@ namespace ompl_infeas::detail
             random_.seed(seed);
         }
 
-        /// Offers one colliding configuration of the current trace.
-        void offer(const std::vector<double> &q)
+        /// Offers one colliding configuration of the current trace (moved from when kept: the
+        /// planner offers every colliding point of a trace, millions of them).
+        void offer(std::vector<double> q)
         {
             ++offered_;
             if (policy_ == Policy::first)
             {
                 if (kept_.size() + reservoir_.size() < capacity_)
-                    reservoir_.push_back(q);
+                    reservoir_.push_back(std::move(q));
                 return;
             }
             if (reservoir_.size() < perTrace_)
             {
-                reservoir_.push_back(q);
+                reservoir_.push_back(std::move(q));
                 return;
             }
             const std::uint64_t slot = std::uniform_int_distribution<std::uint64_t>(0, offered_ - 1)(random_);
             if (slot < perTrace_)
-                reservoir_[slot] = q;
+                reservoir_[slot] = std::move(q);
         }
 
         /// Keeps the current trace's offers: all that fit ("first"), or its sample, replacing

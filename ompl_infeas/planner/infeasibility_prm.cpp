@@ -583,7 +583,7 @@ namespace ompl_infeas
                         freeFound.push_back(std::move(q));
                 }
                 else
-                    traceCollisions_->offer(q);
+                    traceCollisions_->offer(std::move(q));
             }
             checkSeconds += since(checkStart);
             // Polled here too (the check itself is not): a stop ends the trace, which is then
