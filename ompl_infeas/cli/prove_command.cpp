@@ -189,6 +189,11 @@ namespace ompl_infeas::cli
                                 r.cycle, r.milestones, r.invalidSamples, r.innerSide.empty() ? "-" : r.innerSide.c_str(),
                                 r.innerMilestones, r.supportVectors, r.gamma, r.lambda, r.tracedEdges, r.freePoints,
                                 r.roadmap, r.learn, r.seeds, r.triangulate, r.check, r.outcome.c_str());
+                    const MilestonePlacement &p = r.freePlacement;
+                    if (p.start + p.goal + p.elsewhere > 0)
+                        std::printf("           the free points joined: start %zu, goal %zu, elsewhere %zu (%zu without "
+                                    "an edge)\n",
+                                    p.start, p.goal, p.elsewhere, p.unconnected);
                     std::fflush(stdout);
                 });
             setup->setPlanner(planner);

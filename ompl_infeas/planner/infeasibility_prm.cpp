@@ -247,6 +247,7 @@ namespace ompl_infeas
         cycles_ = 0;
         gammaBoost_ = 1.0;
         supportVectors_ = tracedEdges_ = freePoints_ = innerMilestones_ = 0;
+        freePlacement_ = {};
         lastGamma_ = 0.0;
         lastLambda_ = 0.0;
         innerSide_.clear();
@@ -364,6 +365,7 @@ namespace ompl_infeas
     bool InfeasibilityPRM::runCycle(const ob::PlannerTerminationCondition &ptc, Cycle &cycle)
     {
         const int n = static_cast<int>(si_->getStateDimension());
+        freePlacement_ = {};
         std::vector<std::vector<double>> startSide, goalSide, rest;
         prm_->components(startSide, goalSide, rest);
         if (innerSamples_ > 0 && !ptc())
@@ -670,7 +672,7 @@ namespace ompl_infeas
         // ones join the outer class of the next training.
         const auto t2 = Clock::now();
         stage_ = "roadmap";
-        addMilestones(freeFound, ptc);
+        freePlacement_ = addMilestones(freeFound, ptc);
         traceCollisions_->commitTrace();
         timeCheck_ += since(t2);
         if (freePointSamples_ > 0 && !freeFound.empty() && !ptc())
@@ -767,9 +769,11 @@ namespace ompl_infeas
         keepCollisions(colliding);
     }
 
-    void InfeasibilityPRM::addMilestones(const std::vector<std::vector<double>> &free,
-                                         const ob::PlannerTerminationCondition &ptc)
+    MilestonePlacement InfeasibilityPRM::addMilestones(const std::vector<std::vector<double>> &free,
+                                                       const ob::PlannerTerminationCondition &ptc)
     {
+        std::vector<detail::RoadmapPRM::Vertex> added;
+        added.reserve(free.size());
         ob::State *state = si_->allocState();
         double *values = state->as<ob::RealVectorStateSpace::StateType>()->values;
         for (const std::vector<double> &q : free)
@@ -779,9 +783,10 @@ namespace ompl_infeas
             if (ptc())
                 break;
             std::copy(q.begin(), q.end(), values);
-            prm_->addFreeMilestone(state);
+            added.push_back(prm_->addFreeMilestone(state));
         }
         si_->freeState(state);
+        return prm_->place(added);
     }
 
     bool InfeasibilityPRM::certify(proof::InfeasibilityProof &p, const Cycle &cycle,
@@ -1010,6 +1015,7 @@ namespace ompl_infeas
         r.supportVectors = supportVectors_;
         r.innerSide = innerSide_;
         r.innerMilestones = innerMilestones_;
+        r.freePlacement = freePlacement_;
         r.gamma = lastGamma_;
         r.lambda = lastLambda_;
         r.tracedEdges = tracedEdges_;

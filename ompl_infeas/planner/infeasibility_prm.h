@@ -13,6 +13,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/planner/milestone_placement.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
 
 namespace ompl_infeas
@@ -56,6 +57,8 @@ namespace ompl_infeas
         /// that spreads less, learning/inner_side.h; empty before the first training), and its milestones (before thinning).
         std::string innerSide;
         std::size_t innerMilestones{0};
+        /// \brief Where this cycle's free manifold points joined the roadmap (all zero without any).
+        MilestonePlacement freePlacement;
         /// \brief The kernel width gamma of the last training (unit-cube coordinates).
         double gamma{0};
         /// \brief The fine triangulation's scale lambda of the last trace (unit-cube coordinates).
@@ -200,8 +203,9 @@ namespace ompl_infeas
         bool validConfiguration(const double *q) const;
         // Free configurations become PRM milestones (polling ptc), colliding ones the colliding
         // samples of the next trainings (up to the cap; moved from).
-        void addMilestones(const std::vector<std::vector<double>> &free,
-                           const ompl::base::PlannerTerminationCondition &ptc);
+        // Returns where the new milestones are in the roadmap once all are added.
+        MilestonePlacement addMilestones(const std::vector<std::vector<double>> &free,
+                                         const ompl::base::PlannerTerminationCondition &ptc);
         void keepCollisions(const std::vector<std::vector<double>> &colliding);
         // The seed of a trace's reservoir (kept_collisions).
         std::uint64_t traceSeed();
@@ -265,6 +269,7 @@ namespace ompl_infeas
         // Statistics of the last solve, for planner data and benchmarks.
         std::atomic<int> cycles_{0};  // read by the "cycles" progress property while solving
         std::size_t supportVectors_{0}, tracedEdges_{0}, freePoints_{0}, innerMilestones_{0};
+        MilestonePlacement freePlacement_;
         double lastGamma_{0};
         double lastLambda_{0};
         std::string innerSide_;

@@ -11,6 +11,8 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 #include <ompl/geometric/planners/prm/PRM.h>
 
+#include "ompl_infeas/planner/milestone_placement.h"
+
 namespace ompl_infeas::detail
 {
     /// Delegates to the user's checker and records the states it rejects (up to a cap, then
@@ -85,9 +87,34 @@ namespace ompl_infeas::detail
         }
 
         /// Adds a free state (copied) as a milestone, connecting it as PRM does.
-        void addFreeMilestone(const ompl::base::State *state)
+        Vertex addFreeMilestone(const ompl::base::State *state)
         {
-            addMilestone(si_->cloneState(state));
+            return addMilestone(si_->cloneState(state));
+        }
+
+        /// Where milestones are now: in the start's component, the goal's, or another one.
+        MilestonePlacement place(const std::vector<Vertex> &milestones)
+        {
+            MilestonePlacement p;
+            if (startM_.empty() || goalM_.empty())
+                return p;
+            const auto startSet = disjointSets_.find_set(startM_.front());
+            const auto goalSet = disjointSets_.find_set(goalM_.front());
+            for (const Vertex v : milestones)
+            {
+                const auto set = disjointSets_.find_set(v);
+                if (set == startSet)
+                    ++p.start;
+                else if (set == goalSet)
+                    ++p.goal;
+                else
+                {
+                    ++p.elsewhere;
+                    if (boost::out_degree(v, g_) == 0)
+                        ++p.unconnected;
+                }
+            }
+            return p;
         }
     };
 }  // namespace ompl_infeas::detail

@@ -84,6 +84,29 @@ TEST_CASE("with the paper's labels (colliding samples outer) the enclosed goal i
     CHECK(proof::verifyProof(*run.proof, validity(run.setup)).valid);
 }
 
+TEST_CASE("each cycle reports where its free points joined the roadmap", "[planner]")
+{
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    ompl::RNG::setSeed(1);
+    auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    REQUIRE(planner->params().setParam("colliding_labels", "outer"));  // several cycles with free points
+    std::size_t returnedBefore = 0, cyclesWithFree = 0, mismatches = 0, unconnectedOverElsewhere = 0;
+    planner->setCycleCallback([&](const CycleReport &r) {
+        const std::size_t returned = r.freePoints - returnedBefore;  // the report's count is a total
+        returnedBefore = r.freePoints;
+        const MilestonePlacement &p = r.freePlacement;
+        cyclesWithFree += returned > 0 ? 1 : 0;
+        mismatches += p.start + p.goal + p.elsewhere == returned ? 0 : 1;
+        unconnectedOverElsewhere += p.unconnected > p.elsewhere ? 1 : 0;
+    });
+    setup->setPlanner(planner);
+    REQUIRE(setup->solve(test_support::proofSeconds(60.0)) == ob::PlannerStatus::INFEASIBLE);
+    CHECK(cyclesWithFree > 0);
+    CHECK(mismatches == 0);
+    CHECK(unconnectedOverElsewhere == 0);
+}
+
 TEST_CASE("colliding_labels is settable by name and rejects other values", "[planner]")
 {
     auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
