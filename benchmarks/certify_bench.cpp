@@ -1,6 +1,8 @@
 // The cost of certification beside the plain proof check (certified-proofs issue): for each
 // SCENE PROOF pair, verifyProof at level vertices and certifyFacets, timed side by side in one
-// run (median of 3 after a warm-up; large proofs once), on all threads or --threads N.
+// run (median of 3 after a warm-up; large proofs once), on all threads or --threads N. Each
+// proof is certified twice, with the configuration-independent sphere speed bounds alone
+// ("global") and with the speeds at each witness too ("local", the default of certifyFacets).
 //   certify_bench [--threads N] [--max-failures N] [--max-pieces N] SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)
 #include <chrono>
@@ -39,8 +41,9 @@ int main(int argc, char **argv)
         std::fprintf(stderr, "usage: certify_bench [--threads N] SCENE PROOF [SCENE PROOF ...] | --quick\n");
         return 2;
     }
-    std::printf("| scene | edges | facets examined | certified | free | no witness | pieces | depth | level | verify "
-                "(vertices) s | certify s | certify / verify |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    std::printf("| scene | bounds | edges | facets examined | certified | free | no witness | pieces | depth | level | "
+                "verify (vertices) s | certify s | certify / verify |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (std::size_t a = 0; a < args.size(); a += 2)
     {
         const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[a]));
@@ -65,14 +68,18 @@ int main(int argc, char **argv)
         const double verifySeconds = timed([&] {
             verdict = proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); });
         });
-        proof::FacetCertification c;
-        const double certifySeconds = timed([&] { c = proof::certifyFacets(p, model, options); });
-        const char *level = !verdict.valid ? "none" : c.complete() ? "certified" : "vertices";
-        std::printf("| %s | %zu | %zu%s | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n", scene->name.c_str(),
-                    p.edges.size(), c.facets, c.stopped ? " (stopped)" : "", c.certified, c.freeFacets, c.uncertified,
-                    c.pieces, c.deepest, level, verifySeconds, certifySeconds,
-                    certifySeconds / std::max(verifySeconds, 1e-9));
-        std::fflush(stdout);
+        for (const bool local : {false, true})
+        {
+            options.localBounds = local;
+            proof::FacetCertification c;
+            const double certifySeconds = timed([&] { c = proof::certifyFacets(p, model, options); });
+            const char *level = !verdict.valid ? "none" : c.complete() ? "certified" : "vertices";
+            std::printf("| %s | %s | %zu | %zu%s | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n",
+                        scene->name.c_str(), local ? "local" : "global", p.edges.size(), c.facets,
+                        c.stopped ? " (stopped)" : "", c.certified, c.freeFacets, c.uncertified, c.pieces, c.deepest,
+                        level, verifySeconds, certifySeconds, certifySeconds / std::max(verifySeconds, 1e-9));
+            std::fflush(stdout);
+        }
         if (!verdict.valid)
             return 1;
     }

@@ -12,6 +12,7 @@
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/proof/vertex_values.h"
+#include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "ompl_infeas/tracing/crossing.h"
 
@@ -59,6 +60,7 @@ namespace ompl_infeas::proof
                 double travel[N];
                 for (int i = 0; i < N; ++i)
                     travel[i] = std::max(std::abs(model.lower(i)), std::abs(model.upper(i))) + std::abs(proof.width(i));
+                std::copy(travel, travel + N, travel_);
                 unitSpeed_.assign(static_cast<std::size_t>(view.sphereCount) * N, 0.0);
                 for (int k = 0; k < view.sphereCount; ++k)
                 {
@@ -183,6 +185,12 @@ namespace ompl_infeas::proof
                 const Eigen::VectorXd q = proof_.toConfiguration(w);
                 scene::RigidTransform<double> poses[scene::kMaxLinks];
                 scene::forwardKinematics(s, q.data(), poses);
+                // The piece's extent from w in each joint, in joint units (|q_i - w_i| is convex,
+                // so its maximum over the piece is at a vertex).
+                double extent[N] = {};
+                for (int v = 0; v < count; ++v)
+                    for (int i = 0; i < N; ++i)
+                        extent[i] = std::max(extent[i], std::abs(points[v][i] - w[i]) * std::abs(proof_.width(i)));
                 auto reach = [&](int k) {  // the most sphere k's centre can move within the piece
                     const double *speed = unitSpeed_.data() + static_cast<std::size_t>(k) * N;
                     double most = 0.0;
@@ -193,7 +201,24 @@ namespace ompl_infeas::proof
                             d += speed[i] * std::abs(points[v][i] - w[i]);
                         most = std::max(most, d);
                     }
-                    return most;
+                    if (!options_.localBounds)
+                        return most;
+                    // The speeds at w: the first-order part is convex in the piece's point, so
+                    // it peaks at a vertex; the second-order part is bounded by the extents.
+                    double first[N], second[N * N];
+                    scene::sphereLocalSpeeds(s, poses, k, travel_, N, first, second);
+                    double local = 0.0;
+                    for (int v = 0; v < count; ++v)
+                    {
+                        double d = 0.0;
+                        for (int i = 0; i < N; ++i)
+                            d += first[i] * std::abs(points[v][i] - w[i]) * std::abs(proof_.width(i));
+                        local = std::max(local, d);
+                    }
+                    for (int i = 0; i < N; ++i)
+                        for (int j = 0; j < N; ++j)
+                            local += 0.5 * second[i * N + j] * extent[i] * extent[j];
+                    return std::min(most, local);
                 };
                 bool collides = false;
                 for (int k = 0; k < s.sphereCount; ++k)
@@ -273,6 +298,7 @@ namespace ompl_infeas::proof
             const CertificationModel &model_;
             const CertificationOptions &options_;
             std::vector<double> unitSpeed_;  // per sphere, per joint: centre speed per unit-cube step
+            double travel_[N];  // prismatic travel bounds, as for unitSpeed_
         };
 
         template <int N>

@@ -40,6 +40,10 @@ namespace ompl_infeas::proof
         std::size_t maxPiecesPerFacet{256};
         /// Failed facets (free or uncertified) after which certification stops (0: examine all).
         std::size_t maxFailures{0};
+        /// Also bound the spheres' motion from each witness by their speeds there
+        /// (scene/sphere_local_speed.h), taking the smaller of that and the
+        /// configuration-independent bound: fewer bisections where the chain is folded.
+        bool localBounds{true};
         /// Witness margin (world units) kept beyond the Lipschitz bound, for rounding.
         double slack{1e-9};
         /// Worker threads (0 = all).

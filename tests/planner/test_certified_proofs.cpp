@@ -18,6 +18,7 @@
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
+#include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "test_time.h"
 
@@ -87,6 +88,84 @@ TEST_CASE("sphere speed bounds hold for random configuration pairs of every robo
             }
         }
         CHECK(tightest > 0.3);
+    }
+}
+
+TEST_CASE("local sphere speed bounds hold for random motions of every robot, and are tighter near w",
+          "[proof][certified]")
+{
+    for (const char *file : {"point2d_enclosed_goal.yaml", "planar3_post.yaml", "ur5_6dof_key.yaml",
+                             "packbot_5dof_key.yaml", "lwa4d_6dof_key.yaml"})
+    {
+        INFO(file);
+        const scene::Scene s = scene::loadScene(kScenes + "/" + file);
+        const int n = s.dimension();
+        std::vector<double> travel(n);
+        for (int i = 0; i < n; ++i)
+            travel[i] = std::max(std::abs(s.robot.lower[i]), std::abs(s.robot.upper[i]));
+        const scene::SceneView<double> view = s.view();
+        std::vector<std::vector<double>> global(s.robot.spheres.size(), std::vector<double>(n));
+        for (int k = 0; k < view.sphereCount; ++k)
+            scene::sphereSpeedBounds(view, k, travel.data(), n, global[k].data());
+        std::mt19937 rng(11);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        double localSum = 0.0, globalSum = 0.0, tightest = 0.0;
+        for (int trial = 0; trial < 3000; ++trial)
+        {
+            std::vector<double> w(n), q(n);
+            const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01;
+            for (int i = 0; i < n; ++i)
+            {
+                const double width = s.robot.upper[i] - s.robot.lower[i];
+                w[i] = s.robot.lower[i] + unit(rng) * width;
+                q[i] = std::clamp(w[i] + step * (unit(rng) - 0.5) * width, s.robot.lower[i], s.robot.upper[i]);
+            }
+            scene::RigidTransform<double> poses[scene::kMaxLinks];
+            scene::forwardKinematics(view, w.data(), poses);
+            const std::vector<double> a = sphereCentres(s, w.data()), b = sphereCentres(s, q.data());
+            scene::RigidTransform<double> posesAtQ[scene::kMaxLinks];
+            scene::forwardKinematics(view, q.data(), posesAtQ);
+            std::vector<double> first(n), second(static_cast<std::size_t>(n) * n), firstAtQ(n), secondAtQ(second);
+            for (int k = 0; k < view.sphereCount; ++k)
+            {
+                scene::sphereLocalSpeeds(view, poses, k, travel.data(), n, first.data(), second.data());
+                // The lemma the bound integrates: a speed changes at most by second's terms.
+                scene::sphereLocalSpeeds(view, posesAtQ, k, travel.data(), n, firstAtQ.data(), secondAtQ.data());
+                for (int i = 0; i < n; ++i)
+                {
+                    double change = 0.0;
+                    for (int j = 0; j < n; ++j)
+                        change += second[static_cast<std::size_t>(i) * n + j] * std::abs(q[j] - w[j]);
+                    REQUIRE(std::abs(firstAtQ[i] - first[i]) <= change + 1e-12);
+                }
+                double local = 0.0, bound = 0.0;
+                for (int i = 0; i < n; ++i)
+                {
+                    const double di = std::abs(q[i] - w[i]);
+                    local += first[i] * di;
+                    bound += global[k][i] * di;
+                    for (int j = 0; j < n; ++j)
+                        local += 0.5 * second[static_cast<std::size_t>(i) * n + j] * di * std::abs(q[j] - w[j]);
+                    CHECK(first[i] <= global[k][i] + 1e-12);  // a speed at w never exceeds the bound
+                }
+                const double moved = std::hypot(a[3 * k] - b[3 * k], a[3 * k + 1] - b[3 * k + 1], a[3 * k + 2] - b[3 * k + 2]);
+                REQUIRE(moved <= local + 1e-12);
+                if (local > 1e-9)  // a sphere on an axis moves by rounding only
+                    tightest = std::max(tightest, moved / local);
+                if (step == 0.01)
+                {
+                    localSum += local;
+                    globalSum += bound;
+                }
+            }
+        }
+        CHECK(tightest > 0.5);
+        // The point robot's spheres move at unit speed either way; every arm gains near w
+        // (2026-12-17: 0.82 of the global bound for the planar arm, 0.50-0.57 for the others).
+        if (std::string(file) != "point2d_enclosed_goal.yaml")
+            CHECK(localSum < 0.9 * globalSum);
+        else
+            CHECK(localSum <= globalSum * (1.0 + 1e-12));
     }
 }
 
