@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "ompl_infeas/scene/kinematic_chain.h"
+#include "ompl_infeas/scene/sphere_speed.h"
 
 namespace ompl_infeas::scene
 {
@@ -36,59 +37,46 @@ namespace ompl_infeas::scene
             for (int j = 0; j < dimension; ++j)
                 second[i * dimension + j] = 0;
         }
-        const RobotSphere<Real> &sp = s.spheres[sphere];
         Real c[3];
         sphereCentre(s, poses, sphere, c);
         // below[j]: the configuration-independent speed bound of variable j over the joints
-        // passed so far, all below the current link on the chain. At most 64 links, so a fixed
-        // array of the variables seen is enough; the dimension is at most kMaxLinks too.
+        // passed so far, all below the current link on the chain (the terms of
+        // sphereSpeedBounds). The configuration has at most kMaxLinks variables that move.
         Real below[kMaxLinks];
         for (int j = 0; j < dimension && j < kMaxLinks; ++j)
             below[j] = 0;
-        Real reach = sqrt(sp.centre[0] * sp.centre[0] + sp.centre[1] * sp.centre[1] + sp.centre[2] * sp.centre[2]);
-        for (int l = sp.link; l >= 0; l = s.links[l].parent)
+        Real reach = sphereOffset(s, sphere);
+        for (int l = s.spheres[sphere].link; l >= 0; l = s.links[l].parent)
         {
             const ChainLink<Real> &link = s.links[l];
-            Real shift = 0;
-            if (link.type != kFixedJoint)
+            const int i = link.variable;
+            if (jointIsVariable(link, dimension) && i < kMaxLinks)
             {
-                const Real axisLength = sqrt(link.axis[0] * link.axis[0] + link.axis[1] * link.axis[1] +
-                                             link.axis[2] * link.axis[2]);
-                const int i = link.variable;
-                if (i >= 0 && i < dimension && i < kMaxLinks)
+                if (link.type == kRevolute)
                 {
-                    if (link.type == kRevolute)
+                    // The world axis through the joint frame's origin (the joint's own rotation
+                    // keeps its axis); axes are unit (the loader makes them so).
+                    const RigidTransform<Real> &T = poses[l];
+                    Real a[3], p[3];
+                    for (int r = 0; r < 3; ++r)
                     {
-                        // The world axis through the joint frame's origin (the joint's own
-                        // rotation keeps its axis).
-                        const RigidTransform<Real> &T = poses[l];
-                        Real a[3], p[3];
-                        for (int r = 0; r < 3; ++r)
-                        {
-                            a[r] = (T.r[3 * r] * link.axis[0] + T.r[3 * r + 1] * link.axis[1] +
-                                    T.r[3 * r + 2] * link.axis[2]) /
-                                   axisLength;
-                            p[r] = c[r] - T.t[r];
-                        }
-                        const Real along = p[0] * a[0] + p[1] * a[1] + p[2] * a[2];
-                        const Real x = p[0] - along * a[0], y = p[1] - along * a[1], z = p[2] - along * a[2];
-                        first[i] += sqrt(x * x + y * y + z * z);  // axes are unit (the loader makes them so)
-                        for (int j = 0; j < dimension; ++j)
-                            second[i * dimension + j] += below[j];
-                        below[i] += reach;
+                        a[r] = T.r[3 * r] * link.axis[0] + T.r[3 * r + 1] * link.axis[1] + T.r[3 * r + 2] * link.axis[2];
+                        p[r] = c[r] - T.t[r];
                     }
-                    else
-                    {
-                        first[i] += axisLength;
-                        below[i] += axisLength;
-                        shift = travel[i] * axisLength;
-                    }
+                    const Real along = p[0] * a[0] + p[1] * a[1] + p[2] * a[2];
+                    const Real x = p[0] - along * a[0], y = p[1] - along * a[1], z = p[2] - along * a[2];
+                    first[i] += sqrt(x * x + y * y + z * z);
+                    for (int j = 0; j < dimension; ++j)
+                        second[i * dimension + j] += below[j];
+                    below[i] += reach;
                 }
-                else if (link.type == kPrismatic)
-                    shift = fabs(link.fixedValue) * axisLength;
+                else
+                {
+                    first[i] += jointAxisLength(link);
+                    below[i] += jointAxisLength(link);
+                }
             }
-            const Real *t = link.origin.t;
-            reach += shift + sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+            reach += linkReach(link, travel, dimension);
         }
     }
 }  // namespace ompl_infeas::scene

@@ -12,6 +12,42 @@
 
 namespace ompl_infeas::scene
 {
+    /// \brief The length of a joint's axis (1 for the loader's revolute and prismatic axes).
+    template <class Real>
+    OMPL_INFEAS_HD inline Real jointAxisLength(const ChainLink<Real> &link)
+    {
+        return sqrt(link.axis[0] * link.axis[0] + link.axis[1] * link.axis[1] + link.axis[2] * link.axis[2]);
+    }
+
+    /// \brief Does the configuration's variable drive this (non-fixed) joint?
+    template <class Real>
+    OMPL_INFEAS_HD inline bool jointIsVariable(const ChainLink<Real> &link, int dimension)
+    {
+        return link.type != kFixedJoint && link.variable >= 0 && link.variable < dimension;
+    }
+
+    /// \brief A bound on how much farther a point can be from the parent frame's origin than
+    /// from this link's frame origin: the joint origin's offset plus a prismatic joint's
+    /// translation (its travel, or its fixed value).
+    template <class Real>
+    OMPL_INFEAS_HD inline Real linkReach(const ChainLink<Real> &link, const Real *travel, int dimension)
+    {
+        Real shift = 0;
+        if (link.type == kPrismatic)
+            shift = (jointIsVariable(link, dimension) ? travel[link.variable] : fabs(link.fixedValue)) *
+                    jointAxisLength(link);
+        const Real *t = link.origin.t;
+        return shift + sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+    }
+
+    /// \brief The distance of sphere \e sphere's centre from its link frame's origin.
+    template <class Real>
+    OMPL_INFEAS_HD inline Real sphereOffset(const SceneView<Real> &s, int sphere)
+    {
+        const Real *c = s.spheres[sphere].centre;
+        return sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    }
+
     /// \brief speed[i] (i < dimension) = a bound on |d c / d q_i| over all configurations whose
     /// prismatic joints stay within \e travel (travel[i] >= max |q_i|; fixed joints use their
     /// fixed value), where c is the world centre of sphere \e sphere: |c(q) - c(q')| <=
@@ -28,27 +64,13 @@ namespace ompl_infeas::scene
     {
         for (int i = 0; i < dimension; ++i)
             speed[i] = 0;
-        const RobotSphere<Real> &sp = s.spheres[sphere];
-        Real reach = sqrt(sp.centre[0] * sp.centre[0] + sp.centre[1] * sp.centre[1] + sp.centre[2] * sp.centre[2]);
-        for (int l = sp.link; l >= 0; l = s.links[l].parent)
+        Real reach = sphereOffset(s, sphere);
+        for (int l = s.spheres[sphere].link; l >= 0; l = s.links[l].parent)
         {
             const ChainLink<Real> &link = s.links[l];
-            Real shift = 0;  // the joint's own translation, for a prismatic joint
-            if (link.type != kFixedJoint)
-            {
-                const Real axisLength = sqrt(link.axis[0] * link.axis[0] + link.axis[1] * link.axis[1] +
-                                             link.axis[2] * link.axis[2]);
-                if (link.variable >= 0 && link.variable < dimension)
-                {
-                    speed[link.variable] += link.type == kRevolute ? reach : axisLength;  // axes are unit
-                    if (link.type == kPrismatic)
-                        shift = travel[link.variable] * axisLength;
-                }
-                else if (link.type == kPrismatic)
-                    shift = fabs(link.fixedValue) * axisLength;
-            }
-            const Real *t = link.origin.t;
-            reach += shift + sqrt(t[0] * t[0] + t[1] * t[1] + t[2] * t[2]);
+            if (jointIsVariable(link, dimension))
+                speed[link.variable] += link.type == kRevolute ? reach : jointAxisLength(link);  // axes are unit
+            reach += linkReach(link, travel, dimension);
         }
     }
 }  // namespace ompl_infeas::scene

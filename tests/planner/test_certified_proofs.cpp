@@ -45,23 +45,40 @@ namespace
             scene::sphereCentre(view, poses, k, out.data() + 3 * k);
         return out;
     }
+    const char *const kRobotScenes[] = {"point2d_enclosed_goal.yaml", "planar3_post.yaml", "ur5_6dof_key.yaml",
+                                        "packbot_5dof_key.yaml", "lwa4d_6dof_key.yaml"};
+
+    // A scene's robot with its prismatic travel (the joint limits) and the configuration-
+    // independent speed bounds of every sphere.
+    struct SpeedBounds
+    {
+        explicit SpeedBounds(const char *file) : scene(scene::loadScene(kScenes + "/" + file))
+        {
+            const int n = scene.dimension();
+            travel.resize(n);
+            for (int i = 0; i < n; ++i)
+                travel[i] = std::max(std::abs(scene.robot.lower[i]), std::abs(scene.robot.upper[i]));
+            const scene::SceneView<double> view = scene.view();
+            global.assign(scene.robot.spheres.size(), std::vector<double>(n));
+            for (int k = 0; k < view.sphereCount; ++k)
+                scene::sphereSpeedBounds(view, k, travel.data(), n, global[k].data());
+        }
+        scene::Scene scene;
+        std::vector<double> travel;
+        std::vector<std::vector<double>> global;
+    };
 }  // namespace
 
 TEST_CASE("sphere speed bounds hold for random configuration pairs of every robot", "[proof][certified]")
 {
-    for (const char *file : {"point2d_enclosed_goal.yaml", "planar3_post.yaml", "ur5_6dof_key.yaml",
-                             "packbot_5dof_key.yaml", "lwa4d_6dof_key.yaml"})
+    for (const char *file : kRobotScenes)
     {
         INFO(file);
-        const scene::Scene s = scene::loadScene(kScenes + "/" + file);
+        const SpeedBounds bounds(file);
+        const scene::Scene &s = bounds.scene;
         const int n = s.dimension();
-        std::vector<double> travel(n);
-        for (int i = 0; i < n; ++i)
-            travel[i] = std::max(std::abs(s.robot.lower[i]), std::abs(s.robot.upper[i]));
         const scene::SceneView<double> view = s.view();
-        std::vector<std::vector<double>> speeds(s.robot.spheres.size(), std::vector<double>(n));
-        for (int k = 0; k < view.sphereCount; ++k)
-            scene::sphereSpeedBounds(view, k, travel.data(), n, speeds[k].data());
+        const std::vector<std::vector<double>> &speeds = bounds.global;
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         double tightest = 0.0;  // the largest ratio of a move to its bound: the bound is not vacuous
@@ -94,19 +111,15 @@ TEST_CASE("sphere speed bounds hold for random configuration pairs of every robo
 TEST_CASE("local sphere speed bounds hold for random motions of every robot, and are tighter near w",
           "[proof][certified]")
 {
-    for (const char *file : {"point2d_enclosed_goal.yaml", "planar3_post.yaml", "ur5_6dof_key.yaml",
-                             "packbot_5dof_key.yaml", "lwa4d_6dof_key.yaml"})
+    for (const char *file : kRobotScenes)
     {
         INFO(file);
-        const scene::Scene s = scene::loadScene(kScenes + "/" + file);
+        const SpeedBounds bounds(file);
+        const scene::Scene &s = bounds.scene;
         const int n = s.dimension();
-        std::vector<double> travel(n);
-        for (int i = 0; i < n; ++i)
-            travel[i] = std::max(std::abs(s.robot.lower[i]), std::abs(s.robot.upper[i]));
         const scene::SceneView<double> view = s.view();
-        std::vector<std::vector<double>> global(s.robot.spheres.size(), std::vector<double>(n));
-        for (int k = 0; k < view.sphereCount; ++k)
-            scene::sphereSpeedBounds(view, k, travel.data(), n, global[k].data());
+        const std::vector<double> &travel = bounds.travel;
+        const std::vector<std::vector<double>> &global = bounds.global;
         std::mt19937 rng(11);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
         double localSum = 0.0, globalSum = 0.0, tightest = 0.0;
