@@ -20,6 +20,7 @@
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
+#include "temporary_file.h"
 #include "test_time.h"
 
 using namespace ompl_infeas;
@@ -269,7 +270,7 @@ TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified
     CHECK(v.level == "certified");
     CHECK(v.facetsCertified == v.facets);
 
-    const std::string file = "certified_tests_proof.bin";
+    const std::string file = test_support::temporaryFile("certified_tests_proof.bin");
     proof::saveProof(*p, file);
     const proof::InfeasibilityProof loaded = proof::loadProof(file);
     CHECK(loaded.level == "certified");

@@ -18,6 +18,7 @@
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
+#include "temporary_file.h"
 #include "test_time.h"
 
 using namespace ompl_infeas;
@@ -369,7 +370,7 @@ TEST_CASE("verifyProof rejects tampered proofs; proof files round-trip and detec
         REQUIRE(coxeter::packEdgeKey<2>(coxeter::Edge<2>{coxeter::Vertex<2>{{most, most}}, 1}, edge.edges.back()));
         CHECK_THAT(reasons(edge), Catch::Matchers::ContainsSubstring("lattice coordinates are at the edge key's limits"));
     }
-    const std::string file = "planner_tests_proof.bin";
+    const std::string file = test_support::temporaryFile("planner_tests_proof.bin");
     proof::saveProof(*run.proof, file);
     const proof::InfeasibilityProof loaded = proof::loadProof(file);
     CHECK(loaded.edges == run.proof->edges);

@@ -16,6 +16,7 @@
 #include "ompl_infeas/render/picture.h"
 #include "ompl_infeas/render/viewer_html.h"
 #include "ompl_infeas/render/zero_set.h"
+#include "temporary_file.h"
 
 using namespace ompl_infeas;
 using Catch::Matchers::ContainsSubstring;
@@ -57,7 +58,7 @@ namespace
 
     std::string temporary(const std::string &name)
     {
-        return (std::filesystem::temp_directory_path() / ("ompl_infeas_render_" + name)).string();
+        return test_support::temporaryFile("render_" + name);
     }
 }  // namespace
 
