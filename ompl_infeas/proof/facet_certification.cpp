@@ -185,36 +185,40 @@ namespace ompl_infeas::proof
                 const Eigen::VectorXd q = proof_.toConfiguration(w);
                 scene::RigidTransform<double> poses[scene::kMaxLinks];
                 scene::forwardKinematics(s, q.data(), poses);
-                // The piece's extent from w in each joint, in joint units (|q_i - w_i| is convex,
-                // so its maximum over the piece is at a vertex).
+                // Each vertex's distance from w per joint (unit cube), and the piece's extent from w
+                // in each joint, in joint units (|q_i - w_i| is convex, so its maximum over the
+                // piece is at a vertex). Shared by every sphere's bound below.
+                double apart[(N + 1) * (N + 1)][N];
                 double extent[N] = {};
                 for (int v = 0; v < count; ++v)
                     for (int i = 0; i < N; ++i)
-                        extent[i] = std::max(extent[i], std::abs(points[v][i] - w[i]) * std::abs(proof_.width(i)));
+                    {
+                        apart[v][i] = std::abs(points[v][i] - w[i]);
+                        extent[i] = std::max(extent[i], apart[v][i] * std::abs(proof_.width(i)));
+                    }
                 auto reach = [&](int k) {  // the most sphere k's centre can move within the piece
                     const double *speed = unitSpeed_.data() + static_cast<std::size_t>(k) * N;
-                    double most = 0.0;
+                    // With local bounds, also the speeds at w: the first-order part is convex in
+                    // the piece's point, so it peaks at a vertex; the second-order part is
+                    // bounded by the extents.
+                    double first[N], second[N * N];
+                    if (options_.localBounds)
+                        scene::sphereLocalSpeeds(s, poses, k, travel_, N, first, second);
+                    double most = 0.0, local = 0.0;
                     for (int v = 0; v < count; ++v)
                     {
-                        double d = 0.0;
+                        double d = 0.0, dl = 0.0;
                         for (int i = 0; i < N; ++i)
-                            d += speed[i] * std::abs(points[v][i] - w[i]);
+                        {
+                            d += speed[i] * apart[v][i];
+                            if (options_.localBounds)
+                                dl += first[i] * apart[v][i] * std::abs(proof_.width(i));
+                        }
                         most = std::max(most, d);
+                        local = std::max(local, dl);
                     }
                     if (!options_.localBounds)
                         return most;
-                    // The speeds at w: the first-order part is convex in the piece's point, so
-                    // it peaks at a vertex; the second-order part is bounded by the extents.
-                    double first[N], second[N * N];
-                    scene::sphereLocalSpeeds(s, poses, k, travel_, N, first, second);
-                    double local = 0.0;
-                    for (int v = 0; v < count; ++v)
-                    {
-                        double d = 0.0;
-                        for (int i = 0; i < N; ++i)
-                            d += first[i] * std::abs(points[v][i] - w[i]) * std::abs(proof_.width(i));
-                        local = std::max(local, d);
-                    }
                     for (int i = 0; i < N; ++i)
                         for (int j = 0; j < N; ++j)
                             local += 0.5 * second[i * N + j] * extent[i] * extent[j];
