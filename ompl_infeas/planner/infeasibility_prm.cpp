@@ -127,6 +127,8 @@ namespace ompl_infeas
                              "0.:64.:1000000.");
         declareParam<double>("refine_tolerance", this, &InfeasibilityPRM::setRefineTolerance,
                              &InfeasibilityPRM::getRefineTolerance, "0.:1e-9:1.");
+        declareParam<std::string>("inner_class", this, &InfeasibilityPRM::setInnerClass,
+                                  &InfeasibilityPRM::getInnerClass);
         declareParam<int>("inner_samples", this, &InfeasibilityPRM::setInnerSamples,
                           &InfeasibilityPRM::getInnerSamples, "0:100:100000");
         declareParam<int>("free_point_samples", this, &InfeasibilityPRM::setFreePointSamples,
@@ -370,15 +372,15 @@ namespace ompl_infeas
         prm_->components(startSide, goalSide, rest);
         if (innerSamples_ > 0 && !ptc())
         {
-            // The smaller component may be a pocket PRM's uniform samples rarely hit: sample
-            // around it, so that the inner class covers it before the SVM wraps it.
+            // The component with fewer milestones may be a pocket PRM's uniform samples rarely
+            // hit: sample around it, whichever class it then trains as (inner_class).
             const auto t0 = Clock::now();
             learning::PocketSampling sampling;
             sampling.count = static_cast<std::size_t>(innerSamples_);
             sampling.seed = rng_.uniformInt(0, std::numeric_limits<int>::max());
-            const bool startInner = learning::startIsInner(startSide, goalSide, cycle.lower, cycle.width);
+            const bool nearStart = startSide.size() <= goalSide.size();
             const auto near =
-                learning::samplesNearClass(startInner ? startSide : goalSide, cycle.lower, cycle.width, sampling);
+                learning::samplesNearClass(nearStart ? startSide : goalSide, cycle.lower, cycle.width, sampling);
             addSamples(near, cycle, ptc);
             startSide.clear();
             goalSide.clear();
@@ -387,7 +389,7 @@ namespace ompl_infeas
             timeRoadmap_ += since(t0);
         }
         stage_ = "learn";
-        const bool innerIsStart = learning::startIsInner(startSide, goalSide, cycle.lower, cycle.width);
+        const bool innerIsStart = learning::startIsInner(innerClass_, startSide, goalSide, cycle.lower, cycle.width);
         std::vector<std::vector<double>> &inner = innerIsStart ? startSide : goalSide;
         std::vector<std::vector<double>> &outer = rest;
         innerSide_ = innerIsStart ? "start" : "goal";
@@ -1109,6 +1111,17 @@ namespace ompl_infeas
     std::string InfeasibilityPRM::getBackend() const
     {
         return backend_;
+    }
+    void InfeasibilityPRM::setInnerClass(const std::string &rule)
+    {
+        const std::optional<learning::InnerClassRule> parsed = learning::innerClassRule(rule);
+        if (!parsed)
+            throw ompl::Exception(getName(), "inner_class '" + rule + "': expected fewer, spread, start or goal");
+        innerClass_ = *parsed;
+    }
+    std::string InfeasibilityPRM::getInnerClass() const
+    {
+        return learning::innerClassRuleName(innerClass_);
     }
     void InfeasibilityPRM::setCollidingLabels(const std::string &labels)
     {

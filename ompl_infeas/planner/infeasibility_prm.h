@@ -13,6 +13,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/learning/inner_side.h"
 #include "ompl_infeas/planner/milestone_placement.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
 
@@ -33,28 +34,14 @@ namespace ompl_infeas
         class DeviceCollisionChecker;
     }  // namespace cuda
 
-    /// \brief A PRM that either finds a path or proves that none exists.
-    ///
-    /// Each solve cycle grows OMPL's PRM for a slice of time (a path ends the solve), learns an
-    /// RBF-SVM manifold separating the free samples of the start's or the goal's roadmap
-    /// component (the one whose milestones spread less) from every other sample (colliding ones included), samples seeds
-    /// on it, traces it by batch triangulation on a Coxeter triangulation of the joint-limit cube,
-    /// and checks every intersection point. Free points go back into the roadmap; when none is
-    /// free, the traced surface is closed and it separates start from goal (odd crossing
-    /// count), the planner verifies the proof independently and returns
-    /// PlannerStatus::INFEASIBLE, with the proof in getProof().
-    ///
-    /// Works on any RealVectorStateSpace with bounds and any thread-safe StateValidityChecker;
-    /// a goal must be a single state (GoalState) for a proof. Parameters (settable by name):
-    /// lambda, subdivision, svm_gamma, svm_c, seeds_per_cycle, roadmap_slice, backend,
-    /// memory_cap_mb, refine_tolerance, threads.
     /// \brief What one solve cycle did (for progress output); times are totals so far, seconds.
     struct CycleReport
     {
         int cycle{0};
         std::size_t milestones{0}, invalidSamples{0}, supportVectors{0}, tracedEdges{0}, freePoints{0};
         /// \brief The inner class of the last training: "start" or "goal" (the roadmap component
-        /// that spreads less, learning/inner_side.h; empty before the first training), and its milestones (before thinning).
+        /// inner_class chose; empty before the first training), and its milestones (before
+        /// thinning).
         std::string innerSide;
         std::size_t innerMilestones{0};
         /// \brief Where this cycle's free manifold points joined the roadmap (all zero without any).
@@ -69,6 +56,23 @@ namespace ompl_infeas
         std::string outcome;
     };
 
+    /// \brief A PRM that either finds a path or proves that none exists.
+    ///
+    /// Each solve cycle grows OMPL's PRM for a slice of time (a path ends the solve), learns an
+    /// RBF-SVM manifold separating the free samples of the start's or the goal's roadmap
+    /// component (inner_class chooses which) from every other sample (colliding ones included),
+    /// samples seeds on it, traces it by batch triangulation on a Coxeter triangulation of the
+    /// joint-limit cube, and checks every intersection point. Free points go back into the
+    /// roadmap; when none is
+    /// free, the traced surface is closed and it separates start from goal (odd crossing
+    /// count), the planner verifies the proof independently and returns
+    /// PlannerStatus::INFEASIBLE, with the proof in getProof().
+    ///
+    /// Works on any RealVectorStateSpace with bounds and any thread-safe StateValidityChecker;
+    /// a goal must be a single state (GoalState) for a proof. Parameters (settable by name):
+    /// lambda, subdivision, svm_gamma, svm_c, seeds_per_cycle, roadmap_slice, backend,
+    /// memory_cap_mb, refine_tolerance, threads, and the rest declared in the constructor
+    /// (docs/planner.md lists them all).
     class InfeasibilityPRM : public ompl::base::Planner
     {
     public:
@@ -129,6 +133,12 @@ namespace ompl_infeas
         /// the default: docs/planner.md. Setting it affects the next cycle.
         void setCollidingLabels(const std::string &labels);
         std::string getCollidingLabels() const;
+        /// \brief Which of the start's and the goal's roadmap components trains as the inner
+        /// class (label +1), each cycle: "fewer" (the one with fewer milestones, the default),
+        /// "spread" (the one whose milestones spread less in the unit cube), "start" or "goal".
+        /// Why fewer is the default: docs/planner.md. Setting it affects the next cycle.
+        void setInnerClass(const std::string &rule);
+        std::string getInnerClass() const;
         /// \brief The intersecting edges one trace may have: pilot traces at coarser scales predict
         /// the count at lambda (set or automatic), and lambda is coarsened to stay within it
         /// (0: trace at lambda whatever the count; default 2,000,000, a few seconds of a cycle
@@ -141,8 +151,9 @@ namespace ompl_infeas
         /// \brief Refine intersection points along their edges to |M| <= tolerance (0: off).
         void setRefineTolerance(double tolerance);
         double getRefineTolerance() const;
-        /// \brief Configurations drawn per cycle near the inner one of the start's and the goal's
-        /// components, checked, and added to the roadmap when free (0: off).
+        /// \brief Configurations drawn per cycle near the one of the start's and the goal's
+        /// components with fewer milestones (whichever inner_class trains as inner), checked,
+        /// and added to the roadmap when free (0: off).
         void setInnerSamples(int count);
         int getInnerSamples() const;
         /// \brief Configurations drawn around each free point a trace finds (at most 2,000 a
@@ -230,6 +241,7 @@ namespace ompl_infeas
         double roadmapSlice_{0.25};
         std::string backend_{"auto"};
         std::string collidingLabels_{"outer"};
+        learning::InnerClassRule innerClass_{learning::InnerClassRule::Fewer};
         double memoryCapMb_{0.0};
         double edgeBudget_{2e6};
         double refineTolerance_{0.0};

@@ -334,8 +334,9 @@ TEST_CASE("the gap quantile measures the band between the free classes where it 
     CHECK(std::isinf(noOuter.gapQuantile(0.25)));
 }
 
-TEST_CASE("the inner side is the component that spreads less, however many milestones it has", "[learning]")
+TEST_CASE("each inner-class rule picks its component: fewer milestones, less spread, or fixed", "[learning]")
 {
+    using learning::InnerClassRule;
     const Eigen::VectorXd lower = Eigen::VectorXd::Constant(3, -2.0), width = Eigen::VectorXd::Constant(3, 4.0);
     std::mt19937_64 rng(5);
     std::uniform_real_distribution<double> anywhere(-2.0, 2.0), pocket(0.9, 1.1);
@@ -352,11 +353,36 @@ TEST_CASE("the inner side is the component that spreads less, however many miles
     CHECK(learning::unitSpread({{1.0, 1.0, 1.0}}, lower, width) == 0.0);
     CHECK(learning::unitSpread({}, lower, width) == 0.0);
 
-    CHECK_FALSE(learning::startIsInner(wide, crowded, lower, width));
-    CHECK(learning::startIsInner(crowded, wide, lower, width));
+    // Spread: the crowded pocket is inner, whichever side it is on.
+    CHECK_FALSE(learning::startIsInner(InnerClassRule::Spread, wide, crowded, lower, width));
+    CHECK(learning::startIsInner(InnerClassRule::Spread, crowded, wide, lower, width));
     // A lone goal (spread 0) is inner against any component that has spread at all.
-    CHECK_FALSE(learning::startIsInner(wide, {{1.0, 1.0, 1.0}}, lower, width));
+    CHECK_FALSE(learning::startIsInner(InnerClassRule::Spread, wide, {{1.0, 1.0, 1.0}}, lower, width));
     // Equal spreads: the fewer milestones, then the start.
-    CHECK(learning::startIsInner({{0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}}, lower, width));
-    CHECK_FALSE(learning::startIsInner({{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}}, lower, width));
+    CHECK(learning::startIsInner(InnerClassRule::Spread, {{0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}}, lower, width));
+    CHECK_FALSE(learning::startIsInner(InnerClassRule::Spread, {{0.0, 0.0, 0.0}, {0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}},
+                                       lower, width));
+
+    // Fewer: the count alone, ties to the start.
+    CHECK(learning::startIsInner(InnerClassRule::Fewer, wide, crowded, lower, width));
+    CHECK_FALSE(learning::startIsInner(InnerClassRule::Fewer, crowded, wide, lower, width));
+    CHECK(learning::startIsInner(InnerClassRule::Fewer, {{0.0, 0.0, 0.0}}, {{1.0, 1.0, 1.0}}, lower, width));
+
+    // Start and goal: fixed, whatever the components.
+    for (const auto *pair : {&wide, &crowded})
+    {
+        const auto &other = pair == &wide ? crowded : wide;
+        CHECK(learning::startIsInner(InnerClassRule::Start, *pair, other, lower, width));
+        CHECK_FALSE(learning::startIsInner(InnerClassRule::Goal, *pair, other, lower, width));
+    }
+
+    // Names round-trip; anything else is no rule.
+    for (const char *name : {"fewer", "spread", "start", "goal"})
+    {
+        const auto rule = learning::innerClassRule(name);
+        REQUIRE(rule);
+        CHECK(learning::innerClassRuleName(*rule) == name);
+    }
+    CHECK_FALSE(learning::innerClassRule("smaller"));
+    CHECK_FALSE(learning::innerClassRule(""));
 }

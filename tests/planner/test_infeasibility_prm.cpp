@@ -120,6 +120,50 @@ TEST_CASE("colliding_labels is settable by name and rejects other values", "[pla
     CHECK(planner->getCollidingLabels() == "outer");
 }
 
+TEST_CASE("inner_class names the component that trains as inner, and the proof says which", "[planner]")
+{
+    for (const std::string side : {"start", "goal"})
+    {
+        DYNAMIC_SECTION("inner_class=" << side)
+        {
+            ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+            ompl::RNG::setSeed(1);
+            auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+            auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+            REQUIRE(planner->params().setParam("inner_class", side));
+            CHECK(planner->getInnerClass() == side);
+            std::size_t trained = 0, otherSide = 0;
+            planner->setCycleCallback([&](const CycleReport &r) {
+                if (r.innerSide.empty())
+                    return;
+                ++trained;
+                otherSide += r.innerSide == side ? 0 : 1;
+            });
+            setup->setPlanner(planner);
+            // The goal's enclosure is proven with the goal inner; with the start inner (the
+            // whole outside, thinned to svm_inner_rows) no proof came in 120 s (docs/planner.md,
+            // "Which component is inner"), so that run only checks the side for a few cycles.
+            const ob::PlannerStatus status = setup->solve(side == "goal" ? test_support::proofSeconds(60.0) : 3.0);
+            CHECK(trained > 0);
+            CHECK(otherSide == 0);
+            if (side == "goal")
+            {
+                REQUIRE(status == ob::PlannerStatus::INFEASIBLE);
+                REQUIRE(planner->getProof());
+                CHECK(planner->getProof()->innerSide == side);
+                CHECK(proof::verifyProof(*planner->getProof(), validity(setup)).valid);
+            }
+        }
+    }
+    auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    CHECK(planner->getInnerClass() == "fewer");
+    CHECK_THROWS_WITH(planner->setInnerClass("smaller"),
+                      Catch::Matchers::ContainsSubstring("expected fewer, spread, start or goal"));
+    CHECK_THROWS(planner->params().setParam("inner_class", "both"));
+    CHECK(planner->getInnerClass() == "fewer");
+}
+
 TEST_CASE("the learning parameters are settable by name and reject bad values", "[planner]")
 {
     auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
