@@ -32,7 +32,7 @@ namespace ompl_infeas::learning
                       const Eigen::VectorXd &width);
 
     /// \brief Whether the start's roadmap component, not the goal's, is the inner class under
-    /// a rule (docs/planner.md, "A solve cycle", says why Fewer is the default).
+    /// a rule (docs/planner.md, "Which component is inner", says why Fewer is the default).
     bool startIsInner(InnerClassRule rule, const std::vector<std::vector<double>> &startSide,
                       const std::vector<std::vector<double>> &goalSide, const Eigen::VectorXd &lower,
                       const Eigen::VectorXd &width);
