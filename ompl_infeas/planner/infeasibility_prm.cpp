@@ -378,7 +378,8 @@ namespace ompl_infeas
             learning::PocketSampling sampling;
             sampling.count = static_cast<std::size_t>(innerSamples_);
             sampling.seed = rng_.uniformInt(0, std::numeric_limits<int>::max());
-            const bool nearStart = startSide.size() <= goalSide.size();
+            const bool nearStart = learning::startIsInner(learning::InnerClassRule::Fewer, startSide, goalSide,
+                                                          cycle.lower, cycle.width);
             const auto near =
                 learning::samplesNearClass(nearStart ? startSide : goalSide, cycle.lower, cycle.width, sampling);
             addSamples(near, cycle, ptc);
