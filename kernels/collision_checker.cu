@@ -70,6 +70,7 @@ namespace ompl_infeas::cuda
     struct DeviceCollisionChecker::Impl
     {
         int dimension{0};
+        int device{0};
         scene::SceneView<double> view{};
         detail::DeviceBuffer<scene::ChainLink<double>> links;
         detail::DeviceBuffer<scene::RobotSphere<double>> spheres;
@@ -84,6 +85,7 @@ namespace ompl_infeas::cuda
     {
         detail::selectDevice(device, "DeviceCollisionChecker");
         Impl &d = *impl_;
+        d.device = device;
         d.dimension = scene.dimension();
         d.links = uploaded(scene.robot.links);
         d.spheres = uploaded(scene.robot.spheres);
@@ -98,11 +100,26 @@ namespace ompl_infeas::cuda
         d.view.selfPairs = d.selfPairs.data();
     }
 
-    DeviceCollisionChecker::~DeviceCollisionChecker() = default;
+    DeviceCollisionChecker::~DeviceCollisionChecker()
+    {
+        // The scene's buffers are freed on the device that holds them, whichever is current now.
+        if (impl_ == nullptr)
+            return;
+        try
+        {
+            detail::DeviceScope scope(impl_->device);
+            impl_.reset();
+        }
+        catch (const CudaError &)
+        {
+            impl_.reset();
+        }
+    }
 
     void DeviceCollisionChecker::checkBatch(const double *configurations, std::size_t count, std::uint8_t *collides)
     {
         Impl &d = *impl_;
+        detail::DeviceScope scope(d.device);
         d.kernelMilliseconds = detail::runInBatches(
             configurations, static_cast<std::size_t>(d.dimension), collides, count, d.capacity, kBlock,
             [&d](const double *in, std::size_t items, std::uint8_t *out, int grid) {
@@ -119,6 +136,7 @@ namespace ompl_infeas::cuda
         Impl &d = *impl_;
         if (count == 0)
             return;
+        detail::DeviceScope scope(d.device);
         if (d.dimension > scene::kMaxLinks)
             throw CudaError(1, "DeviceCollisionChecker: " + std::to_string(d.dimension) +
                                    " joints, more than the fused check holds (" + std::to_string(scene::kMaxLinks) + ")");
@@ -138,6 +156,11 @@ namespace ompl_infeas::cuda
     int DeviceCollisionChecker::dimension() const
     {
         return impl_->dimension;
+    }
+
+    int DeviceCollisionChecker::device() const
+    {
+        return impl_->device;
     }
 
     double DeviceCollisionChecker::lastKernelMilliseconds() const

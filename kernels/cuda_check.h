@@ -48,6 +48,34 @@ namespace ompl_infeas::cuda::detail
         OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
     }
 
+    /// Makes an object's device current for the calling thread while the scope lasts, and the
+    /// thread's previous device current again after it. The CUDA runtime keeps the current
+    /// device per host thread: an object made on device d may be called from another thread (a
+    /// multi-GPU share's) or after other objects switched devices, so each public call and each
+    /// destructor of a device object opens one of these on its own device.
+    class DeviceScope
+    {
+    public:
+        explicit DeviceScope(int device)
+        {
+            OMPL_INFEAS_CUDA_CHECK(cudaGetDevice(&previous_));
+            if (device != previous_)
+                OMPL_INFEAS_CUDA_CHECK(cudaSetDevice(device));
+            switched_ = device != previous_;
+        }
+        ~DeviceScope()
+        {
+            if (switched_)
+                (void)cudaSetDevice(previous_);
+        }
+        DeviceScope(const DeviceScope &) = delete;
+        DeviceScope &operator=(const DeviceScope &) = delete;
+
+    private:
+        int previous_{0};
+        bool switched_{false};
+    };
+
     /// The bytes a backend object may hold on the current device: half of the free device
     /// memory (the planner's other device objects and other processes need the rest) on top of
     /// the \e held bytes it has already, and no more than \e cap when cap > 0.

@@ -170,6 +170,7 @@ namespace ompl_infeas::cuda
                                const std::uint8_t *processedOrders, std::size_t processedCount,
                                std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders) = 0;
         int dimension{0};
+        int device{0};
         std::size_t cap{0};
         std::size_t launches{0};
         DeviceCollisionChecker *checker{nullptr};
@@ -507,16 +508,33 @@ namespace ompl_infeas::cuda
             return std::make_unique<SubdividerN<N>>(function, geometry);
         });
         impl_->dimension = n;
+        impl_->device = device;
     }
 
-    DeviceSubdivider::~DeviceSubdivider() = default;
+    DeviceSubdivider::~DeviceSubdivider()
+    {
+        // The buffers are freed on the device that holds them, whichever is current now.
+        if (impl_ == nullptr)
+            return;
+        try
+        {
+            detail::DeviceScope scope(impl_->device);
+            impl_.reset();
+        }
+        catch (const CudaError &)
+        {
+            impl_.reset();
+        }
+    }
 
     void DeviceSubdivider::subdivide(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
                                      tracing::FineCrossingBatch &out)
     {
         out = tracing::FineCrossingBatch{};
-        if (count > 0)
-            impl_->subdivide(bases, orders, count, out);
+        if (count == 0)
+            return;
+        detail::DeviceScope scope(impl_->device);
+        impl_->subdivide(bases, orders, count, out);
     }
 
     void DeviceSubdivider::uncovered(const coxeter::EdgeKey *edges, std::size_t count,
@@ -524,6 +542,7 @@ namespace ompl_infeas::cuda
                                      std::size_t processedCount, std::vector<std::int32_t> &bases,
                                      std::vector<std::uint8_t> &orders)
     {
+        detail::DeviceScope scope(impl_->device);
         impl_->uncovered(edges, count, processedBases, processedOrders, processedCount, bases, orders);
     }
 
@@ -533,6 +552,10 @@ namespace ompl_infeas::cuda
             throw std::invalid_argument("DeviceSubdivider::checkPointsWith: the checker's scene has " +
                                         std::to_string(checker->dimension()) + " joints, the subdivision " +
                                         std::to_string(impl_->dimension) + " dimensions");
+        if (checker != nullptr && checker->device() != impl_->device)
+            throw std::invalid_argument("DeviceSubdivider::checkPointsWith: the checker is on device " +
+                                        std::to_string(checker->device()) + ", the subdivider on device " +
+                                        std::to_string(impl_->device) + "; the fused check needs one device");
         impl_->checker = checker;
         impl_->checkLower.clear();
         impl_->checkWidth.clear();
@@ -546,6 +569,11 @@ namespace ompl_infeas::cuda
     void DeviceSubdivider::setMemoryCap(std::size_t bytes)
     {
         impl_->cap = bytes;
+    }
+
+    int DeviceSubdivider::device() const
+    {
+        return impl_->device;
     }
 
     std::size_t DeviceSubdivider::lastLaunches() const

@@ -37,6 +37,8 @@ namespace ompl_infeas::cuda
                                      const double *width, std::uint8_t *deviceCollides);
 
         int dimension() const;
+        /// \brief The device it holds the scene on; each call makes it current while it lasts.
+        int device() const;
         /// \brief Kernel time of the last checkBatch, from CUDA events, in milliseconds.
         double lastKernelMilliseconds() const;
         /// \brief Configurations per batch now (after any out-of-memory halving).

@@ -25,6 +25,11 @@ namespace ompl_infeas::cuda
     {
         return 0;
     }
+
+    int DeviceCollisionChecker::device() const
+    {
+        return 0;
+    }
     double DeviceCollisionChecker::lastKernelMilliseconds() const
     {
         return 0.0;

@@ -70,6 +70,9 @@ namespace ompl_infeas::cuda
         void checkPointsWith(DeviceCollisionChecker *checker, const double *lower, const double *width);
         /// \brief Device bytes one launch may use at most (0: only the free memory limits it).
         void setMemoryCap(std::size_t bytes);
+        /// \brief The device it runs on. Every call makes it current for the calling thread
+        /// while it lasts, so one object may be called from any thread (one at a time).
+        int device() const;
         /// \brief Launches made by the last subdivide or uncovered call (more than one when split or rerun).
         std::size_t lastLaunches() const;
         /// \brief Kernel time of the last subdivide or uncovered call, from CUDA events, in milliseconds.

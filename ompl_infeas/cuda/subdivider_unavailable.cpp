@@ -29,6 +29,11 @@ namespace ompl_infeas::cuda
     void DeviceSubdivider::setMemoryCap(std::size_t)
     {
     }
+    int DeviceSubdivider::device() const
+    {
+        return 0;
+    }
+
     std::size_t DeviceSubdivider::lastLaunches() const
     {
         return 0;
