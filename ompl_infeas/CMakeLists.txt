@@ -28,6 +28,7 @@ add_library(ompl_infeas
   tracing/batch_triangulation.cpp
   tracing/separation.cpp
   tracing/edge_budget.cpp
+  tracing/subdivision_shares.cpp
   scene/robot_loader.cpp
   scene/scene_loader.cpp
   scene/scene_checker.cpp
@@ -46,6 +47,8 @@ add_library(ompl_infeas
   proof/proof_file.cpp
   proof/facet_certification.cpp
   planner/infeasibility_prm.cpp
+  planner/device_subdivision.cpp
+  cuda/device_list.cpp
   render/canvas.cpp
   render/zero_set.cpp
   render/picture.cpp

@@ -33,6 +33,7 @@ ompl_infeas_add_catch_test(tracing_tests SOURCES
   unit/test_manifold_tracer.cpp
   unit/test_batch_triangulation.cpp
   unit/test_edge_budget.cpp
+  unit/test_subdivision_shares.cpp
   LIBS GUDHI::GUDHI)
 
 # Robots, scenes and collision checking (FCL is the oracle for the primitive tests).
@@ -70,12 +71,12 @@ target_compile_definitions(soak_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_S
 # GPU tests compile in every build; without the backend or a device they report SKIPPED.
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
-    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp
+    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp cuda/test_cuda_shares.cpp
     LIBS ompl_infeas_kernels)
   target_include_directories(cuda_tests PRIVATE "${PROJECT_SOURCE_DIR}/kernels")
 else()
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
-    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp)
+    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp cuda/test_cuda_shares.cpp)
 endif()
 target_compile_definitions(cuda_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 

@@ -27,6 +27,7 @@
 #include "ompl_infeas/learning/seed_sampler.h"
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/collision_memory.h"
+#include "ompl_infeas/planner/device_subdivision.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -121,6 +122,7 @@ namespace ompl_infeas
         declareParam<double>("roadmap_slice", this, &InfeasibilityPRM::setRoadmapSlice,
                              &InfeasibilityPRM::getRoadmapSlice, "0.01:0.05:60.");
         declareParam<std::string>("backend", this, &InfeasibilityPRM::setBackend, &InfeasibilityPRM::getBackend);
+        declareParam<std::string>("devices", this, &InfeasibilityPRM::setDevices, &InfeasibilityPRM::getDevices);
         declareParam<std::string>("colliding_labels", this, &InfeasibilityPRM::setCollidingLabels,
                                   &InfeasibilityPRM::getCollidingLabels);
         declareParam<double>("memory_cap_mb", this, &InfeasibilityPRM::setMemoryCap, &InfeasibilityPRM::getMemoryCap,
@@ -166,6 +168,14 @@ namespace ompl_infeas
         if (backend_ == "cuda" && !cuda::available())
             throw ompl::Exception(getName(), "backend 'cuda': no usable CUDA device (" +
                                                  cuda::queryDevices().whyNone + "); use 'cpu' or 'auto'");
+        try
+        {
+            resolveShareDevices();
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ompl::Exception(getName(), e.what());
+        }
         // A scene's own checker checks many points at once (and on the GPU); any other checker
         // is called point by point on all threads.
         const auto *sceneValidity =
@@ -175,6 +185,7 @@ namespace ompl_infeas
             throw ompl::Exception(getName(), "proof_level 'certified' needs a scene's problem (its sphere model); "
                                              "this validity checker is not a scene's: use 'vertices'");
         deviceChecker_.reset();
+        shareCheckers_.clear();
         attachDevice();
         if (prm_)
             return;
@@ -201,17 +212,50 @@ namespace ompl_infeas
             offsetFraction_(i) = rng.uniformReal(0.0, 1.0);
     }
 
+    void InfeasibilityPRM::resolveShareDevices()
+    {
+        shareDevices_.clear();
+        if (backend_ == "cpu")
+            return;
+        const cuda::DeviceReport report = cuda::queryDevices();
+        if (!report.devices.empty())
+            shareDevices_ = cuda::resolveDeviceList(devices_, static_cast<int>(report.devices.size()));
+    }
+
     void InfeasibilityPRM::attachDevice()
     {
-        // Values at fine vertices on the GPU for any problem, generic checkers included.
-        useDeviceTracing_ = backend_ != "cpu" && cuda::available();
-        if (!useDeviceTracing_ || !sceneChecker_ || deviceCheckerFailed_)
+        // backend and devices may have been set since setup.
+        resolveShareDevices();
+        if (deviceChecker_ && (shareDevices_.empty() || deviceChecker_->device() != shareDevices_[0]))
+        {
             deviceChecker_.reset();
+            shareCheckers_.clear();
+        }
+        // Values at fine vertices on the GPU for any problem, generic checkers included.
+        useDeviceTracing_ = backend_ != "cpu" && !shareDevices_.empty();
+        if (!useDeviceTracing_ || !sceneChecker_ || deviceCheckerFailed_)
+        {
+            deviceChecker_.reset();
+            shareCheckers_.clear();
+        }
         deviceCheckerFailed_ = false;
         if (!useDeviceTracing_ || !sceneChecker_)
             return;
         if (!deviceChecker_)
-            deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene());
+            deviceChecker_ = std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene(), shareDevices_[0]);
+        for (const int device : shareDevices_)
+            if (checkerOn(device) == nullptr)
+                shareCheckers_.push_back(std::make_unique<cuda::DeviceCollisionChecker>(sceneChecker_->scene(), device));
+    }
+
+    cuda::DeviceCollisionChecker *InfeasibilityPRM::checkerOn(int device) const
+    {
+        if (deviceChecker_ && deviceChecker_->device() == device)
+            return deviceChecker_.get();
+        for (const auto &checker : shareCheckers_)
+            if (checker->device() == device)
+                return checker.get();
+        return nullptr;
     }
 
     void InfeasibilityPRM::deviceFailed(const std::exception &error, const char *what)
@@ -315,7 +359,14 @@ namespace ompl_infeas
             if (backend_ == "cuda")
                 return ob::PlannerStatus::ABORT;
             deviceChecker_.reset();
+            shareCheckers_.clear();
             useDeviceTracing_ = false;
+        }
+        catch (const std::invalid_argument &e)
+        {
+            // devices, set since setup, names a device this host lacks.
+            OMPL_ERROR("%s: %s", getName().c_str(), e.what());
+            return ob::PlannerStatus::ABORT;
         }
         while (!ptc())
         {
@@ -506,7 +557,7 @@ namespace ompl_infeas
         {
             try
             {
-                deviceTracer = std::make_unique<cuda::DeviceTracer>(learned.function.view());
+                deviceTracer = std::make_unique<cuda::DeviceTracer>(learned.function.view(), shareDevices_[0]);
                 if (memoryCapMb_ > 0.0)
                     deviceTracer->setMemoryCap(static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
                 tracingOptions.traceWith = [&deviceTracer](const coxeter::CoxeterTriangulation &triangulation,
@@ -604,31 +655,23 @@ namespace ompl_infeas
         // in the same order. A template too large for the device falls back to device values
         // only; a CUDA error ends the GPU's part for this planner and the cycle's trace is
         // redone on the CPU.
-        std::unique_ptr<cuda::DeviceSubdivider> deviceSubdivider;
+        // With several devices (the devices parameter) each takes a share of every batch, with
+        // one device's result (planner/device_subdivision.h).
+        std::unique_ptr<detail::DeviceSubdivision> deviceSubdivision;
         std::unique_ptr<cuda::DeviceRbfEvaluator> deviceFunction;
         if (useDeviceTracing_)
         {
             try
             {
-                deviceSubdivider = std::make_unique<cuda::DeviceSubdivider>(
-                    learned.function.view(), cuda::subdivisionGeometry(fine, subdivision_, unit));
-                if (memoryCapMb_ > 0.0)
-                    deviceSubdivider->setMemoryCap(static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
-                if (deviceChecker_ && !deviceCheckerFailed_)
-                    deviceSubdivider->checkPointsWith(deviceChecker_.get(), cycle.lower.data(), cycle.width.data());
-                batch.batchSize = 4096;  // a device launch wants many simplices; still polled per batch
-                batch.subdivideBatch = [&deviceSubdivider](const std::int32_t *bases, const std::uint8_t *orders,
-                                                           std::size_t count, tracing::FineCrossingBatch &out) {
-                    deviceSubdivider->subdivide(bases, orders, count, out);
-                };
-                batch.uncoveredBatch = [&deviceSubdivider](const coxeter::EdgeKey *edges, std::size_t count,
-                                                           const std::int32_t *processedBases,
-                                                           const std::uint8_t *processedOrders,
-                                                           std::size_t processedCount, std::vector<std::int32_t> &bases,
-                                                           std::vector<std::uint8_t> &orders) {
-                    deviceSubdivider->uncovered(edges, count, processedBases, processedOrders, processedCount, bases,
-                                                orders);
-                };
+                std::vector<cuda::DeviceCollisionChecker *> checkers;
+                for (const int device : shareDevices_)
+                    checkers.push_back(deviceCheckerFailed_ ? nullptr : checkerOn(device));
+                deviceSubdivision = std::make_unique<detail::DeviceSubdivision>(
+                    learned.function.view(), cuda::subdivisionGeometry(fine, subdivision_, unit), shareDevices_,
+                    checkers, cycle.lower.data(), cycle.width.data(),
+                    static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
+                // A device launch wants many simplices; the stop is still polled per batch.
+                deviceSubdivision->attach(batch, 4096);
             }
             catch (const cuda::CudaError &e)
             {
@@ -636,7 +679,7 @@ namespace ompl_infeas
                           e.what());
                 try
                 {
-                    deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(learned.function.view());
+                    deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(learned.function.view(), shareDevices_[0]);
                     batch.evaluateValues = [&deviceFunction](const double *points, std::size_t count, double *out) {
                         deviceFunction->values(points, count, out);
                     };
@@ -1112,6 +1155,21 @@ namespace ompl_infeas
     std::string InfeasibilityPRM::getBackend() const
     {
         return backend_;
+    }
+    void InfeasibilityPRM::setDevices(const std::string &devices)
+    {
+        try
+        {
+            devices_ = cuda::parseDeviceList(devices);
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ompl::Exception(getName(), e.what());
+        }
+    }
+    std::string InfeasibilityPRM::getDevices() const
+    {
+        return cuda::deviceListName(devices_);
     }
     void InfeasibilityPRM::setInnerClass(const std::string &rule)
     {

@@ -13,6 +13,7 @@
 #include <ompl/base/Planner.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/cuda/device_list.h"
 #include "ompl_infeas/learning/inner_side.h"
 #include "ompl_infeas/planner/milestone_placement.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
@@ -127,6 +128,14 @@ namespace ompl_infeas
         /// the CPU.
         void setBackend(const std::string &backend);
         std::string getBackend() const;
+        /// \brief The CUDA devices of the GPU backend: "all" (the default: every usable device)
+        /// or a comma-separated list of indices such as "0,1". Batch triangulation's fine stage
+        /// (and the fused check) is spread over them, each device taking a contiguous share of
+        /// every batch, with one device's result; the traces and other device work run on the
+        /// first. An index may repeat ("0,0": two shares on one GPU). Refused at once when it
+        /// does not parse, at setup when it names a device that does not exist.
+        void setDevices(const std::string &devices);
+        std::string getDevices() const;
         /// \brief The class of the colliding samples (sampled and traced): "outer" (the default
         /// and the paper's choice) or "nearest" (the class of the nearest free sample, which puts
         /// the surface mid-way through the obstacle band; learning/medial_labels.h). Why outer is
@@ -206,6 +215,10 @@ namespace ompl_infeas
         // The GPU objects of backend cuda or auto (a device checker for a scene's problem, and
         // device tracing), made at setup and again at a solve after a CUDA error dropped them.
         void attachDevice();
+        // shareDevices_ from backend_ and devices_; std::invalid_argument for a missing device.
+        void resolveShareDevices();
+        // The collision checker held on \e device, or null.
+        cuda::DeviceCollisionChecker *checkerOn(int device) const;
         // A CUDA error while solving: logged and kept for getLastDeviceError(). With backend
         // "cuda" it is rethrown, and solve returns ABORT; otherwise the caller goes on on the CPU.
         void deviceFailed(const std::exception &error, const char *what);
@@ -240,6 +253,8 @@ namespace ompl_infeas
         int seedsPerCycle_{40};
         double roadmapSlice_{0.25};
         std::string backend_{"auto"};
+        cuda::DeviceList devices_;
+        std::vector<int> shareDevices_;  // devices_ resolved at setup: the device of each share
         std::string collidingLabels_{"outer"};
         learning::InnerClassRule innerClass_{learning::InnerClassRule::Fewer};
         double memoryCapMb_{0.0};
@@ -266,7 +281,9 @@ namespace ompl_infeas
         std::function<void(const CycleReport &)> cycleCallback_;
         std::string outcome_;
         std::shared_ptr<const scene::SceneChecker> sceneChecker_;
-        std::unique_ptr<cuda::DeviceCollisionChecker> deviceChecker_;
+        std::unique_ptr<cuda::DeviceCollisionChecker> deviceChecker_;  // on shareDevices_[0]
+        // The fused check's checkers on the other devices of shareDevices_, one per device.
+        std::vector<std::unique_ptr<cuda::DeviceCollisionChecker>> shareCheckers_;
         /// Values at fine vertices on the GPU (backend cuda or auto with a device; off after a
         /// CUDA error).
         bool useDeviceTracing_{false};

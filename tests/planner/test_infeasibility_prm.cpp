@@ -339,6 +339,15 @@ TEST_CASE("invalid start or goal, a non-RealVector space, clear and solve again,
             CHECK_THROWS_WITH(planner->setup(), Catch::Matchers::ContainsSubstring("no usable CUDA device"));
         CHECK(planner->params().setParam("backend", "cpu"));
         CHECK_NOTHROW(planner->setup());
+        // devices: "all" or indices; a typo is refused when set, by name.
+        CHECK(planner->getDevices() == "all");
+        CHECK(planner->params().setParam("devices", "0, 0"));
+        CHECK(planner->getDevices() == "0,0");
+        CHECK_THROWS_WITH(planner->setDevices("gpu1"), Catch::Matchers::ContainsSubstring("devices 'gpu1'"));
+        CHECK(planner->getDevices() == "0,0");
+        // With the CPU backend the list is not looked at: no device is needed.
+        CHECK(planner->params().setParam("devices", "7"));
+        CHECK_NOTHROW(planner->setup());
     }
     {
         auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_open_goal.yaml");
