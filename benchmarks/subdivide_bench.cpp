@@ -1,22 +1,28 @@
 // Batch triangulation on the CPU (all threads) and on the GPU (the coarse trace by
 // cuda::DeviceTracer, the fine stage and the closure test by cuda::DeviceSubdivider), side by
 // side in one run on the same planner-shaped surfaces; the two edge sets and point sets are
-// compared and must be equal.
-//   subdivide_bench [--quick]
+// compared and must be equal. Each --devices LIST (the planner's devices parameter, such as
+// "0,1" or "0,0") adds a run with the fine stage spread over those devices' shares
+// (planner/device_subdivision.h), timed in the same run, beside the one-device run.
+//   subdivide_bench [--quick] [--devices LIST]...
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
 #include <random>
+#include <stdexcept>
+#include <string>
 #include <thread>
 #include <vector>
 
 #include "bench_timing.h"
+#include "ompl_infeas/cuda/device_list.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/subdivider.h"
 #include "ompl_infeas/cuda/subdivision_geometry.h"
 #include "ompl_infeas/cuda/tracer.h"
 #include "ompl_infeas/manifold/implicit_function.h"
+#include "ompl_infeas/planner/device_subdivision.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "bump_rbf.h"
 #include "surface_seed.h"
@@ -26,12 +32,40 @@ using namespace ompl_infeas;
 
 int main(int argc, char **argv)
 {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    bool quick = false;
+    std::vector<std::string> deviceLists;
+    for (int i = 1; i < argc; ++i)
+    {
+        if (std::strcmp(argv[i], "--quick") == 0)
+            quick = true;
+        else if (std::strcmp(argv[i], "--devices") == 0 && i + 1 < argc)
+            deviceLists.emplace_back(argv[++i]);
+        else
+        {
+            std::fprintf(stderr, "subdivide_bench: unknown argument '%s'; usage: subdivide_bench [--quick] "
+                                 "[--devices LIST]...\n", argv[i]);
+            return 2;
+        }
+    }
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     if (!cuda::available())
     {
         std::printf("no usable CUDA device (%s): nothing to compare\n", cuda::queryDevices().whyNone.c_str());
         return 0;
+    }
+    const int usable = static_cast<int>(cuda::queryDevices().devices.size());
+    std::vector<std::vector<int>> shareLists;
+    for (const std::string &text : deviceLists)
+    {
+        try
+        {
+            shareLists.push_back(cuda::resolveDeviceList(cuda::parseDeviceList(text), usable));
+        }
+        catch (const std::invalid_argument &e)
+        {
+            std::fprintf(stderr, "subdivide_bench: %s\n", e.what());
+            return 2;
+        }
     }
     struct Case
     {
@@ -98,6 +132,24 @@ int main(int argc, char **argv)
         std::printf("%3d %2d %7.3f %10zu | %12.3e %12.3e %12.3e | %7.1fx %8s\n", c.n, c.k, c.lambda,
                     cpu.fine.edges.size(), edges / cpuSeconds, edges / gpuSeconds, edges / kernelSeconds,
                     cpuSeconds / gpuSeconds, equal ? "yes" : "NO");
+        // The same on each device list's shares (no per-kernel time: the shares overlap).
+        for (std::size_t l = 0; l < shareLists.size(); ++l)
+        {
+            detail::DeviceSubdivision shares(f.view(), cuda::subdivisionGeometry(fine, c.k, box), shareLists[l],
+                                             std::vector<cuda::DeviceCollisionChecker *>(shareLists[l].size(), nullptr),
+                                             nullptr, nullptr, 0);
+            tracing::BatchOptions shareOptions = cpuOptions;
+            shares.attach(shareOptions, 4096);
+            tracing::BatchTriangulation split;
+            const double splitSeconds = bench_timing::medianSeconds(repeats, [&] {
+                split = tracing::batchTriangulate(f, fine, seeds, box, onDevice, shareOptions);
+            });
+            const bool same = split.fine.edges == cpu.fine.edges && split.fine.points == cpu.fine.points;
+            failures += same ? 0 : 1;
+            std::printf("    devices %-12s %zu shares: %12.3e GPU edges/s, %5.2fx the one-device run, equal %s\n",
+                        deviceLists[l].c_str(), shareLists[l].size(), edges / splitSeconds, gpuSeconds / splitSeconds,
+                        same ? "yes" : "NO");
+        }
     }
     std::printf("CPU: %u threads; GPU edges/s: the whole batch triangulation with the coarse trace, the fine stage "
                 "and the closure test on the device (the dedupe of fine edges and the hand-back stay on the CPU); GPU "
