@@ -244,6 +244,12 @@ def main():
     held_pair(scenes, "lwa4d_6dof_ball", robot,
               "A Schunk LWA4D (third joint fixed) must put a ball into a shelf compartment.", "arm_flange_link",
               shelf_boards=0.35)
+    # The key's goal bends joint 6 by 0.60 rad. At the shelf scenes' goal it is 0.07 rad, next to the
+    # wrist singularity where joints 5 and 7 share an axis: turning 5 one way and 7 the other then
+    # leaves the key where it is, and the goal's pocket spans most of that diagonal (+-1.5 rad
+    # measured), as an unbounded roll would (docs/scenes.md).
+    key_goal_full = [0.0, 0.3, 0.0, 0.67, 0.0, math.pi / 2 - 0.97, 0.0]
+    robot = dict(robot, goal_full=key_goal_full, goal=[v for i, v in enumerate(key_goal_full) if i != 2])
     held_key_pair(scenes, "lwa4d_6dof_key", robot,
                   "A Schunk LWA4D (third joint fixed) must put a key into a shelf compartment.", "arm_flange_link",
                   shelf_boards=0.35)
