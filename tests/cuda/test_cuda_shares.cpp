@@ -22,6 +22,7 @@
 #include "ompl_infeas/scene/scene.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "bump_rbf.h"
+#include "max_dimension.h"
 #include "surface_seed.h"
 
 using namespace ompl_infeas;
@@ -82,6 +83,8 @@ TEST_CASE("two and three shares on one GPU give one share's edges, points and fu
     {
         const auto scene = scene::loadScene(sceneFile(name));
         const int n = scene.dimension();
+        if (n > test_support::maxTestDimension())
+            continue;  // OMPL_INFEAS_TEST_MAX_DIM (the sanitizer runs) stops the sweep early
         const Eigen::VectorXd lower = Eigen::Map<const Eigen::VectorXd>(scene.robot.lower.data(), n);
         const Eigen::VectorXd width = Eigen::Map<const Eigen::VectorXd>(scene.robot.upper.data(), n) - lower;
         const manifold::RbfFunction f = bump(n, rng);
