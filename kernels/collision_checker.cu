@@ -102,18 +102,7 @@ namespace ompl_infeas::cuda
 
     DeviceCollisionChecker::~DeviceCollisionChecker()
     {
-        // The scene's buffers are freed on the device that holds them, whichever is current now.
-        if (impl_ == nullptr)
-            return;
-        try
-        {
-            detail::DeviceScope scope(impl_->device);
-            impl_.reset();
-        }
-        catch (const CudaError &)
-        {
-            impl_.reset();
-        }
+        detail::releaseOnDevice(impl_ != nullptr ? impl_->device : 0, impl_);
     }
 
     void DeviceCollisionChecker::checkBatch(const double *configurations, std::size_t count, std::uint8_t *collides)

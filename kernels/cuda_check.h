@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstddef>
+#include <memory>
 #include <string>
 
 #include <cuda_runtime_api.h>
@@ -75,6 +76,25 @@ namespace ompl_infeas::cuda::detail
         int previous_{0};
         bool switched_{false};
     };
+
+    /// Destroys \e impl (a device object's state) with \e device current, so that its buffers
+    /// are freed on the device that holds them whichever is current now. Never throws: when the
+    /// device cannot be made current the state is destroyed anyway (its frees then fail quietly).
+    template <typename Impl>
+    void releaseOnDevice(int device, std::unique_ptr<Impl> &impl) noexcept
+    {
+        if (impl == nullptr)
+            return;
+        try
+        {
+            DeviceScope scope(device);
+            impl.reset();
+        }
+        catch (...)
+        {
+            impl.reset();
+        }
+    }
 
     /// The bytes a backend object may hold on the current device: half of the free device
     /// memory (the planner's other device objects and other processes need the rest) on top of

@@ -513,18 +513,7 @@ namespace ompl_infeas::cuda
 
     DeviceSubdivider::~DeviceSubdivider()
     {
-        // The buffers are freed on the device that holds them, whichever is current now.
-        if (impl_ == nullptr)
-            return;
-        try
-        {
-            detail::DeviceScope scope(impl_->device);
-            impl_.reset();
-        }
-        catch (const CudaError &)
-        {
-            impl_.reset();
-        }
+        detail::releaseOnDevice(impl_ != nullptr ? impl_->device : 0, impl_);
     }
 
     void DeviceSubdivider::subdivide(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,

@@ -13,16 +13,9 @@
 #include "ompl_infeas/cuda/cuda_error.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/scene/scene_checker.h"
+#include "scene_file.h"
 
-namespace
-{
-    // The bundle that runs these tests on the device carries the scenes at another path.
-    std::string sceneFile(const std::string &name)
-    {
-        const char *dir = std::getenv("OMPL_INFEAS_SCENES");
-        return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
-    }
-}  // namespace
+using test_support::sceneFile;
 
 TEST_CASE("the collision kernel gives the CPU checker's verdict for every configuration", "[cuda][collision]")
 {

@@ -21,8 +21,10 @@
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
+#include "scene_file.h"
 
 using namespace ompl_infeas;
+using test_support::sceneFile;
 namespace ob = ompl::base;
 
 namespace
@@ -39,11 +41,6 @@ namespace
         }
     };
 
-    std::string sceneFile(const std::string &name)
-    {
-        const char *dir = std::getenv("OMPL_INFEAS_SCENES");
-        return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
-    }
 
     // A closed 3-D RBF surface (two bumps inside a negative bias) and a seed on it.
     struct BumpSurface

@@ -21,17 +21,13 @@
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "random_rbf.h"
+#include "scene_file.h"
 
 using namespace ompl_infeas;
+using test_support::sceneFile;
 
 namespace
 {
-    std::string sceneFile(const std::string &name)
-    {
-        const char *dir = std::getenv("OMPL_INFEAS_SCENES");
-        return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
-    }
-
     manifold::RbfFunction randomRbf(int n, int count, unsigned seed)
     {
         std::mt19937 rng(seed);

@@ -24,19 +24,15 @@
 #include "bump_rbf.h"
 #include "max_dimension.h"
 #include "surface_seed.h"
+#include "scene_file.h"
 
 using namespace ompl_infeas;
+using test_support::sceneFile;
 using test_support::bump;
 using test_support::sameBits;
 
 namespace
 {
-    std::string sceneFile(const std::string &name)
-    {
-        const char *dir = std::getenv("OMPL_INFEAS_SCENES");
-        return std::string(dir != nullptr ? dir : OMPL_INFEAS_SCENE_DIR) + "/" + name;
-    }
-
     struct SharedRun
     {
         tracing::BatchTriangulation traced;
