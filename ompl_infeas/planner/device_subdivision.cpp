@@ -32,30 +32,27 @@ namespace ompl_infeas::detail
                               }});
             subdividers_.push_back(std::move(subdivider));
         }
-        single_ = shares.front();
-        if (shares.size() > 1)
-            joined_ = std::make_unique<tracing::SubdivisionShares>(std::move(shares), geometry.dimension);
+        if (shares.size() == 1)
+        {
+            attached_ = shares.front();
+            return;
+        }
+        joined_ = std::make_unique<tracing::SubdivisionShares>(std::move(shares), geometry.dimension);
+        tracing::SubdivisionShares *joined = joined_.get();
+        attached_.subdivide = [joined](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
+                                       tracing::FineCrossingBatch &out) { joined->subdivide(bases, orders, count, out); };
+        attached_.uncovered = [joined](const coxeter::EdgeKey *edges, std::size_t count,
+                                       const std::int32_t *processedBases, const std::uint8_t *processedOrders,
+                                       std::size_t processedCount, std::vector<std::int32_t> &bases,
+                                       std::vector<std::uint8_t> &orders) {
+            joined->uncovered(edges, count, processedBases, processedOrders, processedCount, bases, orders);
+        };
     }
 
     void DeviceSubdivision::attach(tracing::BatchOptions &batch, std::size_t perShare)
     {
         batch.batchSize = perShare * subdividers_.size();
-        if (joined_)
-        {
-            tracing::SubdivisionShares *joined = joined_.get();
-            batch.subdivideBatch = [joined](const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
-                                            tracing::FineCrossingBatch &out) {
-                joined->subdivide(bases, orders, count, out);
-            };
-            batch.uncoveredBatch = [joined](const coxeter::EdgeKey *edges, std::size_t count,
-                                            const std::int32_t *processedBases, const std::uint8_t *processedOrders,
-                                            std::size_t processedCount, std::vector<std::int32_t> &bases,
-                                            std::vector<std::uint8_t> &orders) {
-                joined->uncovered(edges, count, processedBases, processedOrders, processedCount, bases, orders);
-            };
-            return;
-        }
-        batch.subdivideBatch = single_.subdivide;
-        batch.uncoveredBatch = single_.uncovered;
+        batch.subdivideBatch = attached_.subdivide;
+        batch.uncoveredBatch = attached_.uncovered;
     }
 }  // namespace ompl_infeas::detail

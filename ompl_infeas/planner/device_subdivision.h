@@ -39,8 +39,9 @@ namespace ompl_infeas::detail
 
     private:
         std::vector<std::unique_ptr<cuda::DeviceSubdivider>> subdividers_;
-        tracing::SubdivisionShare single_;  // share 0's functions, called directly when it is the only one
-        std::unique_ptr<tracing::SubdivisionShares> joined_;
+        std::unique_ptr<tracing::SubdivisionShares> joined_;  // with more than one share
+        // What attach hands out: share 0's own functions when it is the only one, else joined_'s.
+        tracing::SubdivisionShare attached_;
     };
 }  // namespace ompl_infeas::detail
 

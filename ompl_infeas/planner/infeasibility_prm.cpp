@@ -168,14 +168,6 @@ namespace ompl_infeas
         if (backend_ == "cuda" && !cuda::available())
             throw ompl::Exception(getName(), "backend 'cuda': no usable CUDA device (" +
                                                  cuda::queryDevices().whyNone + "); use 'cpu' or 'auto'");
-        try
-        {
-            resolveShareDevices();
-        }
-        catch (const std::invalid_argument &e)
-        {
-            throw ompl::Exception(getName(), e.what());
-        }
         // A scene's own checker checks many points at once (and on the GPU); any other checker
         // is called point by point on all threads.
         const auto *sceneValidity =
@@ -186,7 +178,14 @@ namespace ompl_infeas
                                              "this validity checker is not a scene's: use 'vertices'");
         deviceChecker_.reset();
         shareCheckers_.clear();
-        attachDevice();
+        try
+        {
+            attachDevice();  // resolves devices: a missing one is an error here
+        }
+        catch (const std::invalid_argument &e)
+        {
+            throw ompl::Exception(getName(), e.what());
+        }
         if (prm_)
             return;
         // PRM runs on a space of its own with the same dimension, bounds and names (states are
@@ -226,14 +225,10 @@ namespace ompl_infeas
     {
         // backend and devices may have been set since setup.
         resolveShareDevices();
-        if (deviceChecker_ && (shareDevices_.empty() || deviceChecker_->device() != shareDevices_[0]))
-        {
-            deviceChecker_.reset();
-            shareCheckers_.clear();
-        }
         // Values at fine vertices on the GPU for any problem, generic checkers included.
-        useDeviceTracing_ = backend_ != "cpu" && !shareDevices_.empty();
-        if (!useDeviceTracing_ || !sceneChecker_ || deviceCheckerFailed_)
+        useDeviceTracing_ = !shareDevices_.empty();
+        if (!useDeviceTracing_ || !sceneChecker_ || deviceCheckerFailed_ ||
+            (deviceChecker_ && deviceChecker_->device() != shareDevices_[0]))
         {
             deviceChecker_.reset();
             shareCheckers_.clear();

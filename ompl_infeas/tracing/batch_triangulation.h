@@ -12,6 +12,15 @@
 
 namespace ompl_infeas::tracing
 {
+    /// \brief The fine stage of one batch on another worker (BatchOptions::subdivideBatch).
+    using SubdivideBatchFunction = std::function<void(const std::int32_t *bases, const std::uint8_t *orders,
+                                                      std::size_t count, FineCrossingBatch &out)>;
+    /// \brief The closure test of a round on another worker (BatchOptions::uncoveredBatch).
+    using UncoveredBatchFunction = std::function<void(
+        const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
+        const std::uint8_t *processedOrders, std::size_t processedCount, std::vector<std::int32_t> &bases,
+        std::vector<std::uint8_t> &orders)>;
+
     /// \brief Settings of batch triangulation.
     struct BatchOptions
     {
@@ -44,19 +53,14 @@ namespace ompl_infeas::tracing
         /// CUDA backend's subdivider (cuda/subdivider.h), which must find the CPU's crossings in
         /// the CPU's order. It may throw; the triangulation then ends and the exception reaches
         /// the caller. Takes precedence over evaluateValues.
-        std::function<void(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
-                           FineCrossingBatch &out)>
-            subdivideBatch;
+        SubdivideBatchFunction subdivideBatch;
         /// \brief The closure test of a round (the least coarse simplex of each fine 2-simplex
         /// coface of \e edges whose coarse face has no coface among the \e processed simplices,
         /// tracing/coarse_cover.h), instead of the CPU's: the CUDA backend's
         /// cuda::DeviceSubdivider::uncovered, which must find the same simplices (repeats and
         /// order do not matter). Bases and orders are N values each, row-major. It may throw; the
         /// triangulation then ends and the exception reaches the caller.
-        std::function<void(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
-                           const std::uint8_t *processedOrders, std::size_t processedCount,
-                           std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders)>
-            uncoveredBatch;
+        UncoveredBatchFunction uncoveredBatch;
     };
 
     /// \brief Counts of what batch triangulation did.

@@ -1,42 +1,32 @@
 #include "ompl_infeas/tracing/subdivision_shares.h"
 
-#include <exception>
 #include <stdexcept>
 #include <string>
-#include <thread>
 #include <utility>
+
+#include "ompl_infeas/core/parallel_for.h"
 
 namespace ompl_infeas::tracing
 {
     namespace
     {
-        // Runs work(i) for every share with items, share 0's on the calling thread, and rethrows
-        // the lowest share's exception once all have ended.
+        // Runs work(i, begin, end) for every share i with items [begin, end) of \e count, one
+        // thread per share (parallelFor's slices, one share each: share 0 on the calling thread,
+        // the lowest share's exception rethrown once all have ended).
         template <typename Work>
         void runShares(std::size_t shares, std::size_t count, Work work)
         {
-            std::vector<std::exception_ptr> failed(shares);
-            auto guarded = [&](std::size_t i) {
-                try
-                {
-                    work(i);
-                }
-                catch (...)
-                {
-                    failed[i] = std::current_exception();
-                }
-            };
-            std::vector<std::thread> threads;
-            for (std::size_t i = 1; i < shares; ++i)
-                if (shareBegin(count, shares, i + 1) > shareBegin(count, shares, i))
-                    threads.emplace_back(guarded, i);
-            if (shareBegin(count, shares, 1) > 0)
-                guarded(0);
-            for (std::thread &t : threads)
-                t.join();
-            for (const std::exception_ptr &e : failed)
-                if (e)
-                    std::rethrow_exception(e);
+            parallelFor(
+                shares, static_cast<unsigned>(shares),
+                [&](std::size_t first, std::size_t last, std::size_t) {
+                    for (std::size_t i = first; i < last; ++i)
+                    {
+                        const std::size_t begin = shareBegin(count, shares, i), end = shareBegin(count, shares, i + 1);
+                        if (end > begin)
+                            work(i, begin, end);
+                    }
+                },
+                1);
         }
 
         template <typename T>
@@ -71,8 +61,7 @@ namespace ompl_infeas::tracing
     {
         const std::size_t n = shares_.size();
         std::vector<FineCrossingBatch> parts(n);
-        runShares(n, count, [&](std::size_t i) {
-            const std::size_t begin = shareBegin(count, n, i), end = shareBegin(count, n, i + 1);
+        runShares(n, count, [&](std::size_t i, std::size_t begin, std::size_t end) {
             shares_[i].subdivide(bases + begin * dimension_, orders + begin * dimension_, end - begin, parts[i]);
         });
         out = FineCrossingBatch{};
@@ -100,8 +89,7 @@ namespace ompl_infeas::tracing
         const std::size_t n = shares_.size();
         std::vector<std::vector<std::int32_t>> partBases(n);
         std::vector<std::vector<std::uint8_t>> partOrders(n);
-        runShares(n, count, [&](std::size_t i) {
-            const std::size_t begin = shareBegin(count, n, i), end = shareBegin(count, n, i + 1);
+        runShares(n, count, [&](std::size_t i, std::size_t begin, std::size_t end) {
             shares_[i].uncovered(edges + begin, end - begin, processedBases, processedOrders, processedCount,
                                  partBases[i], partOrders[i]);
         });

@@ -3,11 +3,10 @@
 
 #include <cstddef>
 #include <cstdint>
-#include <functional>
 #include <vector>
 
 #include "ompl_infeas/coxeter/edge_key.h"
-#include "ompl_infeas/tracing/fine_crossing_batch.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
 
 namespace ompl_infeas::tracing
 {
@@ -16,13 +15,8 @@ namespace ompl_infeas::tracing
     /// multi-GPU backend).
     struct SubdivisionShare
     {
-        std::function<void(const std::int32_t *bases, const std::uint8_t *orders, std::size_t count,
-                           FineCrossingBatch &out)>
-            subdivide;
-        std::function<void(const coxeter::EdgeKey *edges, std::size_t count, const std::int32_t *processedBases,
-                           const std::uint8_t *processedOrders, std::size_t processedCount,
-                           std::vector<std::int32_t> &bases, std::vector<std::uint8_t> &orders)>
-            uncovered;
+        SubdivideBatchFunction subdivide;
+        UncoveredBatchFunction uncovered;
     };
 
     /// \brief Spreads each call of batch triangulation's fine stage over several shares, each on
