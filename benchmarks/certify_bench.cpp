@@ -1,9 +1,11 @@
 // The cost of certification beside the plain proof check (certified-proofs issue): for each
 // SCENE PROOF pair, verifyProof at level vertices and certifyFacets, timed side by side in one
 // run (median of 3 after a warm-up; large proofs once), on all threads or --threads N. Each
-// proof is certified twice, with the configuration-independent sphere speed bounds alone
-// ("global") and with the speeds at each witness too ("local", the default of certifyFacets).
-//   certify_bench [--threads N] [--max-failures N] [--max-pieces N] SCENE PROOF [SCENE PROOF ...]
+// proof is certified three ways: with the configuration-independent sphere speed bounds alone
+// ("global"), with the speeds at each witness too ("local"), and with the first-order test on
+// top ("first order", certifyFacets' default); --default-only runs only the last.
+//   certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] [--default-only]
+//                 SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)
 #include <chrono>
 #include <cstdio>
@@ -24,12 +26,25 @@ int main(int argc, char **argv)
     std::vector<std::string> args(argv + 1, argv + argc);
     unsigned threads = 0;
     std::size_t maxFailures = 0, maxPieces = proof::CertificationOptions{}.maxPiecesPerFacet;
-    while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--max-failures" || args[0] == "--max-pieces"))
+    int maxDepth = proof::CertificationOptions{}.maxDepth;
+    bool defaultOnly = false;  // only certifyFacets' default bounds (large proofs)
+    while (!args.empty())
     {
+        if (args[0] == "--default-only")
+        {
+            defaultOnly = true;
+            args.erase(args.begin());
+            continue;
+        }
+        if (args.size() < 2 || (args[0] != "--threads" && args[0] != "--max-failures" && args[0] != "--max-pieces" &&
+                                args[0] != "--max-depth"))
+            break;
         if (args[0] == "--threads")
             threads = static_cast<unsigned>(std::stoul(args[1]));
         else if (args[0] == "--max-failures")
             maxFailures = std::stoul(args[1]);
+        else if (args[0] == "--max-depth")
+            maxDepth = std::stoi(args[1]);
         else
             maxPieces = std::stoul(args[1]);
         args.erase(args.begin(), args.begin() + 2);
@@ -38,7 +53,8 @@ int main(int argc, char **argv)
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
     if (args.empty() || args.size() % 2 != 0)
     {
-        std::fprintf(stderr, "usage: certify_bench [--threads N] SCENE PROOF [SCENE PROOF ...] | --quick\n");
+        std::fprintf(stderr, "usage: certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
+                             "[--default-only] SCENE PROOF [SCENE PROOF ...] | --quick\n");
         return 2;
     }
     std::printf("| scene | bounds | edges | facets examined | certified | free | no witness | pieces | depth | level | "
@@ -56,6 +72,7 @@ int main(int argc, char **argv)
         options.threads = threads;
         options.maxFailures = maxFailures;
         options.maxPiecesPerFacet = maxPieces;
+        options.maxDepth = maxDepth;
         const int repeats = p.edges.size() > 200000 ? 0 : 3;  // 0: one timed run, no warm-up
         auto timed = [&](auto &&f) {
             if (repeats > 0)
@@ -68,14 +85,18 @@ int main(int argc, char **argv)
         const double verifySeconds = timed([&] {
             verdict = proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); });
         });
-        for (const bool local : {false, true})
+        for (const char *bounds : {"global", "local", "first order"})
         {
-            options.localBounds = local;
+            const std::string mode = bounds;
+            if (defaultOnly && mode != "first order")
+                continue;
+            options.localBounds = mode != "global";
+            options.firstOrder = mode == "first order";
             proof::FacetCertification c;
             const double certifySeconds = timed([&] { c = proof::certifyFacets(p, model, options); });
             const char *level = !verdict.valid ? "none" : c.complete() ? "certified" : "vertices";
             std::printf("| %s | %s | %zu | %zu%s | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n",
-                        scene->name.c_str(), local ? "local" : "global", p.edges.size(), c.facets,
+                        scene->name.c_str(), bounds, p.edges.size(), c.facets,
                         c.stopped ? " (stopped)" : "", c.certified, c.freeFacets, c.uncertified, c.pieces, c.deepest,
                         level, verifySeconds, certifySeconds, certifySeconds / std::max(verifySeconds, 1e-9));
             std::fflush(stdout);

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <limits>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
@@ -12,6 +13,7 @@
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/proof/vertex_values.h"
+#include "ompl_infeas/scene/sphere_jacobian.h"
 #include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "ompl_infeas/tracing/crossing.h"
@@ -62,12 +64,14 @@ namespace ompl_infeas::proof
                     travel[i] = std::max(std::abs(model.lower(i)), std::abs(model.upper(i))) + std::abs(proof.width(i));
                 std::copy(travel, travel + N, travel_);
                 unitSpeed_.assign(static_cast<std::size_t>(view.sphereCount) * N, 0.0);
+                curvature_.assign(static_cast<std::size_t>(view.sphereCount) * N * N, 0.0);
                 for (int k = 0; k < view.sphereCount; ++k)
                 {
                     double speed[N];
                     scene::sphereSpeedBounds(view, k, travel, N, speed);
                     for (int i = 0; i < N; ++i)
                         unitSpeed_[static_cast<std::size_t>(k) * N + i] = speed[i] * std::abs(proof.width(i));
+                    scene::sphereCurvatureBounds(view, k, travel, N, curvature_.data() + static_cast<std::size_t>(k) * N * N);
                 }
             }
 
@@ -224,6 +228,25 @@ namespace ompl_infeas::proof
                             local += 0.5 * second[i * N + j] * extent[i] * extent[j];
                     return std::min(most, local);
                 };
+                // To first order: sphere k's centre at each vertex of the piece moved by its
+                // Jacobian at w (into moved[v]); returns the bound on the rest over the piece.
+                auto linearised = [&](int k, const double *c, double (*moved)[3]) {
+                    double J[3 * N];
+                    scene::sphereJacobian(s, poses, k, N, J);
+                    for (int v = 0; v < count; ++v)
+                        for (int r = 0; r < 3; ++r)
+                        {
+                            moved[v][r] = c[r];
+                            for (int i = 0; i < N; ++i)
+                                moved[v][r] += J[3 * i + r] * (points[v][i] - w[i]) * proof_.width(i);
+                        }
+                    const double *K = curvature_.data() + static_cast<std::size_t>(k) * N * N;
+                    double rest = 0.0;
+                    for (int i = 0; i < N; ++i)
+                        for (int j = 0; j < N; ++j)
+                            rest += 0.5 * K[i * N + j] * extent[i] * extent[j];
+                    return rest;
+                };
                 bool collides = false;
                 for (int k = 0; k < s.sphereCount; ++k)
                 {
@@ -231,6 +254,8 @@ namespace ompl_infeas::proof
                     scene::sphereCentre(s, poses, k, c);
                     const double r = s.spheres[k].radius;
                     double moves = -1.0;  // computed on the first penetration
+                    double moved[(N + 1) * (N + 1)][3];
+                    double rest = -1.0;  // computed on the first pair the speeds leave uncovered
                     for (int o = 0; o < s.obstacleCount; ++o)
                     {
                         const double depth = -scene::sphereMargin(s.obstacles[o], c, r);
@@ -240,6 +265,17 @@ namespace ompl_infeas::proof
                         if (moves < 0.0)
                             moves = reach(k);
                         if (depth > moves + options_.slack)
+                            return true;
+                        if (!options_.firstOrder)
+                            continue;
+                        if (rest < 0.0)
+                            rest = linearised(k, c, moved);
+                        // The signed distance is convex and 1-Lipschitz: over the linearly moved
+                        // piece it peaks at a vertex, and the rest moves it by at most rest.
+                        double worst = -std::numeric_limits<double>::infinity();
+                        for (int v = 0; v < count; ++v)
+                            worst = std::max(worst, scene::sphereMargin(s.obstacles[o], moved[v], r));
+                        if (worst + rest + options_.slack < 0.0)
                             return true;
                     }
                 }
@@ -256,6 +292,20 @@ namespace ompl_infeas::proof
                         continue;
                     collides = true;
                     if (depth > reach(a) + reach(b) + options_.slack)
+                        return true;
+                    if (!options_.firstOrder)
+                        continue;
+                    // |ca - cb| is convex in the two centres: to first order it peaks at a vertex.
+                    double movedA[(N + 1) * (N + 1)][3], movedB[(N + 1) * (N + 1)][3];
+                    const double rest = linearised(a, ca, movedA) + linearised(b, cb, movedB);
+                    double widest = 0.0;
+                    for (int v = 0; v < count; ++v)
+                    {
+                        const double dx = movedA[v][0] - movedB[v][0], dy = movedA[v][1] - movedB[v][1],
+                                     dz = movedA[v][2] - movedB[v][2];
+                        widest = std::max(widest, std::sqrt(dx * dx + dy * dy + dz * dz));
+                    }
+                    if (widest + rest + options_.slack < s.spheres[a].radius + s.spheres[b].radius)
                         return true;
                 }
                 bool inside = true;
@@ -302,6 +352,7 @@ namespace ompl_infeas::proof
             const CertificationModel &model_;
             const CertificationOptions &options_;
             std::vector<double> unitSpeed_;  // per sphere, per joint: centre speed per unit-cube step
+            std::vector<double> curvature_;  // per sphere, N x N: sphereCurvatureBounds in joint units
             double travel_[N];  // prismatic travel bounds, as for unitSpeed_
         };
 

@@ -34,16 +34,22 @@ namespace ompl_infeas::proof
     {
         /// Bisections of a fine simplex (the surface inside it unchanged) before a piece whose
         /// witness margins do not cover it counts as uncertified.
-        int maxDepth{16};
+        int maxDepth{64};
         /// Pieces one facet may be split into before it counts as uncertified (bisection
         /// doubles them per level: without a cap one facet of a 5-D proof can take minutes).
-        std::size_t maxPiecesPerFacet{256};
+        /// With the first-order test almost every facet needs one piece; the few that need
+        /// more get them (benchmarks/RESULTS.md, "Certification").
+        std::size_t maxPiecesPerFacet{4096};
         /// Failed facets (free or uncertified) after which certification stops (0: examine all).
         std::size_t maxFailures{0};
         /// Also bound the spheres' motion from each witness by their speeds there
         /// (scene/sphere_local_speed.h), taking the smaller of that and the
         /// configuration-independent bound: fewer bisections where the chain is folded.
         bool localBounds{true};
+        /// Also try each penetrating pair to first order: move its spheres by their Jacobians at
+        /// the witness to every vertex of the piece (the signed distance is convex, so the
+        /// vertices bound the piece), plus a second-order rest (scene/sphere_jacobian.h).
+        bool firstOrder{true};
         /// Witness margin (world units) kept beyond the Lipschitz bound, for rounding.
         double slack{1e-9};
         /// Worker threads (0 = all).

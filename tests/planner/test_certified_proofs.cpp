@@ -18,6 +18,7 @@
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
+#include "ompl_infeas/scene/sphere_jacobian.h"
 #include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "temporary_file.h"
@@ -180,6 +181,91 @@ TEST_CASE("local sphere speed bounds hold for random motions of every robot, and
             CHECK(localSum < 0.9 * globalSum);
         else
             CHECK(localSum <= globalSum * (1.0 + 1e-12));
+    }
+}
+
+TEST_CASE("sphere Jacobians match finite differences, and their second-order rest holds for random motions",
+          "[proof][certified]")
+{
+    for (const char *file : kRobotScenes)
+    {
+        INFO(file);
+        const SpeedBounds bounds(file);
+        const scene::Scene &s = bounds.scene;
+        const int n = s.dimension();
+        const scene::SceneView<double> view = s.view();
+        std::mt19937 rng(13);
+        std::uniform_real_distribution<double> unit(0.0, 1.0);
+        std::vector<std::vector<double>> curvature(view.sphereCount, std::vector<double>(static_cast<std::size_t>(n) * n));
+        for (int k = 0; k < view.sphereCount; ++k)
+            scene::sphereCurvatureBounds(view, k, bounds.travel.data(), n, curvature[k].data());
+        double tightest = 0.0, restSum = 0.0, speedSum = 0.0;
+        for (int trial = 0; trial < 3000; ++trial)
+        {
+            std::vector<double> w(n), q(n), d(n);
+            const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01;
+            for (int i = 0; i < n; ++i)
+            {
+                const double width = s.robot.upper[i] - s.robot.lower[i];
+                w[i] = s.robot.lower[i] + unit(rng) * width;
+                q[i] = std::clamp(w[i] + step * (unit(rng) - 0.5) * width, s.robot.lower[i], s.robot.upper[i]);
+                d[i] = q[i] - w[i];
+            }
+            scene::RigidTransform<double> poses[scene::kMaxLinks];
+            scene::forwardKinematics(view, w.data(), poses);
+            const std::vector<double> a = sphereCentres(s, w.data()), b = sphereCentres(s, q.data());
+            std::vector<double> J(3 * static_cast<std::size_t>(n));
+            for (int k = 0; k < view.sphereCount; ++k)
+            {
+                scene::sphereJacobian(view, poses, k, n, J.data());
+                if (trial < 200)  // each column against a central difference
+                    for (int i = 0; i < n; ++i)
+                    {
+                        const double h = 1e-6;
+                        std::vector<double> up = w, down = w;
+                        up[i] += h;
+                        down[i] -= h;
+                        const std::vector<double> cu = sphereCentres(s, up.data()), cd = sphereCentres(s, down.data());
+                        for (int r = 0; r < 3; ++r)
+                            REQUIRE(std::abs(J[3 * i + r] - (cu[3 * k + r] - cd[3 * k + r]) / (2 * h)) < 1e-6);
+                    }
+                double off = 0.0, rest = 0.0, speed = 0.0;
+                for (int r = 0; r < 3; ++r)
+                {
+                    double linear = a[3 * k + r];
+                    for (int i = 0; i < n; ++i)
+                        linear += J[3 * i + r] * d[i];
+                    off += (b[3 * k + r] - linear) * (b[3 * k + r] - linear);
+                }
+                off = std::sqrt(off);
+                for (int i = 0; i < n; ++i)
+                {
+                    speed += bounds.global[k][i] * std::abs(d[i]);
+                    for (int j = 0; j < n; ++j)
+                        rest += 0.5 * curvature[k][static_cast<std::size_t>(i) * n + j] * std::abs(d[i]) * std::abs(d[j]);
+                }
+                REQUIRE(off <= rest + 1e-12);
+                if (rest > 1e-9)
+                    tightest = std::max(tightest, off / rest);
+                if (step == 0.01)
+                {
+                    restSum += rest;
+                    speedSum += speed;
+                }
+            }
+        }
+        // The point robot translates: no rest at all. For the arms the bound is met almost
+        // exactly by some motion (2026-12-18: 0.996-1.0), and on motions of 1% of the ranges it
+        // is 1.3-2.7% of the speed bound: what certification gains.
+        if (std::string(file) == "point2d_enclosed_goal.yaml")
+        {
+            CHECK(restSum == 0.0);
+        }
+        else
+        {
+            CHECK(tightest > 0.5);
+            CHECK(restSum < 0.05 * speedSum);
+        }
     }
 }
 
