@@ -332,6 +332,15 @@ TEST_CASE("the real walls: the saved proof's corner facets pass through free spa
     CHECK(c.certified + c.freeFacets + c.uncertified == c.facets);
     for (const Eigen::VectorXd &q : c.freeExamples)
         CHECK_FALSE(checker.collides(q.data()));
+    // The point robot's spheres translate with it, so the first-order test is exact (no rest):
+    // it must find the same facets free and certify the same others, in fewer pieces.
+    proof::CertificationOptions speedsOnly;
+    speedsOnly.firstOrder = false;
+    const proof::FacetCertification plain = proof::certifyFacets(saved, proof::certificationModel(*s), speedsOnly);
+    CHECK(plain.facets == c.facets);
+    CHECK(plain.certified == c.certified);
+    CHECK(plain.freeFacets == c.freeFacets);
+    CHECK(c.pieces < plain.pieces);
 }
 
 TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified, verify and the file agree",
