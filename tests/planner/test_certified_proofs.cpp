@@ -69,6 +69,25 @@ namespace
         std::vector<double> travel;
         std::vector<std::vector<double>> global;
     };
+
+    // A random straight motion from w to q within the joint limits, of about step times each
+    // range; trial picks the step, cycling through whole ranges, 10% and 1% of them.
+    struct RandomMotion
+    {
+        RandomMotion(const scene::Scene &s, std::mt19937 &rng, int trial)
+          : step(trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01)
+        {
+            std::uniform_real_distribution<double> unit(0.0, 1.0);
+            for (int i = 0; i < s.dimension(); ++i)
+            {
+                const double width = s.robot.upper[i] - s.robot.lower[i];
+                w.push_back(s.robot.lower[i] + unit(rng) * width);
+                q.push_back(std::clamp(w[i] + step * (unit(rng) - 0.5) * width, s.robot.lower[i], s.robot.upper[i]));
+            }
+        }
+        double step;
+        std::vector<double> w, q;
+    };
 }  // namespace
 
 TEST_CASE("sphere speed bounds hold for random configuration pairs of every robot", "[proof][certified]")
@@ -123,18 +142,12 @@ TEST_CASE("local sphere speed bounds hold for random motions of every robot, and
         const std::vector<double> &travel = bounds.travel;
         const std::vector<std::vector<double>> &global = bounds.global;
         std::mt19937 rng(11);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
         double localSum = 0.0, globalSum = 0.0, tightest = 0.0;
         for (int trial = 0; trial < 3000; ++trial)
         {
-            std::vector<double> w(n), q(n);
-            const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01;
-            for (int i = 0; i < n; ++i)
-            {
-                const double width = s.robot.upper[i] - s.robot.lower[i];
-                w[i] = s.robot.lower[i] + unit(rng) * width;
-                q[i] = std::clamp(w[i] + step * (unit(rng) - 0.5) * width, s.robot.lower[i], s.robot.upper[i]);
-            }
+            const RandomMotion motion(s, rng, trial);
+            const std::vector<double> &w = motion.w, &q = motion.q;
+            const double step = motion.step;
             scene::RigidTransform<double> poses[scene::kMaxLinks];
             scene::forwardKinematics(view, w.data(), poses);
             const std::vector<double> a = sphereCentres(s, w.data()), b = sphereCentres(s, q.data());
@@ -195,22 +208,18 @@ TEST_CASE("sphere Jacobians match finite differences, and their second-order res
         const int n = s.dimension();
         const scene::SceneView<double> view = s.view();
         std::mt19937 rng(13);
-        std::uniform_real_distribution<double> unit(0.0, 1.0);
         std::vector<std::vector<double>> curvature(view.sphereCount, std::vector<double>(static_cast<std::size_t>(n) * n));
         for (int k = 0; k < view.sphereCount; ++k)
             scene::sphereCurvatureBounds(view, k, bounds.travel.data(), n, curvature[k].data());
         double tightest = 0.0, restSum = 0.0, speedSum = 0.0;
         for (int trial = 0; trial < 3000; ++trial)
         {
-            std::vector<double> w(n), q(n), d(n);
-            const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01;
+            const RandomMotion motion(s, rng, trial);
+            const std::vector<double> &w = motion.w, &q = motion.q;
+            const double step = motion.step;
+            std::vector<double> d(n);
             for (int i = 0; i < n; ++i)
-            {
-                const double width = s.robot.upper[i] - s.robot.lower[i];
-                w[i] = s.robot.lower[i] + unit(rng) * width;
-                q[i] = std::clamp(w[i] + step * (unit(rng) - 0.5) * width, s.robot.lower[i], s.robot.upper[i]);
                 d[i] = q[i] - w[i];
-            }
             scene::RigidTransform<double> poses[scene::kMaxLinks];
             scene::forwardKinematics(view, w.data(), poses);
             const std::vector<double> a = sphereCentres(s, w.data()), b = sphereCentres(s, q.data());
