@@ -70,6 +70,18 @@ namespace
         std::vector<std::vector<double>> global;
     };
 
+    // Runs f(bounds, scene, dimension, view) for each shipped robot, named in failures.
+    template <class F>
+    void forEachRobot(F &&f)
+    {
+        for (const char *file : kRobotScenes)
+        {
+            INFO(file);
+            const SpeedBounds bounds(file);
+            f(bounds, bounds.scene, bounds.scene.dimension(), bounds.scene.view(), std::string(file));
+        }
+    }
+
     // A random straight motion from w to q within the joint limits, of about step times each
     // range; trial picks the step, cycling through whole ranges, 10% and 1% of them.
     struct RandomMotion
@@ -92,13 +104,8 @@ namespace
 
 TEST_CASE("sphere speed bounds hold for random configuration pairs of every robot", "[proof][certified]")
 {
-    for (const char *file : kRobotScenes)
-    {
-        INFO(file);
-        const SpeedBounds bounds(file);
-        const scene::Scene &s = bounds.scene;
-        const int n = s.dimension();
-        const scene::SceneView<double> view = s.view();
+    forEachRobot([](const SpeedBounds &bounds, const scene::Scene &s, const int n,
+                    const scene::SceneView<double> view, const std::string &) {
         const std::vector<std::vector<double>> &speeds = bounds.global;
         std::mt19937 rng(7);
         std::uniform_real_distribution<double> unit(0.0, 1.0);
@@ -126,19 +133,14 @@ TEST_CASE("sphere speed bounds hold for random configuration pairs of every robo
             }
         }
         CHECK(tightest > 0.3);
-    }
+    });
 }
 
 TEST_CASE("local sphere speed bounds hold for random motions of every robot, and are tighter near w",
           "[proof][certified]")
 {
-    for (const char *file : kRobotScenes)
-    {
-        INFO(file);
-        const SpeedBounds bounds(file);
-        const scene::Scene &s = bounds.scene;
-        const int n = s.dimension();
-        const scene::SceneView<double> view = s.view();
+    forEachRobot([](const SpeedBounds &bounds, const scene::Scene &s, const int n,
+                    const scene::SceneView<double> view, const std::string &file) {
         const std::vector<double> &travel = bounds.travel;
         const std::vector<std::vector<double>> &global = bounds.global;
         std::mt19937 rng(11);
@@ -190,23 +192,18 @@ TEST_CASE("local sphere speed bounds hold for random motions of every robot, and
         CHECK(tightest > 0.5);
         // The point robot's spheres move at unit speed either way; every arm gains near w
         // (2026-12-17: 0.82 of the global bound for the planar arm, 0.50-0.57 for the others).
-        if (std::string(file) != "point2d_enclosed_goal.yaml")
+        if (file != "point2d_enclosed_goal.yaml")
             CHECK(localSum < 0.9 * globalSum);
         else
             CHECK(localSum <= globalSum * (1.0 + 1e-12));
-    }
+    });
 }
 
 TEST_CASE("sphere Jacobians match finite differences, and their second-order rest holds for random motions",
           "[proof][certified]")
 {
-    for (const char *file : kRobotScenes)
-    {
-        INFO(file);
-        const SpeedBounds bounds(file);
-        const scene::Scene &s = bounds.scene;
-        const int n = s.dimension();
-        const scene::SceneView<double> view = s.view();
+    forEachRobot([](const SpeedBounds &bounds, const scene::Scene &s, const int n,
+                    const scene::SceneView<double> view, const std::string &file) {
         std::mt19937 rng(13);
         std::vector<std::vector<double>> curvature(view.sphereCount, std::vector<double>(static_cast<std::size_t>(n) * n));
         for (int k = 0; k < view.sphereCount; ++k)
@@ -266,7 +263,7 @@ TEST_CASE("sphere Jacobians match finite differences, and their second-order res
         // The point robot translates: no rest at all. For the arms the bound is met almost
         // exactly by some motion (2026-12-18: 0.996-1.0), and on motions of 1% of the ranges it
         // is 1.3-2.7% of the speed bound: what certification gains.
-        if (std::string(file) == "point2d_enclosed_goal.yaml")
+        if (file == "point2d_enclosed_goal.yaml")
         {
             CHECK(restSum == 0.0);
         }
@@ -275,7 +272,7 @@ TEST_CASE("sphere Jacobians match finite differences, and their second-order res
             CHECK(tightest > 0.5);
             CHECK(restSum < 0.05 * speedSum);
         }
-    }
+    });
 }
 
 TEST_CASE("a surface whose facets pass through free space between their vertices passes vertices, fails certified",
