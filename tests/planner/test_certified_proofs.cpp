@@ -275,6 +275,98 @@ TEST_CASE("sphere Jacobians match finite differences, and their second-order res
     });
 }
 
+TEST_CASE("the Jacobian rest bound holds on a chain that mixes prismatic and revolute joints",
+          "[proof][certified]")
+{
+    // No shipped robot mixes the two, so this chain is built here: revolute z, prismatic x,
+    // revolute y, prismatic z, revolute x, with tilted axes and offset origins, and a sphere on
+    // each link. Prismatic variables stay in [-0.5, 0.5], revolute ones in [-pi, pi].
+    const int n = 5;
+    const int types[n] = {scene::kRevolute, scene::kPrismatic, scene::kRevolute, scene::kPrismatic, scene::kRevolute};
+    const double axes[n][3] = {{0, 0, 1}, {1, 0, 0}, {0, 0.6, 0.8}, {0, 0, 1}, {0.8, 0.6, 0}};
+    const double offsets[n][3] = {{0, 0, 0.3}, {0.2, 0.1, 0}, {0.4, 0, 0.1}, {0, 0.25, 0}, {0.3, -0.1, 0.2}};
+    std::vector<scene::ChainLink<double>> links(n);
+    std::vector<scene::RobotSphere<double>> spheres(n);
+    for (int l = 0; l < n; ++l)
+    {
+        links[l] = scene::ChainLink<double>{l - 1, types[l], l, 0.0, scene::identityTransform<double>(), {}};
+        std::copy(offsets[l], offsets[l] + 3, links[l].origin.t);
+        std::copy(axes[l], axes[l] + 3, links[l].axis);
+        spheres[l] = scene::RobotSphere<double>{l, {0.1 * l, 0.05, -0.02 * l}, 0.05};
+    }
+    scene::SceneView<double> view{};
+    view.base = scene::identityTransform<double>();
+    view.links = links.data();
+    view.linkCount = n;
+    view.spheres = spheres.data();
+    view.sphereCount = n;
+    double lower[n], upper[n], travel[n];
+    for (int i = 0; i < n; ++i)
+    {
+        upper[i] = types[i] == scene::kPrismatic ? 0.5 : M_PI;
+        lower[i] = -upper[i];
+        travel[i] = upper[i];
+    }
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    double tightest = 0.0;
+    for (int trial = 0; trial < 3000; ++trial)
+    {
+        const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01;
+        double w[n], q[n], d[n];
+        for (int i = 0; i < n; ++i)
+        {
+            w[i] = lower[i] + unit(rng) * (upper[i] - lower[i]);
+            q[i] = std::clamp(w[i] + step * (unit(rng) - 0.5) * (upper[i] - lower[i]), lower[i], upper[i]);
+            d[i] = q[i] - w[i];
+        }
+        scene::RigidTransform<double> at[scene::kMaxLinks], to[scene::kMaxLinks];
+        scene::forwardKinematics(view, w, at);
+        scene::forwardKinematics(view, q, to);
+        for (int k = 0; k < n; ++k)
+        {
+            double J[3 * n], K[n * n], a[3], b[3];
+            scene::sphereJacobian(view, at, k, n, J);
+            scene::sphereCurvatureBounds(view, k, travel, n, K);
+            scene::sphereCentre(view, at, k, a);
+            scene::sphereCentre(view, to, k, b);
+            if (trial < 100)
+                for (int i = 0; i < n; ++i)
+                {
+                    double up[n], down[n];
+                    std::copy(w, w + n, up);
+                    std::copy(w, w + n, down);
+                    up[i] += 1e-6;
+                    down[i] -= 1e-6;
+                    scene::RigidTransform<double> pu[scene::kMaxLinks], pd[scene::kMaxLinks];
+                    scene::forwardKinematics(view, up, pu);
+                    scene::forwardKinematics(view, down, pd);
+                    double cu[3], cd[3];
+                    scene::sphereCentre(view, pu, k, cu);
+                    scene::sphereCentre(view, pd, k, cd);
+                    for (int r = 0; r < 3; ++r)
+                        REQUIRE(std::abs(J[3 * i + r] - (cu[r] - cd[r]) / 2e-6) < 1e-6);
+                }
+            double off = 0.0, rest = 0.0;
+            for (int r = 0; r < 3; ++r)
+            {
+                double linear = a[r];
+                for (int i = 0; i < n; ++i)
+                    linear += J[3 * i + r] * d[i];
+                off += (b[r] - linear) * (b[r] - linear);
+            }
+            off = std::sqrt(off);
+            for (int i = 0; i < n; ++i)
+                for (int j = 0; j < n; ++j)
+                    rest += 0.5 * K[i * n + j] * std::abs(d[i]) * std::abs(d[j]);
+            REQUIRE(off <= rest + 1e-12);
+            if (rest > 1e-9)
+                tightest = std::max(tightest, off / rest);
+        }
+    }
+    CHECK(tightest > 0.3);
+}
+
 TEST_CASE("a surface whose facets pass through free space between their vertices passes vertices, fails certified",
           "[proof][certified]")
 {
