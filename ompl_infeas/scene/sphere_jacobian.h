@@ -31,11 +31,9 @@ namespace ompl_infeas::scene
             const ChainLink<Real> &link = s.links[l];
             if (!jointIsVariable(link, dimension))
                 continue;
-            // The joint's own motion keeps its axis, so the link pose turns it into the world.
             const RigidTransform<Real> &T = poses[l];
             Real a[3];
-            for (int r = 0; r < 3; ++r)
-                a[r] = T.r[3 * r] * link.axis[0] + T.r[3 * r + 1] * link.axis[1] + T.r[3 * r + 2] * link.axis[2];
+            worldJointAxis(T, link, a);
             Real *column = J + 3 * link.variable;
             if (link.type == kRevolute)
             {

@@ -58,11 +58,9 @@ namespace ompl_infeas::scene
                     // keeps its axis); axes are unit (the loader makes them so).
                     const RigidTransform<Real> &T = poses[l];
                     Real a[3], p[3];
+                    worldJointAxis(T, link, a);
                     for (int r = 0; r < 3; ++r)
-                    {
-                        a[r] = T.r[3 * r] * link.axis[0] + T.r[3 * r + 1] * link.axis[1] + T.r[3 * r + 2] * link.axis[2];
                         p[r] = c[r] - T.t[r];
-                    }
                     const Real along = p[0] * a[0] + p[1] * a[1] + p[2] * a[2];
                     const Real x = p[0] - along * a[0], y = p[1] - along * a[1], z = p[2] - along * a[2];
                     first[i] += sqrt(x * x + y * y + z * z);

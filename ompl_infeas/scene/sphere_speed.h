@@ -19,6 +19,15 @@ namespace ompl_infeas::scene
         return sqrt(link.axis[0] * link.axis[0] + link.axis[1] * link.axis[1] + link.axis[2] * link.axis[2]);
     }
 
+    /// \brief The joint's axis in the world, given its link's pose: the joint's own motion keeps
+    /// its axis, so the link pose's rotation carries it out.
+    template <class Real>
+    OMPL_INFEAS_HD inline void worldJointAxis(const RigidTransform<Real> &pose, const ChainLink<Real> &link, Real *a)
+    {
+        for (int r = 0; r < 3; ++r)
+            a[r] = pose.r[3 * r] * link.axis[0] + pose.r[3 * r + 1] * link.axis[1] + pose.r[3 * r + 2] * link.axis[2];
+    }
+
     /// \brief Does the configuration's variable drive this (non-fixed) joint?
     template <class Real>
     OMPL_INFEAS_HD inline bool jointIsVariable(const ChainLink<Real> &link, int dimension)

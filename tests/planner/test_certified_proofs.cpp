@@ -100,6 +100,56 @@ namespace
         double step;
         std::vector<double> w, q;
     };
+
+    double centreCoordinate(const scene::SceneView<double> &view, const double *q, int k, int r)
+    {
+        scene::RigidTransform<double> poses[scene::kMaxLinks];
+        scene::forwardKinematics(view, q, poses);
+        double c[3];
+        scene::sphereCentre(view, poses, k, c);
+        return c[r];
+    }
+
+    // Sphere k's Jacobian at w (each column checked against a central difference when asked),
+    // and the motion from w to q, d = q - w: requires that c(q) is within the rest bound of
+    // c(w) + J d (K from sphereCurvatureBounds) and returns {that distance, the bound}.
+    std::pair<double, double> firstOrderRest(const scene::SceneView<double> &view, int k, int n, const double *K,
+                                             const std::vector<double> &w, const std::vector<double> &q,
+                                             bool differences)
+    {
+        scene::RigidTransform<double> poses[scene::kMaxLinks];
+        scene::forwardKinematics(view, w.data(), poses);
+        std::vector<double> J(3 * static_cast<std::size_t>(n)), d(n);
+        scene::sphereJacobian(view, poses, k, n, J.data());
+        if (differences)
+            for (int i = 0; i < n; ++i)
+            {
+                const double h = 1e-6;
+                std::vector<double> up = w, down = w;
+                up[i] += h;
+                down[i] -= h;
+                for (int r = 0; r < 3; ++r)
+                    REQUIRE(std::abs(J[3 * i + r] - (centreCoordinate(view, up.data(), k, r) -
+                                                     centreCoordinate(view, down.data(), k, r)) / (2 * h)) < 1e-6);
+            }
+        for (int i = 0; i < n; ++i)
+            d[i] = q[i] - w[i];
+        double off = 0.0, rest = 0.0;
+        for (int r = 0; r < 3; ++r)
+        {
+            double linear = centreCoordinate(view, w.data(), k, r);
+            for (int i = 0; i < n; ++i)
+                linear += J[3 * i + r] * d[i];
+            const double moved = centreCoordinate(view, q.data(), k, r);
+            off += (moved - linear) * (moved - linear);
+        }
+        off = std::sqrt(off);
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                rest += 0.5 * K[static_cast<std::size_t>(i) * n + j] * std::abs(d[i]) * std::abs(d[j]);
+        REQUIRE(off <= rest + 1e-12);
+        return {off, rest};
+    }
 }  // namespace
 
 TEST_CASE("sphere speed bounds hold for random configuration pairs of every robot", "[proof][certified]")
@@ -213,47 +263,15 @@ TEST_CASE("sphere Jacobians match finite differences, and their second-order res
         {
             const RandomMotion motion(s, rng, trial);
             const std::vector<double> &w = motion.w, &q = motion.q;
-            const double step = motion.step;
-            std::vector<double> d(n);
-            for (int i = 0; i < n; ++i)
-                d[i] = q[i] - w[i];
-            scene::RigidTransform<double> poses[scene::kMaxLinks];
-            scene::forwardKinematics(view, w.data(), poses);
-            const std::vector<double> a = sphereCentres(s, w.data()), b = sphereCentres(s, q.data());
-            std::vector<double> J(3 * static_cast<std::size_t>(n));
             for (int k = 0; k < view.sphereCount; ++k)
             {
-                scene::sphereJacobian(view, poses, k, n, J.data());
-                if (trial < 200)  // each column against a central difference
-                    for (int i = 0; i < n; ++i)
-                    {
-                        const double h = 1e-6;
-                        std::vector<double> up = w, down = w;
-                        up[i] += h;
-                        down[i] -= h;
-                        const std::vector<double> cu = sphereCentres(s, up.data()), cd = sphereCentres(s, down.data());
-                        for (int r = 0; r < 3; ++r)
-                            REQUIRE(std::abs(J[3 * i + r] - (cu[3 * k + r] - cd[3 * k + r]) / (2 * h)) < 1e-6);
-                    }
-                double off = 0.0, rest = 0.0, speed = 0.0;
-                for (int r = 0; r < 3; ++r)
-                {
-                    double linear = a[3 * k + r];
-                    for (int i = 0; i < n; ++i)
-                        linear += J[3 * i + r] * d[i];
-                    off += (b[3 * k + r] - linear) * (b[3 * k + r] - linear);
-                }
-                off = std::sqrt(off);
-                for (int i = 0; i < n; ++i)
-                {
-                    speed += bounds.global[k][i] * std::abs(d[i]);
-                    for (int j = 0; j < n; ++j)
-                        rest += 0.5 * curvature[k][static_cast<std::size_t>(i) * n + j] * std::abs(d[i]) * std::abs(d[j]);
-                }
-                REQUIRE(off <= rest + 1e-12);
+                const auto [off, rest] = firstOrderRest(view, k, n, curvature[k].data(), w, q, trial < 200);
                 if (rest > 1e-9)
                     tightest = std::max(tightest, off / rest);
-                if (step == 0.01)
+                double speed = 0.0;
+                for (int i = 0; i < n; ++i)
+                    speed += bounds.global[k][i] * std::abs(q[i] - w[i]);
+                if (motion.step == 0.01)
                 {
                     restSum += rest;
                     speedSum += speed;
@@ -313,53 +331,17 @@ TEST_CASE("the Jacobian rest bound holds on a chain that mixes prismatic and rev
     for (int trial = 0; trial < 3000; ++trial)
     {
         const double step = trial % 3 == 0 ? 1.0 : trial % 3 == 1 ? 0.1 : 0.01;
-        double w[n], q[n], d[n];
+        std::vector<double> w(n), q(n);
         for (int i = 0; i < n; ++i)
         {
             w[i] = lower[i] + unit(rng) * (upper[i] - lower[i]);
             q[i] = std::clamp(w[i] + step * (unit(rng) - 0.5) * (upper[i] - lower[i]), lower[i], upper[i]);
-            d[i] = q[i] - w[i];
         }
-        scene::RigidTransform<double> at[scene::kMaxLinks], to[scene::kMaxLinks];
-        scene::forwardKinematics(view, w, at);
-        scene::forwardKinematics(view, q, to);
         for (int k = 0; k < n; ++k)
         {
-            double J[3 * n], K[n * n], a[3], b[3];
-            scene::sphereJacobian(view, at, k, n, J);
+            double K[n * n];
             scene::sphereCurvatureBounds(view, k, travel, n, K);
-            scene::sphereCentre(view, at, k, a);
-            scene::sphereCentre(view, to, k, b);
-            if (trial < 100)
-                for (int i = 0; i < n; ++i)
-                {
-                    double up[n], down[n];
-                    std::copy(w, w + n, up);
-                    std::copy(w, w + n, down);
-                    up[i] += 1e-6;
-                    down[i] -= 1e-6;
-                    scene::RigidTransform<double> pu[scene::kMaxLinks], pd[scene::kMaxLinks];
-                    scene::forwardKinematics(view, up, pu);
-                    scene::forwardKinematics(view, down, pd);
-                    double cu[3], cd[3];
-                    scene::sphereCentre(view, pu, k, cu);
-                    scene::sphereCentre(view, pd, k, cd);
-                    for (int r = 0; r < 3; ++r)
-                        REQUIRE(std::abs(J[3 * i + r] - (cu[r] - cd[r]) / 2e-6) < 1e-6);
-                }
-            double off = 0.0, rest = 0.0;
-            for (int r = 0; r < 3; ++r)
-            {
-                double linear = a[r];
-                for (int i = 0; i < n; ++i)
-                    linear += J[3 * i + r] * d[i];
-                off += (b[r] - linear) * (b[r] - linear);
-            }
-            off = std::sqrt(off);
-            for (int i = 0; i < n; ++i)
-                for (int j = 0; j < n; ++j)
-                    rest += 0.5 * K[i * n + j] * std::abs(d[i]) * std::abs(d[j]);
-            REQUIRE(off <= rest + 1e-12);
+            const auto [off, rest] = firstOrderRest(view, k, n, K, w, q, trial < 100);
             if (rest > 1e-9)
                 tightest = std::max(tightest, off / rest);
         }
