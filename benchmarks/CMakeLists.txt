@@ -27,6 +27,10 @@ ompl_infeas_add_benchmark(ptc_latency QUICK)
 ompl_infeas_add_benchmark(certify_bench QUICK)
 target_compile_definitions(certify_bench PRIVATE
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
+# Not a timing: the Monte Carlo check of a proof's surface, beside certification's bounds.
+ompl_infeas_add_benchmark(surface_sample QUICK)
+target_compile_definitions(surface_sample PRIVATE
+  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 if(OMPL_INFEAS_HAVE_CUDA)
   # The device's dedupe, two ways; it reaches into the kernels library's internals.
   ompl_infeas_add_benchmark(dedupe_bench QUICK LIBS ompl_infeas_kernels)

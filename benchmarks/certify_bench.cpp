@@ -1,12 +1,19 @@
 // The cost of certification beside the plain proof check (certified-proofs issue): for each
 // SCENE PROOF pair, verifyProof at level vertices and certifyFacets, timed side by side in one
 // run (median of 3 after a warm-up; large proofs once), on all threads or --threads N. Each
-// proof is certified three ways: with the configuration-independent sphere speed bounds alone
-// ("global"), with the speeds at each witness too ("local"), and with the first-order test on
-// top ("first order", certifyFacets' default); --default-only runs only the last.
+// proof is certified four ways: with the configuration-independent sphere speed bounds alone
+// ("global"), with the speeds at each witness too ("local"), with the first-order test on top
+// ("first order", trying a piece's vertices as witnesses before bisecting it), and with several
+// pairs at once and no vertex witnesses before bisection ("several pairs", certifyFacets'
+// default); --default-only runs only the last, --modes a comma-separated list of them
+// (global,local,first,several).
+// --edge-sample K examines only the facets that every K-th traced edge owns
+// (CertificationOptions::edgeStride): a sample of the surface, for comparing settings quickly on
+// proofs whose full certification takes minutes.
 //   certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] [--default-only]
-//                 SCENE PROOF [SCENE PROOF ...]
+//                 [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstring>
@@ -27,24 +34,29 @@ int main(int argc, char **argv)
     unsigned threads = 0;
     std::size_t maxFailures = 0, maxPieces = proof::CertificationOptions{}.maxPiecesPerFacet;
     int maxDepth = proof::CertificationOptions{}.maxDepth;
-    bool defaultOnly = false;  // only certifyFacets' default bounds (large proofs)
+    std::size_t edgeSample = 1;
+    std::string modes = "global,local,first,several";
     while (!args.empty())
     {
         if (args[0] == "--default-only")
         {
-            defaultOnly = true;
+            modes = "several";  // only certifyFacets' default (large proofs)
             args.erase(args.begin());
             continue;
         }
         if (args.size() < 2 || (args[0] != "--threads" && args[0] != "--max-failures" && args[0] != "--max-pieces" &&
-                                args[0] != "--max-depth"))
+                                args[0] != "--max-depth" && args[0] != "--edge-sample" && args[0] != "--modes"))
             break;
-        if (args[0] == "--threads")
+        if (args[0] == "--modes")
+            modes = args[1];
+        else if (args[0] == "--threads")
             threads = static_cast<unsigned>(std::stoul(args[1]));
         else if (args[0] == "--max-failures")
             maxFailures = std::stoul(args[1]);
         else if (args[0] == "--max-depth")
             maxDepth = std::stoi(args[1]);
+        else if (args[0] == "--edge-sample")
+            edgeSample = std::max<std::size_t>(1, std::stoul(args[1]));
         else
             maxPieces = std::stoul(args[1]);
         args.erase(args.begin(), args.begin() + 2);
@@ -54,7 +66,7 @@ int main(int argc, char **argv)
     if (args.empty() || args.size() % 2 != 0)
     {
         std::fprintf(stderr, "usage: certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
-                             "[--default-only] SCENE PROOF [SCENE PROOF ...] | --quick\n");
+                             "[--default-only] [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...] | --quick\n");
         return 2;
     }
     std::printf("| scene | bounds | edges | facets examined | certified | free | no witness | pieces | depth | level | "
@@ -73,6 +85,7 @@ int main(int argc, char **argv)
         options.maxFailures = maxFailures;
         options.maxPiecesPerFacet = maxPieces;
         options.maxDepth = maxDepth;
+        options.edgeStride = edgeSample;
         const int repeats = p.edges.size() > 200000 ? 0 : 3;  // 0: one timed run, no warm-up
         auto timed = [&](auto &&f) {
             if (repeats > 0)
@@ -85,19 +98,21 @@ int main(int argc, char **argv)
         const double verifySeconds = timed([&] {
             verdict = proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); });
         });
-        for (const char *bounds : {"global", "local", "first order"})
+        for (const char *bounds : {"global", "local", "first order", "several pairs"})
         {
             const std::string mode = bounds;
-            if (defaultOnly && mode != "first order")
+            if (("," + modes + ",").find("," + mode.substr(0, mode.find(' ')) + ",") == std::string::npos)
                 continue;
             options.localBounds = mode != "global";
-            options.firstOrder = mode == "first order";
+            options.firstOrder = mode == "first order" || mode == "several pairs";
+            options.multiPair = mode == "several pairs";
+            options.vertexWitnessesFirst = mode != "several pairs";
             proof::FacetCertification c;
             const double certifySeconds = timed([&] { c = proof::certifyFacets(p, model, options); });
             const char *level = !verdict.valid ? "none" : c.complete() ? "certified" : "vertices";
             std::printf("| %s | %s | %zu | %zu%s | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f | %.1fx |\n",
                         scene->name.c_str(), bounds, p.edges.size(), c.facets,
-                        c.stopped ? " (stopped)" : "", c.certified, c.freeFacets, c.uncertified, c.pieces, c.deepest,
+                        c.stopped ? " (stopped)" : c.sampled ? " (sample)" : "", c.certified, c.freeFacets, c.uncertified, c.pieces, c.deepest,
                         level, verifySeconds, certifySeconds, certifySeconds / std::max(verifySeconds, 1e-9));
             std::fflush(stdout);
         }

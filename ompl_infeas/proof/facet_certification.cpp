@@ -9,14 +9,11 @@
 
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
-#include "ompl_infeas/coxeter/edge_key_check.h"
-#include "ompl_infeas/coxeter/lattice_map.h"
-#include "ompl_infeas/coxeter/queries.h"
-#include "ompl_infeas/proof/vertex_values.h"
+#include "ompl_infeas/proof/matrix_game.h"
+#include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/sphere_jacobian.h"
 #include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
-#include "ompl_infeas/tracing/crossing.h"
 
 namespace ompl_infeas::proof
 {
@@ -24,10 +21,8 @@ namespace ompl_infeas::proof
     {
         /// A piece of a facet: a simplex (unit coordinates) and M's interpolant at its vertices.
         template <int N>
-        struct Piece
+        struct Piece : SimplexValues<N>
         {
-            double x[N + 1][N];
-            double f[N + 1];
             int depth;
         };
 
@@ -117,26 +112,10 @@ namespace ompl_infeas::proof
             }
 
         private:
-            // The surface inside the piece is the convex hull of these points: the vertices where
-            // the interpolant is zero and the sign changes along its edges.
-            static int surfacePoints(const Piece<N> &p, double (*out)[N])
-            {
-                int count = 0;
-                for (int a = 0; a <= N; ++a)
-                {
-                    if (p.f[a] == 0.0)
-                        std::copy(p.x[a], p.x[a] + N, out[count++]);
-                    for (int b = a + 1; b <= N; ++b)
-                        if ((p.f[a] < 0.0 && p.f[b] > 0.0) || (p.f[a] > 0.0 && p.f[b] < 0.0))
-                            tracing::crossingPoint<N>(p.x[a], p.x[b], p.f[a], p.f[b], out[count++]);
-                }
-                return count;
-            }
-
             PieceVerdict examine(const Piece<N> &piece, bool mayBisect, Eigen::VectorXd &where) const
             {
-                double points[(N + 1) * (N + 1)][N];
-                const int count = surfacePoints(piece, points);
+                double points[kMaxSurfacePoints<N>][N];
+                const int count = surfacePoints<N>(piece, points);
                 if (count == 0)
                     return PieceVerdict::Certified;  // the surface misses this piece
                 // Beyond one joint limit at every point, so everywhere on the (convex) piece.
@@ -156,7 +135,10 @@ namespace ompl_infeas::proof
                 for (int v = 0; v < count; ++v)
                     for (int i = 0; i < N; ++i)
                         centroid[i] += points[v][i] / count;
-                // The centroid is nearest the piece's far points; its vertices next.
+                // The centroid is nearest the piece's far points. Its vertices are tried only where
+                // the piece may not be bisected: as witnesses they almost never succeed where the
+                // centroid failed (1,446 of 6 million tries on the UR5 key's proof), and bisection
+                // reaches any free point the piece has anyway.
                 bool freeSeen = false;
                 if (witnessed(centroid, points, count, freeSeen))
                     return PieceVerdict::Certified;
@@ -165,6 +147,8 @@ namespace ompl_infeas::proof
                     where = proof_.toConfiguration(centroid);
                     return PieceVerdict::Free;
                 }
+                if (mayBisect && !options_.vertexWitnessesFirst)
+                    return PieceVerdict::Split;
                 for (int v = 0; v < count; ++v)
                 {
                     if (witnessed(points[v], points, count, freeSeen))
@@ -181,8 +165,20 @@ namespace ompl_infeas::proof
                 return PieceVerdict::Uncertified;
             }
 
-            // Is there a pair whose penetration at w exceeds how far its spheres can move to any
-            // point of the piece? Sets freeSeen when w is a valid configuration.
+            // A pair that may penetrate somewhere on the piece: a column of the game below.
+            struct Candidate
+            {
+                int a, b;      // sphere a and obstacle b, or spheres a and b (self pair)
+                bool self;
+                double depth;  // penetration at the witness (negative: apart there)
+            };
+            static constexpr int kMaxGamePairs = 12;
+
+            // Is the piece in collision everywhere? Certified by one pair whose penetration at w
+            // exceeds how far its spheres can move to any point of the piece, or whose
+            // penetration stays positive to first order at the piece's vertices; failing that,
+            // by several pairs at once (docs/soundness.md, step 7). Sets freeSeen when w is a
+            // valid configuration.
             bool witnessed(const double *w, const double (*points)[N], int count, bool &freeSeen) const
             {
                 const scene::SceneView<double> &s = model_.view;
@@ -192,7 +188,7 @@ namespace ompl_infeas::proof
                 // Each vertex's distance from w per joint (unit cube), and the piece's extent from w
                 // in each joint, in joint units (|q_i - w_i| is convex, so its maximum over the
                 // piece is at a vertex). Shared by every sphere's bound below.
-                double apart[(N + 1) * (N + 1)][N];
+                double apart[kMaxSurfacePoints<N>][N];
                 double extent[N] = {};
                 for (int v = 0; v < count; ++v)
                     for (int i = 0; i < N; ++i)
@@ -200,29 +196,36 @@ namespace ompl_infeas::proof
                         apart[v][i] = std::abs(points[v][i] - w[i]);
                         extent[i] = std::max(extent[i], apart[v][i] * std::abs(proof_.width(i)));
                     }
-                auto reach = [&](int k) {  // the most sphere k's centre can move within the piece
+                // The most sphere k's centre can move within the piece, by the
+                // configuration-independent speeds.
+                auto globalReach = [&](int k) {
                     const double *speed = unitSpeed_.data() + static_cast<std::size_t>(k) * N;
-                    // With local bounds, also the speeds at w: the first-order part is convex in
-                    // the piece's point, so it peaks at a vertex; the second-order part is
-                    // bounded by the extents.
-                    double first[N], second[N * N];
-                    if (options_.localBounds)
-                        scene::sphereLocalSpeeds(s, poses, k, travel_, N, first, second);
-                    double most = 0.0, local = 0.0;
+                    double most = 0.0;
                     for (int v = 0; v < count; ++v)
                     {
-                        double d = 0.0, dl = 0.0;
+                        double d = 0.0;
                         for (int i = 0; i < N; ++i)
-                        {
                             d += speed[i] * apart[v][i];
-                            if (options_.localBounds)
-                                dl += first[i] * apart[v][i] * std::abs(proof_.width(i));
-                        }
                         most = std::max(most, d);
-                        local = std::max(local, dl);
                     }
+                    return most;
+                };
+                auto reach = [&](int k) {  // the smaller of that and the speeds at w
+                    const double most = globalReach(k);
                     if (!options_.localBounds)
                         return most;
+                    // The first-order part is convex in the piece's point, so it peaks at a
+                    // vertex; the second-order part is bounded by the extents.
+                    double first[N], second[N * N];
+                    scene::sphereLocalSpeeds(s, poses, k, travel_, N, first, second);
+                    double local = 0.0;
+                    for (int v = 0; v < count; ++v)
+                    {
+                        double dl = 0.0;
+                        for (int i = 0; i < N; ++i)
+                            dl += first[i] * apart[v][i] * std::abs(proof_.width(i));
+                        local = std::max(local, dl);
+                    }
                     for (int i = 0; i < N; ++i)
                         for (int j = 0; j < N; ++j)
                             local += 0.5 * second[i * N + j] * extent[i] * extent[j];
@@ -247,6 +250,50 @@ namespace ompl_infeas::proof
                             rest += 0.5 * K[i * N + j] * extent[i] * extent[j];
                     return rest;
                 };
+                // A lower bound on the pair's penetration at each vertex, to first order (below
+                // it at every vertex, and concave over the piece: the signed distance, and
+                // |ca - cb|, are convex in the linearly moved centres).
+                auto penetrationAtVertices = [&](const Candidate &pair, double *out) {
+                    double ca[3], moveda[kMaxSurfacePoints<N>][3];
+                    scene::sphereCentre(s, poses, pair.a, ca);
+                    const double resta = linearised(pair.a, ca, moveda);
+                    if (!pair.self)
+                    {
+                        const double r = s.spheres[pair.a].radius;
+                        for (int v = 0; v < count; ++v)
+                            out[v] = -scene::sphereMargin(s.obstacles[pair.b], moveda[v], r) - resta;
+                        return;
+                    }
+                    double cb[3], movedb[kMaxSurfacePoints<N>][3];
+                    scene::sphereCentre(s, poses, pair.b, cb);
+                    const double rest = resta + linearised(pair.b, cb, movedb);
+                    const double touching = s.spheres[pair.a].radius + s.spheres[pair.b].radius;
+                    for (int v = 0; v < count; ++v)
+                    {
+                        const double dx = moveda[v][0] - movedb[v][0], dy = moveda[v][1] - movedb[v][1],
+                                     dz = moveda[v][2] - movedb[v][2];
+                        out[v] = touching - std::sqrt(dx * dx + dy * dy + dz * dz) - rest;
+                    }
+                };
+                Candidate candidates[kMaxGamePairs];
+                int candidateCount = 0;
+                // Keeps the deepest kMaxGamePairs pairs that can reach each other on the piece.
+                auto consider = [&](const Candidate &pair, double reachable) {
+                    if (!options_.multiPair || pair.depth + reachable < 0.0)
+                        return;
+                    if (candidateCount == kMaxGamePairs)
+                    {
+                        int shallowest = 0;
+                        for (int c = 1; c < candidateCount; ++c)
+                            if (candidates[c].depth < candidates[shallowest].depth)
+                                shallowest = c;
+                        if (candidates[shallowest].depth >= pair.depth)
+                            return;
+                        candidates[shallowest] = pair;
+                        return;
+                    }
+                    candidates[candidateCount++] = pair;
+                };
                 bool collides = false;
                 for (int k = 0; k < s.sphereCount; ++k)
                 {
@@ -254,13 +301,22 @@ namespace ompl_infeas::proof
                     scene::sphereCentre(s, poses, k, c);
                     const double r = s.spheres[k].radius;
                     double moves = -1.0;  // computed on the first penetration
-                    double moved[(N + 1) * (N + 1)][3];
+                    double moved[kMaxSurfacePoints<N>][3];
                     double rest = -1.0;  // computed on the first pair the speeds leave uncovered
+                    double nearby = -1.0;  // globalReach(k), computed on the first near miss
                     for (int o = 0; o < s.obstacleCount; ++o)
                     {
                         const double depth = -scene::sphereMargin(s.obstacles[o], c, r);
                         if (depth < 0.0)
+                        {
+                            if (options_.multiPair)
+                            {
+                                if (nearby < 0.0)
+                                    nearby = globalReach(k);
+                                consider(Candidate{k, o, false, depth}, nearby);
+                            }
                             continue;
+                        }
                         collides = true;
                         if (moves < 0.0)
                             moves = reach(k);
@@ -277,6 +333,7 @@ namespace ompl_infeas::proof
                             worst = std::max(worst, scene::sphereMargin(s.obstacles[o], moved[v], r));
                         if (worst + rest + options_.slack < 0.0)
                             return true;
+                        consider(Candidate{k, o, false, depth}, 0.0);
                     }
                 }
                 for (int p = 0; p < s.selfPairCount; ++p)
@@ -289,30 +346,50 @@ namespace ompl_infeas::proof
                                                (ca[2] - cb[2]) * (ca[2] - cb[2]));
                     const double depth = s.spheres[a].radius + s.spheres[b].radius - d;
                     if (depth < 0.0)
+                    {
+                        if (options_.multiPair)
+                            consider(Candidate{a, b, true, depth}, globalReach(a) + globalReach(b));
                         continue;
+                    }
                     collides = true;
                     if (depth > reach(a) + reach(b) + options_.slack)
                         return true;
                     if (!options_.firstOrder)
                         continue;
-                    // |ca - cb| is convex in the two centres: to first order it peaks at a vertex.
-                    double movedA[(N + 1) * (N + 1)][3], movedB[(N + 1) * (N + 1)][3];
-                    const double rest = linearised(a, ca, movedA) + linearised(b, cb, movedB);
-                    double widest = 0.0;
-                    for (int v = 0; v < count; ++v)
-                    {
-                        const double dx = movedA[v][0] - movedB[v][0], dy = movedA[v][1] - movedB[v][1],
-                                     dz = movedA[v][2] - movedB[v][2];
-                        widest = std::max(widest, std::sqrt(dx * dx + dy * dy + dz * dz));
-                    }
-                    if (widest + rest + options_.slack < s.spheres[a].radius + s.spheres[b].radius)
+                    Candidate pair{a, b, true, depth};
+                    double bound[kMaxSurfacePoints<N>];
+                    penetrationAtVertices(pair, bound);
+                    if (*std::min_element(bound, bound + count) > options_.slack)
                         return true;
+                    consider(pair, 0.0);
                 }
+                if (collides && options_.firstOrder && candidateCount >= 2 &&
+                    gameCovers(candidates, candidateCount, count, penetrationAtVertices))
+                    return true;
                 bool inside = true;
                 for (int i = 0; i < N; ++i)
                     inside = inside && q(i) >= model_.lower(i) && q(i) <= model_.upper(i);
                 freeSeen = inside && !collides;
                 return false;
+            }
+
+            // Several pairs at once: their penetration bounds are concave on the piece, so any
+            // weighted mean of them is too and is smallest at a vertex. If one mean is positive
+            // at every vertex, some pair penetrates at every point of the piece.
+            template <class Bound>
+            bool gameCovers(const Candidate *candidates, int pairs, int count, const Bound &penetrationAtVertices) const
+            {
+                double columns[kMaxGamePairs][kMaxSurfacePoints<N>];
+                for (int p = 0; p < pairs; ++p)
+                    penetrationAtVertices(candidates[p], columns[p]);
+                double game[kMaxSurfacePoints<N> * kMaxGamePairs];
+                for (int v = 0; v < count; ++v)
+                    for (int p = 0; p < pairs; ++p)
+                        game[v * pairs + p] = columns[p][v];
+                double weights[kMaxGamePairs];
+                // maximinWeights returns min_v of the weighted sum, evaluated with the weights it
+                // proposes: the certificate, whatever the solver's own rounding.
+                return maximinWeights<kMaxSurfacePoints<N>, kMaxGamePairs>(game, count, pairs, weights) > options_.slack;
             }
 
             // Longest-edge bisection; the interpolant is linear, so the midpoint's value is the
@@ -368,15 +445,12 @@ namespace ompl_infeas::proof
             std::vector<std::size_t> facets(threads, 0);
             std::atomic<bool> stopped{false};
             std::atomic<std::size_t> failures{0};
-            // Each fine simplex with a traced edge is certified once, from its smallest traced
-            // crossing edge (closure makes every crossing edge of it traced within the cube), so
-            // the edges split among the threads with nothing shared but the proof; each thread
-            // caches the values at its own vertices (sorted keys keep its range's cofaces close).
+            const std::size_t stride = std::max<std::size_t>(1, options.edgeStride);
+            // Each facet once (SurfaceFacets), the edges split among the threads.
             parallelFor(
                 proof.edges.size(), threads,
                 [&](std::size_t begin, std::size_t end, std::size_t slice) {
-                    detail::VertexValues<N> valueAt(f, map);
-                    std::vector<coxeter::EdgeKey> crossingKeys;
+                    SurfaceFacets<N> facetsOf(proof, f, map);
                     for (std::size_t e = begin; e < end; ++e)
                     {
                         // The termination condition is polled by one thread only.
@@ -384,44 +458,11 @@ namespace ompl_infeas::proof
                             stopped = true;
                         if (stopped)
                             return;
-                        const coxeter::EdgeKey key = proof.edges[e];
-                        const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
-                        coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
-                            // Vertices u_j = u_{j-1} + e(P_{j-1}); the edge from u_a to u_b has
-                            // base u_a and mask P_a u ... u P_{b-1} (coxeter::forEachEdge's rule,
-                            // here with the end values at hand).
+                        if (e % stride != 0)
+                            continue;
+                        facetsOf.forEachOwned(e, [&](const SimplexValues<N> &simplex) {
                             Piece<N> piece{};
-                            coxeter::Vertex<N> u[N + 1];
-                            u[0] = s.base;
-                            for (int j = 1; j <= N; ++j)
-                            {
-                                u[j] = u[j - 1];
-                                coxeter::addPart<N>(u[j], s.parts[j - 1]);
-                            }
-                            for (int j = 0; j <= N; ++j)
-                                piece.f[j] = valueAt(u[j]);
-                            crossingKeys.clear();
-                            for (int va = 0; va < N; ++va)
-                            {
-                                coxeter::PartMask mask = 0;
-                                for (int vb = va + 1; vb <= N; ++vb)
-                                {
-                                    mask = static_cast<coxeter::PartMask>(mask | s.parts[vb - 1]);
-                                    if (tracing::crosses(piece.f[va], piece.f[vb]))
-                                        crossingKeys.push_back(
-                                            coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u[va], mask}));
-                                }
-                            }
-                            std::sort(crossingKeys.begin(), crossingKeys.end());
-                            for (const coxeter::EdgeKey &k : crossingKeys)
-                            {
-                                if (k == key)
-                                    break;  // this edge owns the simplex
-                                if (std::binary_search(proof.edges.begin(), proof.edges.end(), k))
-                                    return;  // a smaller traced edge owns it
-                            }
-                            for (int j = 0; j <= N; ++j)
-                                coxeter::cartesian<N>(map, u[j], piece.x[j]);
+                            static_cast<SimplexValues<N> &>(piece) = simplex;
                             piece.depth = 0;
                             ++facets[slice];
                             if (!certifier.facet(piece, tallies[slice]) && options.maxFailures > 0 &&
@@ -433,6 +474,7 @@ namespace ompl_infeas::proof
                 64);
             FacetCertification out;
             out.stopped = stopped;
+            out.sampled = stride > 1;
             for (std::size_t slice = 0; slice < threads; ++slice)
             {
                 Tally &t = tallies[slice];
@@ -485,6 +527,8 @@ namespace ompl_infeas::proof
             s << ", " << c.uncertified << " without a witness";
         if (c.stopped)
             s << ", stopped before the rest";
+        if (c.sampled)
+            s << ", a sample of the facets";
         s << " (" << c.pieces << " pieces, " << c.piecesOutsideLimits << " beyond the joint limits, bisection depth "
           << c.deepest << ")";
         return s.str();

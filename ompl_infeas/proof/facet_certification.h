@@ -40,6 +40,10 @@ namespace ompl_infeas::proof
         /// With the first-order test almost every facet needs one piece; the few that need
         /// more get them (benchmarks/RESULTS.md, "Certification").
         std::size_t maxPiecesPerFacet{4096};
+        /// Examine only the facets owned by every edgeStride-th traced edge (each facet is owned
+        /// by its smallest traced crossing edge): a sample of the surface, for benchmarks. A
+        /// sampled certification is never complete().
+        std::size_t edgeStride{1};
         /// Failed facets (free or uncertified) after which certification stops (0: examine all).
         std::size_t maxFailures{0};
         /// Also bound the spheres' motion from each witness by their speeds there
@@ -50,6 +54,15 @@ namespace ompl_infeas::proof
         /// the witness to every vertex of the piece (the signed distance is convex, so the
         /// vertices bound the piece), plus a second-order rest (scene/sphere_jacobian.h).
         bool firstOrder{true};
+        /// When no single pair covers a piece, try the penetrating and nearby pairs together, to
+        /// first order: a weighted mean of their penetration bounds positive at every vertex
+        /// (proof/matrix_game.h finds the weights). Needs firstOrder. Covers the seams where one
+        /// pair's penetration ends as another's begins, which no single pair can.
+        bool multiPair{true};
+        /// Try a piece's vertices as witnesses before bisecting it, as certification did before
+        /// multiPair (kept for benchmarks/certify_bench's side-by-side runs). Off: only where the
+        /// piece may not be bisected, which is as sound and, on 6-DoF proofs, several times faster.
+        bool vertexWitnessesFirst{false};
         /// Witness margin (world units) kept beyond the Lipschitz bound, for rounding.
         double slack{1e-9};
         /// Worker threads (0 = all).
@@ -81,10 +94,12 @@ namespace ompl_infeas::proof
         /// Stopped before every facet was examined: by CertificationOptions::shouldStop, or
         /// after maxFailures failed facets.
         bool stopped{false};
+        /// Only a sample of the facets was examined (CertificationOptions::edgeStride > 1).
+        bool sampled{false};
 
         bool complete() const
         {
-            return !stopped && facets > 0 && certified == facets;
+            return !stopped && !sampled && facets > 0 && certified == facets;
         }
     };
 

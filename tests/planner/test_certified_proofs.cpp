@@ -16,6 +16,7 @@
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "ompl_infeas/scene/sphere_jacobian.h"
@@ -421,6 +422,113 @@ TEST_CASE("the real walls: the saved proof's corner facets pass through free spa
     CHECK(plain.certified == c.certified);
     CHECK(plain.freeFacets == c.freeFacets);
     CHECK(c.pieces < plain.pieces);
+}
+
+TEST_CASE("seams: several pairs together certify a facet no single pair covers, never one with a free point",
+          "[proof][certified]")
+{
+    // The saved proof's surface (a closed curve of segments, one per facet) and a world of balls,
+    // one at each intersection point, each radius rho: the segments' ends are covered by their
+    // own balls, their middles only by the two balls' union, when rho is large enough.
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
+    REQUIRE(saved.dimension == 2);
+    const scene::Scene base = scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml");
+    const manifold::RbfFunction f = saved.function();
+    const coxeter::LatticeMap<2> map = saved.triangulation().latticeMap<2>();
+    proof::SurfaceFacets<2> walk(saved, f, map);
+    std::vector<std::pair<Eigen::VectorXd, Eigen::VectorXd>> segments;
+    for (std::size_t e = 0; e < saved.edges.size(); ++e)
+        walk.forEachOwned(e, [&](const proof::SimplexValues<2> &simplex) {
+            double points[proof::kMaxSurfacePoints<2>][2];
+            REQUIRE(proof::surfacePoints<2>(simplex, points) == 2);
+            segments.emplace_back(saved.toConfiguration(points[0]), saved.toConfiguration(points[1]));
+        });
+    REQUIRE(segments.size() >= saved.edges.size() / 2);
+    // The point robot translates: its sphere's centre is its configuration (z = 0), so distances
+    // along a segment are distances in the world.
+    double longest = 0.0;
+    for (const auto &[p, q] : segments)
+        longest = std::max(longest, (p - q).norm());
+    // uneven: radii rho times 0.4-1.6, so a gap between two balls can miss the segment's middle.
+    auto world = [&](double rho, bool uneven) {
+        std::mt19937 rng(3);
+        std::uniform_real_distribution<double> scale(0.4, 1.6);
+        auto s = std::make_shared<scene::Scene>(base);
+        for (auto &sphere : s->robot.spheres)
+            sphere.radius = 1e-6;
+        s->obstacles.clear();
+        s->obstacleNames.clear();
+        for (std::size_t e = 0; e < saved.edges.size(); ++e)
+        {
+            const Eigen::VectorXd q = saved.toConfiguration(saved.points.data() + e * 2);
+            const std::vector<double> c = sphereCentres(*s, q.data());
+            scene::Obstacle<double> o{};
+            o.type = scene::kSphere;
+            o.pose = scene::identityTransform<double>();
+            std::copy(c.begin(), c.begin() + 3, o.pose.t);
+            o.size[0] = uneven ? rho * scale(rng) : rho;
+            o.bound = o.size[0];
+            s->obstacles.push_back(o);
+            s->obstacleNames.push_back("ball" + std::to_string(e));
+        }
+        return std::shared_ptr<const scene::Scene>(s);
+    };
+    // Points evenly along every segment: the free ones are holes whatever certification says.
+    auto freeOnSurface = [&](const scene::SceneChecker &checker) {
+        std::size_t free = 0;
+        for (const auto &[p, q] : segments)
+            for (int i = 0; i < 64; ++i)
+            {
+                const Eigen::VectorXd x = p + (q - p) * ((i + 0.5) / 64.0);
+                free += checker.collides(x.data()) ? 0 : 1;
+            }
+        return free;
+    };
+
+    SECTION("one piece a facet: the union covers what no single ball does")
+    {
+        const auto s = world(0.6 * longest, false);
+        const scene::SceneChecker checker(s);
+        REQUIRE(freeOnSurface(checker) == 0);
+        const proof::CertificationModel model = proof::certificationModel(*s);
+        proof::CertificationOptions single;
+        single.maxDepth = 0;
+        single.multiPair = false;
+        proof::CertificationOptions several = single;
+        several.multiPair = true;
+        const proof::FacetCertification alone = proof::certifyFacets(saved, model, single);
+        const proof::FacetCertification together = proof::certifyFacets(saved, model, several);
+        CHECK(alone.facets == segments.size());
+        CHECK(alone.certified < alone.facets);
+        CHECK(alone.freeFacets == 0);
+        CHECK(together.complete());
+        CHECK(together.pieces == together.facets);
+    }
+    SECTION("uneven balls, every size: certified only when no point of the surface is free")
+    {
+        int complete = 0, incomplete = 0;
+        for (double ratio = 0.2; ratio < 1.21; ratio += 0.025)
+        {
+            INFO("rho / longest segment " << ratio);
+            const auto s = world(ratio * longest, true);
+            const scene::SceneChecker checker(s);
+            const proof::FacetCertification c = proof::certifyFacets(saved, proof::certificationModel(*s));
+            const std::size_t free = freeOnSurface(checker);
+            if (c.complete())
+            {
+                CHECK(free == 0);
+                ++complete;
+            }
+            else
+                ++incomplete;
+            if (free > 0)
+                CHECK(c.freeFacets > 0);
+            for (const Eigen::VectorXd &q : c.freeExamples)
+                CHECK_FALSE(checker.collides(q.data()));
+        }
+        CHECK(complete > 0);
+        CHECK(incomplete > 0);
+    }
 }
 
 TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified, verify and the file agree",

@@ -1,0 +1,121 @@
+#ifndef OMPL_INFEAS_PROOF_SURFACE_FACETS_H
+#define OMPL_INFEAS_PROOF_SURFACE_FACETS_H
+
+/// \file
+/// \brief The facets of a proof's piecewise-linear surface, each once: the fine N-simplices its
+/// traced edges pass through, with M's values at their vertices. Shared by facet certification
+/// and by the Monte Carlo check of a surface (benchmarks/surface_sample.cpp).
+
+#include <algorithm>
+#include <cstddef>
+#include <vector>
+
+#include "ompl_infeas/coxeter/edge_key_check.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/proof/vertex_values.h"
+#include "ompl_infeas/tracing/crossing.h"
+
+namespace ompl_infeas::proof
+{
+    /// \brief A simplex in the unit cube with M's linear interpolant given at its vertices.
+    template <int N>
+    struct SimplexValues
+    {
+        double x[N + 1][N];
+        double f[N + 1];
+    };
+
+    /// \brief The largest number of points surfacePoints can write for an N-simplex.
+    template <int N>
+    constexpr int kMaxSurfacePoints = (N + 1) * (N + 1);
+
+    /// \brief The points whose convex hull is the zero set of the interpolant inside the simplex:
+    /// the vertices where it is zero and the crossing points of the edges along which its sign
+    /// changes (in tracing::crossingPoint's arithmetic, as the tracer has them). Returns how many.
+    template <int N>
+    int surfacePoints(const SimplexValues<N> &p, double (*out)[N])
+    {
+        int count = 0;
+        for (int a = 0; a <= N; ++a)
+        {
+            if (p.f[a] == 0.0)
+                std::copy(p.x[a], p.x[a] + N, out[count++]);
+            for (int b = a + 1; b <= N; ++b)
+                if ((p.f[a] < 0.0 && p.f[b] > 0.0) || (p.f[a] > 0.0 && p.f[b] < 0.0))
+                    tracing::crossingPoint<N>(p.x[a], p.x[b], p.f[a], p.f[b], out[count++]);
+        }
+        return count;
+    }
+
+    /// \brief Walks the facets of a proof's surface that its traced edges own. Each fine
+    /// N-simplex with a traced edge is owned by its smallest traced crossing edge (closure makes
+    /// every crossing edge of it traced within the cube), so walking the owned simplices of every
+    /// edge visits each facet once, and disjoint ranges of edges can be walked by different
+    /// threads with nothing shared but the proof. One per thread: it caches M at the vertices it
+    /// has seen (sorted keys keep a range's cofaces close).
+    template <int N>
+    class SurfaceFacets
+    {
+    public:
+        SurfaceFacets(const InfeasibilityProof &proof, const manifold::ImplicitFunction &function,
+                      const coxeter::LatticeMap<N> &map)
+          : proof_(proof), map_(map), valueAt_(function, map)
+        {
+        }
+
+        /// \brief Calls visit(simplex) for each fine simplex owned by traced edge e.
+        template <class Visit>
+        void forEachOwned(std::size_t e, Visit &&visit)
+        {
+            const coxeter::EdgeKey key = proof_.edges[e];
+            const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
+            coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
+                // Vertices u_j = u_{j-1} + e(P_{j-1}); the edge from u_a to u_b has base u_a and
+                // mask P_a u ... u P_{b-1} (coxeter::forEachEdge's rule, here with the end values
+                // at hand).
+                SimplexValues<N> simplex{};
+                coxeter::Vertex<N> u[N + 1];
+                u[0] = s.base;
+                for (int j = 1; j <= N; ++j)
+                {
+                    u[j] = u[j - 1];
+                    coxeter::addPart<N>(u[j], s.parts[j - 1]);
+                }
+                for (int j = 0; j <= N; ++j)
+                    simplex.f[j] = valueAt_(u[j]);
+                crossingKeys_.clear();
+                for (int va = 0; va < N; ++va)
+                {
+                    coxeter::PartMask mask = 0;
+                    for (int vb = va + 1; vb <= N; ++vb)
+                    {
+                        mask = static_cast<coxeter::PartMask>(mask | s.parts[vb - 1]);
+                        if (tracing::crosses(simplex.f[va], simplex.f[vb]))
+                            crossingKeys_.push_back(coxeter::packEdgeKeyOrThrow<N>(coxeter::Edge<N>{u[va], mask}));
+                    }
+                }
+                std::sort(crossingKeys_.begin(), crossingKeys_.end());
+                for (const coxeter::EdgeKey &k : crossingKeys_)
+                {
+                    if (k == key)
+                        break;  // this edge owns the simplex
+                    if (std::binary_search(proof_.edges.begin(), proof_.edges.end(), k))
+                        return;  // a smaller traced edge owns it
+                }
+                for (int j = 0; j <= N; ++j)
+                    coxeter::cartesian<N>(map_, u[j], simplex.x[j]);
+                visit(simplex);
+            });
+        }
+
+    private:
+        const InfeasibilityProof &proof_;
+        const coxeter::LatticeMap<N> &map_;
+        detail::VertexValues<N> valueAt_;
+        std::vector<coxeter::EdgeKey> crossingKeys_;
+    };
+}  // namespace ompl_infeas::proof
+
+#endif
