@@ -47,6 +47,7 @@ add_library(ompl_infeas
   proof/proof_file.cpp
   proof/facet_certification.cpp
   planner/infeasibility_prm.cpp
+  planner/free_near.cpp
   planner/device_subdivision.cpp
   cuda/device_list.cpp
   render/canvas.cpp

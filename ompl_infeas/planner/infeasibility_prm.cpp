@@ -28,6 +28,7 @@
 #include "ompl_infeas/learning/training_set.h"
 #include "ompl_infeas/planner/collision_memory.h"
 #include "ompl_infeas/planner/device_subdivision.h"
+#include "ompl_infeas/planner/free_near.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -852,11 +853,12 @@ namespace ompl_infeas
             return true;
         }
         outcome_ = "proof not certified: " + proof::describe(c);
-        std::vector<std::vector<double>> free, colliding;
+        std::vector<std::vector<double>> colliding;
+        std::vector<std::vector<double>> free =
+            detail::freeNear(c.uncertifiedExamples, cycle.width,
+                              [this](const double *q) { return validConfiguration(q); }, rng_, 16, colliding);
         for (const Eigen::VectorXd &q : c.freeExamples)
             free.emplace_back(q.data(), q.data() + q.size());
-        for (const Eigen::VectorXd &q : c.uncertifiedExamples)
-            colliding.emplace_back(q.data(), q.data() + q.size());
         addMilestones(free, ptc);
         keepCollisions(colliding);
         freePoints_ += free.size();

@@ -234,7 +234,8 @@ namespace ompl_infeas
         // The seed of a trace's reservoir (kept_collisions).
         std::uint64_t traceSeed();
         // proof_level certified: certifies the proof's facets (level set on success); the free
-        // points found on them go to the roadmap, the configurations without a witness to the
+        // points found on them go to the roadmap, and so do free configurations found next to
+        // the pieces without a witness (planner/free_near.h); those without one go to the
         // colliding samples.
         bool certify(proof::InfeasibilityProof &proof, const Cycle &cycle,
                      const ompl::base::PlannerTerminationCondition &ptc);

@@ -13,6 +13,7 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/planner/free_near.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -529,6 +530,32 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         CHECK(complete > 0);
         CHECK(incomplete > 0);
     }
+}
+
+TEST_CASE("free configurations next to uncertified pieces: found where free space is a hair away, not elsewhere",
+          "[planner][certified]")
+{
+    // Free only beyond a plane 2e-4 of the first bound's width past the first point; the second
+    // point has no free space near it.
+    const Eigen::VectorXd width = (Eigen::VectorXd(3) << 2.0, 6.0, 0.5).finished();
+    const Eigen::VectorXd near = (Eigen::VectorXd(3) << 0.3, -1.0, 0.1).finished();
+    const Eigen::VectorXd far = (Eigen::VectorXd(3) << -0.5, 2.0, 0.0).finished();
+    const double plane = near(0) + 2e-4 * width(0);
+    std::size_t checks = 0;
+    auto isValid = [&](const double *q) {
+        ++checks;
+        return q[0] > plane;  // far(0) = -0.5 is nowhere near it
+    };
+    ompl::RNG rng(4);
+    std::vector<std::vector<double>> without;
+    const std::vector<std::vector<double>> found = detail::freeNear({near, far}, width, isValid, rng, 16, without);
+    REQUIRE(found.size() == 1);
+    REQUIRE(without.size() == 1);
+    CHECK(without[0] == std::vector<double>(far.data(), far.data() + 3));
+    CHECK(found[0][0] > plane);
+    for (int i = 0; i < 3; ++i)
+        CHECK(std::abs(found[0][i] - near(i)) <= 3e-3 * width(i) + 1e-15);
+    CHECK(checks <= 2 * 4 * 16);
 }
 
 TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified, verify and the file agree",
