@@ -465,8 +465,10 @@ namespace ompl_infeas::proof
                             static_cast<SimplexValues<N> &>(piece) = simplex;
                             piece.depth = 0;
                             ++facets[slice];
-                            if (!certifier.facet(piece, tallies[slice]) && options.maxFailures > 0 &&
-                                ++failures >= options.maxFailures)
+                            const bool certified = certifier.facet(piece, tallies[slice]);
+                            if (options.onFacet)
+                                options.onFacet(&simplex.x[0][0], simplex.f, N, certified);
+                            if (!certified && options.maxFailures > 0 && ++failures >= options.maxFailures)
                                 stopped = true;  // the proof cannot reach certified: enough said
                         });
                     }

@@ -71,6 +71,11 @@ namespace ompl_infeas::proof
         std::size_t examples{3};
         /// Polled between batches of facets; true ends the certification incomplete.
         std::function<bool()> shouldStop;
+        /// Called with each facet's fine simplex (N + 1 vertices of N unit coordinates each,
+        /// row-major, and M's N + 1 values there), N, and whether it was certified: for
+        /// independent checks of the verdicts (benchmarks/surface_sample --certified). Called from
+        /// the worker threads, concurrently unless threads is 1.
+        std::function<void(const double *vertices, const double *values, int dimension, bool certified)> onFacet;
     };
 
     /// \brief The outcome of certifying a proof's facets.
