@@ -16,9 +16,24 @@
 
 namespace ompl_infeas::proof
 {
+    /// \brief What the weights guarantee: min over the rows of the weighted row sums of the
+    /// rows x cols game a (row-major). This, evaluated by the caller, is the certificate.
+    inline double guaranteedValue(const double *a, int rows, int cols, const double *weights)
+    {
+        double value = HUGE_VAL;
+        for (int v = 0; v < rows; ++v)
+        {
+            double s = 0.0;
+            for (int p = 0; p < cols; ++p)
+                s += a[v * cols + p] * weights[p];
+            value = std::min(value, s);
+        }
+        return value;
+    }
+
     /// \brief Maximin weights of the rows x cols game a (row-major, a[v * cols + p]): writes them
     /// to weights (cols entries, >= 0, summing to 1) and returns the game's value as the solver
-    /// found it. MaxRows and MaxCols bound rows and cols.
+    /// found it (guaranteedValue with those weights). MaxRows and MaxCols bound rows and cols.
     ///
     /// Method: shift a so every entry is positive (the value shifts by the same amount), then
     /// the classic reduction: the column player's strategy is y / sum y for the y that
@@ -32,15 +47,7 @@ namespace ompl_infeas::proof
         {
             for (int p = 0; p < cols; ++p)
                 weights[p] = 1.0 / cols;
-            double value = HUGE_VAL;
-            for (int v = 0; v < rows; ++v)
-            {
-                double s = 0.0;
-                for (int p = 0; p < cols; ++p)
-                    s += a[v * cols + p] * weights[p];
-                value = std::min(value, s);
-            }
-            return value;
+            return guaranteedValue(a, rows, cols, weights);
         }
         double lowest = HUGE_VAL, highest = -HUGE_VAL;
         for (int i = 0; i < rows * cols; ++i)
@@ -118,15 +125,7 @@ namespace ompl_infeas::proof
         }
         for (int p = 0; p < cols; ++p)
             weights[p] /= total;
-        double value = HUGE_VAL;
-        for (int v = 0; v < rows; ++v)
-        {
-            double s = 0.0;
-            for (int p = 0; p < cols; ++p)
-                s += a[v * cols + p] * weights[p];
-            value = std::min(value, s);
-        }
-        return value;
+        return guaranteedValue(a, rows, cols, weights);
     }
 }  // namespace ompl_infeas::proof
 

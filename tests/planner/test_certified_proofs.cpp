@@ -49,6 +49,32 @@ namespace
             scene::sphereCentre(view, poses, k, out.data() + 3 * k);
         return out;
     }
+    // The point robot's world with its robot ball shrunk to robotRadius and, in place of its
+    // obstacles, a ball at each of the saved proof's intersection points, of radius(e) for point e.
+    template <class Radius>
+    std::shared_ptr<const scene::Scene> ballsAtPoints(const proof::InfeasibilityProof &saved, double robotRadius,
+                                                      Radius &&radius)
+    {
+        auto s = std::make_shared<scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+        for (auto &sphere : s->robot.spheres)
+            sphere.radius = robotRadius;
+        s->obstacles.clear();
+        s->obstacleNames.clear();
+        for (std::size_t e = 0; e < saved.edges.size(); ++e)
+        {
+            const Eigen::VectorXd q = saved.toConfiguration(saved.points.data() + e * 2);
+            const std::vector<double> c = sphereCentres(*s, q.data());
+            scene::Obstacle<double> o{};
+            o.type = scene::kSphere;
+            o.pose = scene::identityTransform<double>();
+            std::copy(c.begin(), c.begin() + 3, o.pose.t);
+            o.size[0] = radius(e);
+            o.bound = o.size[0];
+            s->obstacles.push_back(o);
+            s->obstacleNames.push_back("ball" + std::to_string(e));
+        }
+        return s;
+    }
     const char *const kRobotScenes[] = {"point2d_enclosed_goal.yaml", "planar3_post.yaml", "ur5_6dof_key.yaml",
                                         "packbot_5dof_key.yaml", "lwa4d_6dof_key.yaml"};
 
@@ -358,24 +384,7 @@ TEST_CASE("a surface whose facets pass through free space between their vertices
     // intersection points collide: a tiny obstacle ball at each, a tiny robot ball.
     const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
     CHECK(saved.level == "vertices");  // a version 1 file
-    auto crafted = std::make_shared<scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
-    for (auto &sphere : crafted->robot.spheres)
-        sphere.radius = 1e-4;
-    crafted->obstacles.clear();
-    crafted->obstacleNames.clear();
-    for (std::size_t e = 0; e < saved.edges.size(); ++e)
-    {
-        const Eigen::VectorXd q = saved.toConfiguration(saved.points.data() + e * 2);
-        const std::vector<double> c = sphereCentres(*crafted, q.data());
-        scene::Obstacle<double> o{};
-        o.type = scene::kSphere;
-        o.pose = scene::identityTransform<double>();
-        std::copy(c.begin(), c.begin() + 3, o.pose.t);
-        o.size[0] = 1e-4;
-        o.bound = 1e-4;
-        crafted->obstacles.push_back(o);
-        crafted->obstacleNames.push_back("dot" + std::to_string(e));
-    }
+    const auto crafted = ballsAtPoints(saved, 1e-4, [](std::size_t) { return 1e-4; });
     const scene::SceneChecker checker(crafted);
     const proof::CertificationModel model = proof::certificationModel(*crafted);
 
@@ -433,7 +442,6 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
     // own balls, their middles only by the two balls' union, when rho is large enough.
     const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
     REQUIRE(saved.dimension == 2);
-    const scene::Scene base = scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml");
     const manifold::RbfFunction f = saved.function();
     const coxeter::LatticeMap<2> map = saved.triangulation().latticeMap<2>();
     proof::SurfaceFacets<2> walk(saved, f, map);
@@ -454,25 +462,7 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
     auto world = [&](double rho, bool uneven) {
         std::mt19937 rng(3);
         std::uniform_real_distribution<double> scale(0.4, 1.6);
-        auto s = std::make_shared<scene::Scene>(base);
-        for (auto &sphere : s->robot.spheres)
-            sphere.radius = 1e-6;
-        s->obstacles.clear();
-        s->obstacleNames.clear();
-        for (std::size_t e = 0; e < saved.edges.size(); ++e)
-        {
-            const Eigen::VectorXd q = saved.toConfiguration(saved.points.data() + e * 2);
-            const std::vector<double> c = sphereCentres(*s, q.data());
-            scene::Obstacle<double> o{};
-            o.type = scene::kSphere;
-            o.pose = scene::identityTransform<double>();
-            std::copy(c.begin(), c.begin() + 3, o.pose.t);
-            o.size[0] = uneven ? rho * scale(rng) : rho;
-            o.bound = o.size[0];
-            s->obstacles.push_back(o);
-            s->obstacleNames.push_back("ball" + std::to_string(e));
-        }
-        return std::shared_ptr<const scene::Scene>(s);
+        return ballsAtPoints(saved, 1e-6, [&](std::size_t) { return uneven ? rho * scale(rng) : rho; });
     };
     // Points evenly along every segment: the free ones are holes whatever certification says.
     auto freeOnSurface = [&](const scene::SceneChecker &checker) {

@@ -7,24 +7,10 @@
 
 #include "ompl_infeas/proof/matrix_game.h"
 
+using ompl_infeas::proof::guaranteedValue;
 using ompl_infeas::proof::maximinWeights;
 using Catch::Matchers::WithinAbs;
 
-namespace
-{
-    double guaranteed(const double *a, int rows, int cols, const double *w)
-    {
-        double value = HUGE_VAL;
-        for (int v = 0; v < rows; ++v)
-        {
-            double s = 0.0;
-            for (int p = 0; p < cols; ++p)
-                s += a[v * cols + p] * w[p];
-            value = std::min(value, s);
-        }
-        return value;
-    }
-}  // namespace
 
 TEST_CASE("two pairs that cover opposite ends of a piece: the even mix covers all of it", "[matrix_game]")
 {
@@ -35,7 +21,7 @@ TEST_CASE("two pairs that cover opposite ends of a piece: the even mix covers al
     CHECK_THAT(w[0], WithinAbs(0.5, 1e-12));
     CHECK_THAT(w[1], WithinAbs(0.5, 1e-12));
     CHECK_THAT(value, WithinAbs(0.1, 1e-12));
-    CHECK_THAT(guaranteed(a, 2, 2, w), WithinAbs(value, 0.0));
+    CHECK_THAT(guaranteedValue(a, 2, 2, w), WithinAbs(value, 0.0));
 }
 
 TEST_CASE("a dominant pair gets all the weight; a game without a cover has a negative value", "[matrix_game]")
@@ -66,14 +52,14 @@ TEST_CASE("random games: the proposed weights are as good as the best on a fine 
         CHECK(w[1] >= 0.0);
         CHECK(w[2] >= 0.0);
         CHECK_THAT(w[0] + w[1] + w[2], WithinAbs(1.0, 1e-12));
-        CHECK_THAT(guaranteed(a, rows, cols, w), WithinAbs(value, 0.0));
+        CHECK_THAT(guaranteedValue(a, rows, cols, w), WithinAbs(value, 0.0));
         double best = -HUGE_VAL;
         const int steps = 200;
         for (int i = 0; i <= steps; ++i)
             for (int j = 0; i + j <= steps; ++j)
             {
                 const double g[3] = {double(i) / steps, double(j) / steps, double(steps - i - j) / steps};
-                best = std::max(best, guaranteed(a, rows, cols, g));
+                best = std::max(best, guaranteedValue(a, rows, cols, g));
             }
         const double unit = trial % 2 == 0 ? 1.0 : 1e-4;
         CHECK(value >= best - 1e-9 * unit);
