@@ -224,7 +224,9 @@ TEST_CASE("with inner and free-point samples, a cold SVM start and the gap kerne
     REQUIRE(planner->params().setParam("kept_collisions", "recent"));
     REQUIRE(planner->params().setParam("svm_inner_rows", "400"));  // thinned from the early cycles on
     setup->setPlanner(planner);
-    const ompl::base::PlannerStatus status = setup->solve(test_support::proofSeconds(60.0));
+    // Alone it proves in about half a second; beside the planar proof on 2 cores, the timed
+    // roadmap growth gives other cycles, and one fresh-clone run (2026-12-18) ran past 60 s.
+    const ompl::base::PlannerStatus status = setup->solve(test_support::proofSeconds(240.0));
     REQUIRE(status == ompl::base::PlannerStatus::INFEASIBLE);
     REQUIRE(planner->getProof() != nullptr);
     CHECK(proof::verifyProof(*planner->getProof(), validity(setup)).valid);
