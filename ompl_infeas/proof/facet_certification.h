@@ -114,7 +114,9 @@ namespace ompl_infeas::proof
     /// certified by the joint limits when all its vertices are beyond one limit, or by a witness:
     /// a robot sphere and an obstacle (or two spheres of a self-collision pair) whose penetration
     /// at one point of the piece exceeds how far the sphere centres can move to any other point
-    /// of it (scene/sphere_speed.h). Pieces without one are bisected at their longest edge.
+    /// of it (scene/sphere_speed.h), or stays positive over it to first order
+    /// (scene/sphere_jacobian.h), or several such pairs at once (proof/matrix_game.h;
+    /// docs/soundness.md, steps 4-7). Pieces without one are bisected at their longest edge.
     /// Assumes the proof passed verifyProof at level vertices (its edges cross, closed).
     FacetCertification certifyFacets(const InfeasibilityProof &proof, const CertificationModel &model,
                                      const CertificationOptions &options = {});
