@@ -171,6 +171,10 @@ namespace ompl_infeas::proof
                 int a, b;      // sphere a and obstacle b, or spheres a and b (self pair)
                 bool self;
                 double depth;  // penetration at the witness (negative: apart there)
+                // Its penetration bound at the piece's vertices, once computed (bounded): the
+                // single-pair test of a penetrating pair has it already.
+                bool bounded;
+                double bound[kMaxSurfacePoints<N>];
             };
             static constexpr int kMaxGamePairs = 12;
 
@@ -313,7 +317,7 @@ namespace ompl_infeas::proof
                             {
                                 if (nearby < 0.0)
                                     nearby = globalReach(k);
-                                consider(Candidate{k, o, false, depth}, nearby);
+                                consider(Candidate{k, o, false, depth, false, {}}, nearby);
                             }
                             continue;
                         }
@@ -328,12 +332,17 @@ namespace ompl_infeas::proof
                             rest = linearised(k, c, moved);
                         // The signed distance is convex and 1-Lipschitz: over the linearly moved
                         // piece it peaks at a vertex, and the rest moves it by at most rest.
+                        Candidate pair{k, o, false, depth, true, {}};
                         double worst = -std::numeric_limits<double>::infinity();
                         for (int v = 0; v < count; ++v)
-                            worst = std::max(worst, scene::sphereMargin(s.obstacles[o], moved[v], r));
+                        {
+                            const double margin = scene::sphereMargin(s.obstacles[o], moved[v], r);
+                            worst = std::max(worst, margin);
+                            pair.bound[v] = -margin - rest;  // as penetrationAtVertices has it
+                        }
                         if (worst + rest + options_.slack < 0.0)
                             return true;
-                        consider(Candidate{k, o, false, depth}, 0.0);
+                        consider(pair, 0.0);
                     }
                 }
                 for (int p = 0; p < s.selfPairCount; ++p)
@@ -348,7 +357,7 @@ namespace ompl_infeas::proof
                     if (depth < 0.0)
                     {
                         if (options_.multiPair)
-                            consider(Candidate{a, b, true, depth}, globalReach(a) + globalReach(b));
+                            consider(Candidate{a, b, true, depth, false, {}}, globalReach(a) + globalReach(b));
                         continue;
                     }
                     collides = true;
@@ -356,10 +365,9 @@ namespace ompl_infeas::proof
                         return true;
                     if (!options_.firstOrder)
                         continue;
-                    Candidate pair{a, b, true, depth};
-                    double bound[kMaxSurfacePoints<N>];
-                    penetrationAtVertices(pair, bound);
-                    if (*std::min_element(bound, bound + count) > options_.slack)
+                    Candidate pair{a, b, true, depth, true, {}};
+                    penetrationAtVertices(pair, pair.bound);
+                    if (*std::min_element(pair.bound, pair.bound + count) > options_.slack)
                         return true;
                     consider(pair, 0.0);
                 }
@@ -377,15 +385,15 @@ namespace ompl_infeas::proof
             // weighted mean of them is too and is smallest at a vertex. If one mean is positive
             // at every vertex, some pair penetrates at every point of the piece.
             template <class Bound>
-            bool gameCovers(const Candidate *candidates, int pairs, int count, const Bound &penetrationAtVertices) const
+            bool gameCovers(Candidate *candidates, int pairs, int count, const Bound &penetrationAtVertices) const
             {
-                double columns[kMaxGamePairs][kMaxSurfacePoints<N>];
                 for (int p = 0; p < pairs; ++p)
-                    penetrationAtVertices(candidates[p], columns[p]);
+                    if (!candidates[p].bounded)
+                        penetrationAtVertices(candidates[p], candidates[p].bound);
                 double game[kMaxSurfacePoints<N> * kMaxGamePairs];
                 for (int v = 0; v < count; ++v)
                     for (int p = 0; p < pairs; ++p)
-                        game[v * pairs + p] = columns[p][v];
+                        game[v * pairs + p] = candidates[p].bound[v];
                 double weights[kMaxGamePairs];
                 // maximinWeights returns min_v of the weighted sum, evaluated with the weights it
                 // proposes: the certificate, whatever the solver's own rounding.
