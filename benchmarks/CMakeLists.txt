@@ -31,6 +31,10 @@ target_compile_definitions(certify_bench PRIVATE
 ompl_infeas_add_benchmark(surface_sample QUICK)
 target_compile_definitions(surface_sample PRIVATE
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
+# Not a timing either: where a proof's certification fails, and tracing shifted levels.
+ompl_infeas_add_benchmark(level_shift QUICK)
+target_compile_definitions(level_shift PRIVATE
+  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof")
 if(OMPL_INFEAS_HAVE_CUDA)
   # The device's dedupe, two ways; it reaches into the kernels library's internals.
   ompl_infeas_add_benchmark(dedupe_bench QUICK LIBS ompl_infeas_kernels)

@@ -21,7 +21,8 @@ ompl_infeas_add_catch_test(unit_tests SOURCES
   unit/test_version.cpp
   unit/test_implicit_functions.cpp
   unit/test_portable_exp.cpp
-  unit/test_matrix_game.cpp)
+  unit/test_matrix_game.cpp
+  unit/test_level_search.cpp)
 
 # The Coxeter triangulation against GUDHI, the oracle.
 ompl_infeas_add_catch_test(coxeter_tests SOURCES

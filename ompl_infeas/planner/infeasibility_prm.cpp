@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <optional>
 
@@ -29,6 +30,7 @@
 #include "ompl_infeas/planner/collision_memory.h"
 #include "ompl_infeas/planner/device_subdivision.h"
 #include "ompl_infeas/planner/free_near.h"
+#include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -74,6 +76,25 @@ namespace ompl_infeas
             return out;
         }
 
+        // The learned function with its bias replaced: with the learned bias plus s, its zero set
+        // is the learned M's level M = -s.
+        manifold::RbfFunction withBias(const manifold::RbfFunction &function, double bias)
+        {
+            const manifold::RbfView view = function.view();
+            const Eigen::MatrixXd supportVectors =
+                Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
+                    view.supportVectors, view.count, view.dimension);
+            return manifold::RbfFunction(supportVectors, Eigen::Map<const Eigen::VectorXd>(view.coefficients, view.count),
+                                         view.gamma, bias);
+        }
+
+        std::string formatLevel(double level)
+        {
+            char text[32];
+            std::snprintf(text, sizeof text, "%.3g", level);
+            return text;
+        }
+
         constexpr double maxGammaBoost = 4096.0;
         constexpr std::size_t maxFreeMilestones = 2000, maxManifoldCollisions = 20000;
         // kept_collisions = recent: of each trace's colliding points a uniform sample of this
@@ -85,6 +106,10 @@ namespace ompl_infeas
         constexpr double pilotLambda = 0.2;
         // A trace is cut short after this many budgets of edges.
         constexpr double traceCapBudgets = 4.0;
+        // Failures a certification stops at when the level may still be shifted: on the 6-DoF
+        // key they were spread evenly over the surface, so 256 are a fair sample of their side
+        // at a tenth of a full refusal's cost (planner/level_search.h).
+        constexpr std::size_t levelProbeFailures = 256;
         // free_point_samples: at most this many a cycle (the early cycles find 2,000 free points,
         // and each free sample is a PRM milestone to connect), at these unit-cube radii (from
         // a fifth of the default lattice step to a few steps).
@@ -99,6 +124,17 @@ namespace ompl_infeas
     {
         Clock::time_point solveStart;
         Eigen::VectorXd lower, width, start, goal;  // configuration coordinates
+    };
+
+    struct InfeasibilityPRM::LevelTrace
+    {
+        Eigen::MatrixXd seedStarts;  // unit-cube rows the seeds are sampled from
+        double lambda{0.0};          // the scale; the first level's edge budget may change it
+        bool chooseLambda{true};
+        bool innerIsStart{true};
+        double shift{0.0};           // the traced level is M = -shift
+        bool retracesLeft{false};    // another level may follow this one's refusal
+        std::vector<double> failureValues;  // certification's failures, the traced function there
     };
 
     InfeasibilityPRM::InfeasibilityPRM(const ob::SpaceInformationPtr &si)
@@ -138,6 +174,8 @@ namespace ompl_infeas
                           &InfeasibilityPRM::getFreePointSamples, "0:1:1000");
         declareParam<std::string>("proof_level", this, &InfeasibilityPRM::setProofLevel,
                                   &InfeasibilityPRM::getProofLevel);
+        declareParam<int>("level_retraces", this, &InfeasibilityPRM::setLevelRetraces,
+                          &InfeasibilityPRM::getLevelRetraces, "0:1:16");
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
@@ -511,31 +549,71 @@ namespace ompl_infeas
         if (!(mStart * mGoal < 0.0) || ptc())
             return false;
 
-        t = Clock::now();
-        stage_ = "seeds";
-        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
+        LevelTrace level;
         // Seeds start from training rows of both classes (the outer ones nearest the inner class
         // among them), so they land on every side of the surface.
         const auto perClass = static_cast<std::size_t>(seedsPerCycle_ / 2 + 1);
         const Eigen::MatrixXd fromInner = everyStride(training.inner, perClass);
         const Eigen::MatrixXd fromOuter = everyStride(training.outer, perClass);
-        Eigen::MatrixXd starts(fromInner.rows() + fromOuter.rows(), n);
-        starts << fromInner, fromOuter;
-        const Eigen::MatrixXd seeds = learning::sampleSeeds(learned.function, starts, unit);
-        timeSeeds_ += since(t);
-        outcome_ = "no seeds";
-        if (seeds.rows() == 0 || ptc())
-            return false;
-
-        t = Clock::now();
-        stage_ = "triangulate";
+        level.seedStarts.resize(fromInner.rows() + fromOuter.rows(), n);
+        level.seedStarts << fromInner, fromOuter;
         // Automatic lambda: a few fine simplices across the gap between the classes, so that
         // a pocket around a handful of samples is still crossed by fine edges, and a few across
         // the kernel's width, which bounds how sharply the surface bends.
         const double kernelWidth = std::sqrt(std::log(2.0) / learned.gamma);
-        double lambda =
+        level.lambda =
             lambda_ > 0.0 ? lambda_
                           : std::clamp(std::min(training.medianGap, kernelWidth) / 3.0, minAutoLambda, maxAutoLambda);
+        level.innerIsStart = innerIsStart;
+        // A proof refused by certification for chords through free space on one side is traced
+        // again at a level shifted away from them, with the same training (planner/level_search.h).
+        detail::LevelSearch levels;
+        for (int retrace = 0;; ++retrace)
+        {
+            const manifold::RbfFunction surface = withBias(learned.function, learned.function.bias() + levels.shift());
+            level.shift = levels.shift();
+            level.chooseLambda = retrace == 0;
+            level.retracesLeft = proofLevel_ == "certified" && retrace < levelRetraces_;
+            const LevelOutcome outcome = traceLevel(ptc, cycle, surface, level);
+            if (outcome == LevelOutcome::Proof)
+                return true;
+            if (!level.retracesLeft || ptc())
+                return false;
+            const bool again = outcome == LevelOutcome::Refused      ? levels.refused(level.failureValues)
+                               : outcome == LevelOutcome::FreePoints ? retrace > 0 && levels.tooFar()
+                                                                     : false;
+            if (!again)
+                return false;
+            report();
+        }
+    }
+
+    InfeasibilityPRM::LevelOutcome InfeasibilityPRM::traceLevel(const ob::PlannerTerminationCondition &ptc,
+                                                                Cycle &cycle, const manifold::RbfFunction &surface,
+                                                                LevelTrace &level)
+    {
+        const int n = static_cast<int>(si_->getStateDimension());
+        const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
+        const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
+        const double mStart = surface.value(startUnit), mGoal = surface.value(goalUnit);
+        const std::string where = level.shift == 0.0 ? std::string() : "level M = " + formatLevel(-level.shift) + ": ";
+        outcome_ = where + "start and goal on one side";
+        // The inner class trains as M > 0, and a proof claims its side by that sign.
+        if (!(mStart * mGoal < 0.0) || !((level.innerIsStart ? mStart : mGoal) > 0.0))
+            return LevelOutcome::Other;
+
+        auto t = Clock::now();
+        stage_ = "seeds";
+        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
+        const Eigen::MatrixXd seeds = learning::sampleSeeds(surface, level.seedStarts, unit);
+        timeSeeds_ += since(t);
+        outcome_ = where + "no seeds";
+        if (seeds.rows() == 0 || ptc())
+            return LevelOutcome::Other;
+
+        t = Clock::now();
+        stage_ = "triangulate";
+        double &lambda = level.lambda;
         tracing::TracingOptions tracingOptions;
         tracingOptions.threads = static_cast<unsigned>(threads_);
         tracingOptions.refinePoints = refineTolerance_ > 0.0;
@@ -553,7 +631,7 @@ namespace ompl_infeas
         {
             try
             {
-                deviceTracer = std::make_unique<cuda::DeviceTracer>(learned.function.view(), shareDevices_[0]);
+                deviceTracer = std::make_unique<cuda::DeviceTracer>(surface.view(), shareDevices_[0]);
                 if (memoryCapMb_ > 0.0)
                     deviceTracer->setMemoryCap(static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
                 tracingOptions.traceWith = [&deviceTracer](const coxeter::CoxeterTriangulation &triangulation,
@@ -567,10 +645,12 @@ namespace ompl_infeas
                 deviceFailed(e, "GPU tracing unavailable, tracing on the CPU");
             }
         }
-        if (edgeBudget_ > 0.0)
+        // A shifted level keeps the first level's scale: its surface is the same one moved a
+        // little, and the pilots would cost a trace.
+        if (edgeBudget_ > 0.0 && level.chooseLambda)
         {
             auto chooseLambda = [&] {
-                return tracing::lambdaWithinEdgeBudget(learned.function, seeds, unit, lambda,
+                return tracing::lambdaWithinEdgeBudget(surface, seeds, unit, lambda,
                                                        static_cast<std::size_t>(edgeBudget_), pilotLambda,
                                                        offsetFraction_, tracingOptions);
             };
@@ -589,8 +669,8 @@ namespace ompl_infeas
             if (ptc())
             {
                 timeTriangulate_ += since(t);
-                outcome_ = "trace cut short";
-                return false;
+                outcome_ = where + "trace cut short";
+                return LevelOutcome::Other;
             }
         }
         lastLambda_ = lambda;
@@ -663,7 +743,7 @@ namespace ompl_infeas
                 for (const int device : shareDevices_)
                     checkers.push_back(deviceCheckerFailed_ ? nullptr : checkerOn(device));
                 deviceSubdivision = std::make_unique<detail::DeviceSubdivision>(
-                    learned.function.view(), cuda::subdivisionGeometry(fine, subdivision_, unit), shareDevices_,
+                    surface.view(), cuda::subdivisionGeometry(fine, subdivision_, unit), shareDevices_,
                     checkers, cycle.lower.data(), cycle.width.data(),
                     static_cast<std::size_t>(memoryCapMb_ * 1024.0 * 1024.0));
                 // A device launch wants many simplices; the stop is still polled per batch.
@@ -675,7 +755,7 @@ namespace ompl_infeas
                           e.what());
                 try
                 {
-                    deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(learned.function.view(), shareDevices_[0]);
+                    deviceFunction = std::make_unique<cuda::DeviceRbfEvaluator>(surface.view(), shareDevices_[0]);
                     batch.evaluateValues = [&deviceFunction](const double *points, std::size_t count, double *out) {
                         deviceFunction->values(points, count, out);
                     };
@@ -690,7 +770,7 @@ namespace ompl_infeas
         tracing::BatchTriangulation traced;
         try
         {
-            traced = tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
+            traced = tracing::batchTriangulate(surface, fine, seeds, unit, tracingOptions, batch);
         }
         catch (const cuda::CudaError &e)
         {
@@ -704,7 +784,7 @@ namespace ompl_infeas
             batch.subdivideBatch = nullptr;
             batch.uncoveredBatch = nullptr;
             batch.batchSize = 256;
-            traced = tracing::batchTriangulate(learned.function, fine, seeds, unit, tracingOptions, batch);
+            traced = tracing::batchTriangulate(surface, fine, seeds, unit, tracingOptions, batch);
         }
         timeTriangulate_ += since(t) - checkSeconds;
         timeCheck_ += checkSeconds;
@@ -735,25 +815,25 @@ namespace ompl_infeas
         freePoints_ += freeFound.size();
         if (!freeFound.empty())
         {
-            outcome_ = std::to_string(freeFound.size()) + " free points returned" +
+            outcome_ = where + std::to_string(freeFound.size()) + " free points returned" +
                        (traced.stoppedEarly ? " (trace stopped early)" : "");
-            return false;
+            return LevelOutcome::FreePoints;
         }
-        outcome_ = traced.fine.truncated ? "trace cut short" : "empty trace";
+        outcome_ = where + (traced.fine.truncated ? "trace cut short" : "empty trace");
         if (traced.fine.truncated || traced.fine.edges.empty())
-            return false;
+            return LevelOutcome::Other;
 
         const tracing::Separation separation =
-            tracing::countCrossings(learned.function, fine, traced.fine.edges, startUnit, goalUnit);
-        outcome_ = separation.decided ? "not separated" : "separation undecided";
+            tracing::countCrossings(surface, fine, traced.fine.edges, startUnit, goalUnit);
+        outcome_ = where + (separation.decided ? "not separated" : "separation undecided");
         if (!separation.separated())
-            return false;
+            return LevelOutcome::Other;
 
         auto p = std::make_shared<proof::InfeasibilityProof>();
         p->dimension = n;
         p->lower = cycle.lower;
         p->width = cycle.width;
-        const manifold::RbfView view = learned.function.view();
+        const manifold::RbfView view = surface.view();
         p->supportVectors = Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
             view.supportVectors, view.count, view.dimension);
         p->coefficients = Eigen::Map<const Eigen::VectorXd>(view.coefficients, view.count);
@@ -769,25 +849,28 @@ namespace ompl_infeas
         p->goal = cycle.goal;
         p->valueAtStart = mStart;
         p->valueAtGoal = mGoal;
-        p->innerSide = innerIsStart ? "start" : "goal";
+        p->innerSide = level.innerIsStart ? "start" : "goal";
         p->crossings = separation.crossings;
         p->cycles = cycles_;
         // Soundness first: the claim leaves the planner only if an independent check agrees.
         stage_ = "verify";
         const proof::ProofVerdict verdict =
             proof::verifyProof(*p, [this](const double *q) { return validConfiguration(q); });
-        outcome_ = "proof rejected by verifyProof";
+        outcome_ = where + "proof rejected by verifyProof";
         if (!verdict.valid)
         {
             for (const std::string &reason : verdict.reasons)
                 OMPL_ERROR("%s: proof rejected by verifyProof: %s", getName().c_str(), reason.c_str());
-            return false;
+            return LevelOutcome::Other;
         }
-        if (proofLevel_ == "certified" && !certify(*p, cycle, ptc))
-            return false;
+        if (proofLevel_ == "certified" && !certify(*p, cycle, level, ptc))
+        {
+            outcome_ = where + outcome_;
+            return LevelOutcome::Refused;
+        }
         proof_ = p;
-        outcome_ = "proof";
-        return true;
+        outcome_ = where + "proof";
+        return LevelOutcome::Proof;
     }
 
     void InfeasibilityPRM::addSamples(const std::vector<std::vector<double>> &configurations, const Cycle &cycle,
@@ -831,7 +914,7 @@ namespace ompl_infeas
         return prm_->place(added);
     }
 
-    bool InfeasibilityPRM::certify(proof::InfeasibilityProof &p, const Cycle &cycle,
+    bool InfeasibilityPRM::certify(proof::InfeasibilityProof &p, const Cycle &cycle, LevelTrace &level,
                                    const ob::PlannerTerminationCondition &ptc)
     {
         proof::CertificationModel model;
@@ -840,8 +923,10 @@ namespace ompl_infeas
         model.upper = cycle.lower + cycle.width;
         proof::CertificationOptions options;
         options.threads = static_cast<unsigned>(threads_);
-        options.examples = maxFreeMilestones;
-        options.maxFailures = maxFreeMilestones;  // as a trace stops at this many free points
+        // As a trace stops at this many free points; with a retrace to come, a sample of the
+        // failures is enough to say which way the level should move.
+        options.maxFailures = level.retracesLeft ? levelProbeFailures : maxFreeMilestones;
+        options.examples = options.maxFailures;
         options.shouldStop = [&ptc] { return ptc(); };
         const auto t = Clock::now();
         stage_ = "certify";
@@ -853,6 +938,11 @@ namespace ompl_infeas
             return true;
         }
         outcome_ = "proof not certified: " + proof::describe(c);
+        const manifold::RbfFunction traced = p.function();
+        level.failureValues.clear();
+        for (const auto *examples : {&c.freeExamples, &c.uncertifiedExamples})
+            for (const Eigen::VectorXd &q : *examples)
+                level.failureValues.push_back(traced.value(p.toUnit(q)));
         std::vector<std::vector<double>> colliding;
         std::vector<std::vector<double>> free =
             detail::freeNear(c.uncertifiedExamples, cycle.width,
@@ -1040,6 +1130,18 @@ namespace ompl_infeas
     const std::string &InfeasibilityPRM::getProofLevel() const
     {
         return proofLevel_;
+    }
+
+    void InfeasibilityPRM::setLevelRetraces(int retraces)
+    {
+        if (retraces < 0)
+            throw ompl::Exception(getName(), "level_retraces must be >= 0, got " + std::to_string(retraces));
+        levelRetraces_ = retraces;
+    }
+
+    int InfeasibilityPRM::getLevelRetraces() const
+    {
+        return levelRetraces_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

@@ -179,6 +179,12 @@ namespace ompl_infeas
         /// roadmap as the trace's free points do.
         void setProofLevel(const std::string &level);
         const std::string &getProofLevel() const;
+        /// \brief proof_level certified: how many times one training's surface may be traced again
+        /// at a shifted level M = -s when certification refuses its proof for failures all on one
+        /// side of M = 0 (planner/level_search.h; 0: never, the free points found go to the
+        /// roadmap and the next cycle trains again, as before).
+        void setLevelRetraces(int retraces);
+        int getLevelRetraces() const;
         /// \brief Which colliding manifold points the next trainings keep (outer rows): "first"
         /// (default: the first 20,000, sampled configurations' included, and no later ones) or
         /// "recent" (a uniform sample of 5,000 of each trace's, the last four traces' worth, and
@@ -237,8 +243,23 @@ namespace ompl_infeas
         // points found on them go to the roadmap, and so do free configurations found next to
         // the pieces without a witness (planner/free_near.h); those without one go to the
         // colliding samples.
-        bool certify(proof::InfeasibilityProof &proof, const Cycle &cycle,
+        // Records the traced function's values at the failures in \e level (for LevelSearch).
+        struct LevelTrace;
+        bool certify(proof::InfeasibilityProof &proof, const Cycle &cycle, LevelTrace &level,
                      const ompl::base::PlannerTerminationCondition &ptc);
+        // How one level's trace ended: a proof (certified when proof_level asks), free points at
+        // its vertices, a proof certification refused, or anything else (no retrace).
+        enum class LevelOutcome
+        {
+            Proof,
+            FreePoints,
+            Refused,
+            Other
+        };
+        // Seeds, traces and checks the zero set of \e surface (the training's function, its
+        // level shifted by level.shift), and builds and verifies its proof.
+        LevelOutcome traceLevel(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle,
+                                const manifold::RbfFunction &surface, LevelTrace &level);
         // Checks configurations; the free ones become milestones, the others colliding samples.
         void addSamples(const std::vector<std::vector<double>> &configurations, const Cycle &cycle,
                         const ompl::base::PlannerTerminationCondition &ptc);
@@ -263,6 +284,7 @@ namespace ompl_infeas
         double refineTolerance_{0.0};
         int innerSamples_{0};
         int freePointSamples_{0};
+        int levelRetraces_{3};
         std::string proofLevel_{"vertices"};
         bool svmWarmStart_{true};
         int threads_{0};

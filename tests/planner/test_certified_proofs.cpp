@@ -4,6 +4,7 @@
 #include <memory>
 #include <random>
 #include <string>
+#include <vector>
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -579,6 +580,62 @@ TEST_CASE("proof_level=certified: the enclosed goal is proven at level certified
     const auto twin = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_open_goal.yaml"));
     const scene::SceneChecker twinChecker(twin);
     CHECK_FALSE(proof::verifyProof(loaded, validityOf(twinChecker), proof::certificationModel(*twin), {}).valid);
+}
+
+TEST_CASE("a proof refused for chords into the enclosed room is traced again at a shifted level, and certified",
+          "[planner][certified]")
+{
+    // The enclosed goal's refused proofs have their free facet points where the surface cuts the
+    // room's inner corners (M > 0 there): the same training traced at M = -s < 0 proves, with
+    // the shifted function in the proof (planner/level_search.h). Seeds 1-3 each did so at the
+    // first refusal on 2026-12-18; one of three is asked for.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(s);
+    const proof::CertificationModel model = proof::certificationModel(*s);
+    int shiftedProofs = 0;
+    for (int seed = 1; seed <= 3 && shiftedProofs == 0; ++seed)
+    {
+        ompl::RNG::setSeed(seed);
+        auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        REQUIRE(planner->params().setParam("proof_level", "certified"));
+        std::vector<std::string> outcomes;
+        planner->setCycleCallback([&outcomes](const CycleReport &r) { outcomes.push_back(r.outcome); });
+        setup->setPlanner(planner);
+        REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
+        const auto p = planner->getProof();
+        REQUIRE(p);
+        REQUIRE(!outcomes.empty());
+        if (outcomes.back().rfind("level M = -", 0) != 0)
+            continue;
+        ++shiftedProofs;
+        // The line before is a refusal of the same training: at M = 0, or at a level shifted too
+        // little (certification refused) or too far (free vertices).
+        REQUIRE(outcomes.size() >= 2);
+        const std::string &before = outcomes[outcomes.size() - 2];
+        INFO(before);
+        CHECK((before.find("proof not certified") != std::string::npos ||
+               before.find("free points returned") != std::string::npos));
+        const proof::ProofVerdict v = proof::verifyProof(*p, validityOf(checker), model, {});
+        CHECK(v.valid);
+        CHECK(v.level == "certified");
+        // The proof holds the shifted function: its start and goal values are that function's.
+        const manifold::RbfFunction f = p->function();
+        CHECK(f.value(p->toUnit(p->start)) == p->valueAtStart);
+        CHECK(f.value(p->toUnit(p->goal)) == p->valueAtGoal);
+    }
+    CHECK(shiftedProofs == 1);
+}
+
+TEST_CASE("level_retraces is settable by name and refuses a negative count", "[planner][certified]")
+{
+    auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    CHECK(planner->getLevelRetraces() == 3);
+    CHECK(planner->params().setParam("level_retraces", "0"));
+    CHECK(planner->getLevelRetraces() == 0);
+    CHECK_THROWS_AS(planner->setLevelRetraces(-1), ompl::Exception);
 }
 
 TEST_CASE("proof_level is settable by name, and certified needs a scene's problem", "[planner][certified]")

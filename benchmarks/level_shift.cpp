@@ -1,0 +1,225 @@
+// Where a proof's certification fails, and what tracing a shifted level of its function does
+// (the planner's level_retraces, planner/level_search.h). For SCENE PROOF:
+//   1. certifies the proof (a sample with --edge-sample K) and reports, of its failures (free
+//      facet points, centroids of pieces without a witness), on which side of the surface they
+//      lie (the sign of the proof's function there), and, for each free facet point, whether the
+//      function's zero set next to it (Newton steps along the gradient) collides: if it does,
+//      the facet is a chord that cuts free space the smooth surface does not reach;
+//   2. traces each level M = -s given (or, without any, the ones LevelSearch proposes from the
+//      failures, up to three) on the proof's lattice from the proof's points moved onto it,
+//      checks its vertices and its separation, and certifies it the same way.
+// Not a timing benchmark: trace and certification seconds are reported beside the counts.
+//   level_shift [--threads N] [--edge-sample K] [--max-failures N] SCENE PROOF [SHIFT ...]
+//   level_shift --quick   a saved point-robot proof refused for one chord (tests/data, from
+//                         `prove scenes/point2d_enclosed_goal.yaml --seed 5` at level vertices,
+//                         2026-12-18): exit 1 unless its first proposed level verifies as certified
+#include <chrono>
+#include <cstdio>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "ompl_infeas/planner/level_search.h"
+#include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/scene/scene_checker.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
+#include "ompl_infeas/tracing/separation.h"
+
+using namespace ompl_infeas;
+
+namespace
+{
+    double secondsSince(std::chrono::steady_clock::time_point start)
+    {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    }
+
+    // Newton steps along the gradient onto function = 0, from u (unit coordinates).
+    Eigen::VectorXd ontoZeroSet(const manifold::ImplicitFunction &function, Eigen::VectorXd u)
+    {
+        Eigen::VectorXd gradient(u.size());
+        for (int step = 0; step < 30; ++step)
+        {
+            double value = 0.0;
+            function.valuesAndGradients(u.data(), 1, &value, gradient.data());
+            const double squared = gradient.squaredNorm();
+            if (squared == 0.0 || std::abs(value) < 1e-12)
+                break;
+            u -= value / squared * gradient;
+        }
+        return u;
+    }
+
+    struct Failures
+    {
+        std::vector<double> values;  // the proof's function at each failure
+        int inside{0}, outside{0};   // M > 0, M < 0
+        int chords{0}, surface{0};   // free facet points whose zero set next to them collides / is free
+    };
+
+    Failures failuresOf(const proof::InfeasibilityProof &p, const proof::FacetCertification &c,
+                        const scene::SceneChecker &checker)
+    {
+        Failures f;
+        const manifold::RbfFunction function = p.function();
+        for (const auto *examples : {&c.freeExamples, &c.uncertifiedExamples})
+            for (const Eigen::VectorXd &q : *examples)
+            {
+                const double v = function.value(p.toUnit(q));
+                f.values.push_back(v);
+                (v > 0.0 ? f.inside : f.outside)++;
+            }
+        for (const Eigen::VectorXd &q : c.freeExamples)
+        {
+            const Eigen::VectorXd onSurface = p.toConfiguration(ontoZeroSet(function, p.toUnit(q)).data());
+            (checker.collides(onSurface.data()) ? f.chords : f.surface)++;
+        }
+        return f;
+    }
+
+    struct Options
+    {
+        unsigned threads{0};
+        std::size_t edgeSample{1}, maxFailures{400};
+    };
+
+    proof::FacetCertification certify(const proof::InfeasibilityProof &p, const proof::CertificationModel &model,
+                                      const Options &o, double &seconds)
+    {
+        proof::CertificationOptions options;
+        options.threads = o.threads;
+        options.edgeStride = o.edgeSample;
+        options.maxFailures = o.maxFailures;
+        options.examples = o.maxFailures;
+        const auto start = std::chrono::steady_clock::now();
+        proof::FacetCertification c = proof::certifyFacets(p, model, options);
+        seconds = secondsSince(start);
+        return c;
+    }
+
+    // The proof's function with \e shift added to its bias, traced on the proof's lattice from
+    // the proof's points moved onto the new level; vertices checked, separation counted.
+    proof::InfeasibilityProof retrace(const proof::InfeasibilityProof &original, double shift,
+                                      const scene::SceneChecker &checker, unsigned threads, std::size_t &freeVertices,
+                                      double &seconds)
+    {
+        proof::InfeasibilityProof p = original;
+        p.bias += shift;
+        p.level = "vertices";
+        const manifold::RbfFunction function = p.function();
+        const int n = p.dimension;
+        const std::size_t stride = std::max<std::size_t>(1, original.edges.size() / 4000);
+        Eigen::MatrixXd seeds((original.edges.size() + stride - 1) / stride, n);
+        Eigen::Index row = 0;
+        for (std::size_t e = 0; e < original.edges.size(); e += stride)
+            seeds.row(row++) =
+                ontoZeroSet(function, Eigen::Map<const Eigen::VectorXd>(&original.points[e * n], n)).transpose();
+        tracing::TracingOptions tracing;
+        tracing.threads = threads;
+        tracing::BatchOptions batch;
+        batch.k = p.k;
+        batch.threads = threads;
+        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
+        const auto start = std::chrono::steady_clock::now();
+        const coxeter::CoxeterTriangulation fine = p.triangulation();
+        const tracing::BatchTriangulation traced = tracing::batchTriangulate(function, fine, seeds, unit, tracing, batch);
+        seconds = secondsSince(start);
+        p.edges = traced.fine.edges;
+        p.points = traced.fine.points;
+        freeVertices = 0;
+        for (std::size_t e = 0; e < p.edges.size(); ++e)
+            if (!checker.collides(p.toConfiguration(&p.points[e * n]).data()))
+                ++freeVertices;
+        const Eigen::VectorXd startUnit = p.toUnit(p.start), goalUnit = p.toUnit(p.goal);
+        p.valueAtStart = function.value(startUnit);
+        p.valueAtGoal = function.value(goalUnit);
+        p.crossings = tracing::countCrossings(function, fine, p.edges, startUnit, goalUnit).crossings;
+        return p;
+    }
+
+    void printRow(const char *what, double shift, const proof::InfeasibilityProof &p, std::size_t freeVertices,
+                  const proof::FacetCertification &c, const Failures &f, double traceSeconds, double certifySeconds)
+    {
+        std::printf("| %s | %.4g | %zu | %zu | %d | %zu%s | %zu | %zu | %zu | %d / %d | %d / %d | %s | %.2f | %.2f |\n", what,
+                    shift == 0.0 ? 0.0 : -shift, p.edges.size(), freeVertices, p.crossings, c.facets,
+                    c.stopped ? " (stopped)" : c.sampled ? " (sample)" : "", c.certified, c.freeFacets, c.uncertified,
+                    f.inside, f.outside, f.chords, f.surface, c.complete() ? "certified" : "no", traceSeconds,
+                    certifySeconds);
+        std::fflush(stdout);
+    }
+}  // namespace
+
+int main(int argc, char **argv)
+{
+    std::vector<std::string> args(argv + 1, argv + argc);
+    Options o;
+    bool quick = false;
+    while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--edge-sample" || args[0] == "--max-failures"))
+    {
+        if (args[0] == "--threads")
+            o.threads = static_cast<unsigned>(std::stoul(args[1]));
+        else if (args[0] == "--edge-sample")
+            o.edgeSample = std::max<std::size_t>(1, std::stoul(args[1]));
+        else
+            o.maxFailures = std::stoul(args[1]);
+        args.erase(args.begin(), args.begin() + 2);
+    }
+    if (args.size() == 1 && args[0] == "--quick")
+    {
+        quick = true;
+        args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
+    }
+    if (args.size() < 2)
+    {
+        std::fprintf(stderr, "usage: level_shift [--threads N] [--edge-sample K] [--max-failures N] SCENE PROOF "
+                             "[SHIFT ...] | --quick\n");
+        return 2;
+    }
+    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[0]));
+    const proof::InfeasibilityProof original = proof::loadProof(args[1]);
+    const scene::SceneChecker checker(scene);
+    const proof::CertificationModel model = proof::certificationModel(*scene);
+    std::vector<double> shifts;
+    for (std::size_t a = 2; a < args.size(); ++a)
+        shifts.push_back(std::stod(args[a]));
+
+    std::printf("| surface | level M = | edges | free vertices | crossings | facets examined | certified | free | "
+                "no witness | failures M > 0 / M < 0 | free points: chord / surface free | level | trace s | certify s |\n"
+                "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
+    double certifySeconds = 0.0;
+    const proof::FacetCertification first = certify(original, model, o, certifySeconds);
+    Failures failures = failuresOf(original, first, checker);
+    printRow("the proof", 0.0, original, 0, first, failures, 0.0, certifySeconds);
+
+    detail::LevelSearch search;
+    const bool proposed = shifts.empty();
+    bool proposedCertified = false;
+    bool another = proposed ? search.refused(failures.values) : !shifts.empty();
+    for (std::size_t k = 0; another && k < (proposed ? 3 : shifts.size()); ++k)
+    {
+        const double shift = proposed ? search.shift() : shifts[k];
+        std::size_t freeVertices = 0;
+        double traceSeconds = 0.0;
+        const proof::InfeasibilityProof shifted = retrace(original, shift, checker, o.threads, freeVertices, traceSeconds);
+        proof::FacetCertification c;
+        certifySeconds = 0.0;
+        if (freeVertices == 0 && !shifted.edges.empty())
+            c = certify(shifted, model, o, certifySeconds);
+        failures = failuresOf(shifted, c, checker);
+        printRow(proposed ? "proposed" : "given", shift, shifted, freeVertices, c, failures, traceSeconds, certifySeconds);
+        if (proposed && k == 0 && freeVertices == 0 && c.complete() && shifted.crossings % 2 == 1)
+            proposedCertified = proof::verifyProof(shifted, [&checker](const double *q) { return !checker.collides(q); },
+                                                   model, {})
+                                    .level == "certified";
+        if (proposed)
+            another = freeVertices > 0 ? search.tooFar() : !c.complete() && search.refused(failures.values);
+    }
+    if (quick && !proposedCertified)
+    {
+        std::fprintf(stderr, "level_shift --quick: the first proposed level of the saved proof did not verify as "
+                             "certified\n");
+        return 1;
+    }
+    return 0;
+}
