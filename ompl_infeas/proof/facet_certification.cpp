@@ -298,6 +298,16 @@ namespace ompl_infeas::proof
                     }
                     candidates[candidateCount++] = pair;
                 };
+                auto selfDepth = [&](int a, int b) {  // penetration of spheres a and b at w
+                    double ca[3], cb[3];
+                    scene::sphereCentre(s, poses, a, ca);
+                    scene::sphereCentre(s, poses, b, cb);
+                    const double dx = ca[0] - cb[0], dy = ca[1] - cb[1], dz = ca[2] - cb[2];
+                    return s.spheres[a].radius + s.spheres[b].radius - std::sqrt(dx * dx + dy * dy + dz * dz);
+                };
+                // Single pairs first, the penetrating ones kept for the game; the pairs apart at w
+                // join it only if no single pair covers the piece (few pieces: their reach costs
+                // more than the single tests).
                 bool collides = false;
                 for (int k = 0; k < s.sphereCount; ++k)
                 {
@@ -307,20 +317,11 @@ namespace ompl_infeas::proof
                     double moves = -1.0;  // computed on the first penetration
                     double moved[kMaxSurfacePoints<N>][3];
                     double rest = -1.0;  // computed on the first pair the speeds leave uncovered
-                    double nearby = -1.0;  // globalReach(k), computed on the first near miss
                     for (int o = 0; o < s.obstacleCount; ++o)
                     {
                         const double depth = -scene::sphereMargin(s.obstacles[o], c, r);
                         if (depth < 0.0)
-                        {
-                            if (options_.multiPair)
-                            {
-                                if (nearby < 0.0)
-                                    nearby = globalReach(k);
-                                consider(Candidate{k, o, false, depth, false, {}}, nearby);
-                            }
                             continue;
-                        }
                         collides = true;
                         if (moves < 0.0)
                             moves = reach(k);
@@ -348,18 +349,9 @@ namespace ompl_infeas::proof
                 for (int p = 0; p < s.selfPairCount; ++p)
                 {
                     const int a = s.selfPairs[2 * p], b = s.selfPairs[2 * p + 1];
-                    double ca[3], cb[3];
-                    scene::sphereCentre(s, poses, a, ca);
-                    scene::sphereCentre(s, poses, b, cb);
-                    const double d = std::sqrt((ca[0] - cb[0]) * (ca[0] - cb[0]) + (ca[1] - cb[1]) * (ca[1] - cb[1]) +
-                                               (ca[2] - cb[2]) * (ca[2] - cb[2]));
-                    const double depth = s.spheres[a].radius + s.spheres[b].radius - d;
+                    const double depth = selfDepth(a, b);
                     if (depth < 0.0)
-                    {
-                        if (options_.multiPair)
-                            consider(Candidate{a, b, true, depth, false, {}}, globalReach(a) + globalReach(b));
                         continue;
-                    }
                     collides = true;
                     if (depth > reach(a) + reach(b) + options_.slack)
                         return true;
@@ -371,9 +363,34 @@ namespace ompl_infeas::proof
                         return true;
                     consider(pair, 0.0);
                 }
-                if (collides && options_.firstOrder && candidateCount >= 2 &&
-                    gameCovers(candidates, candidateCount, count, penetrationAtVertices))
-                    return true;
+                if (collides && options_.firstOrder && options_.multiPair)
+                {
+                    for (int k = 0; k < s.sphereCount; ++k)
+                    {
+                        double c[3];
+                        scene::sphereCentre(s, poses, k, c);
+                        const double r = s.spheres[k].radius;
+                        double nearby = -1.0;  // globalReach(k), on the first pair apart
+                        for (int o = 0; o < s.obstacleCount; ++o)
+                        {
+                            const double depth = -scene::sphereMargin(s.obstacles[o], c, r);
+                            if (depth >= 0.0)
+                                continue;
+                            if (nearby < 0.0)
+                                nearby = globalReach(k);
+                            consider(Candidate{k, o, false, depth, false, {}}, nearby);
+                        }
+                    }
+                    for (int p = 0; p < s.selfPairCount; ++p)
+                    {
+                        const int a = s.selfPairs[2 * p], b = s.selfPairs[2 * p + 1];
+                        const double depth = selfDepth(a, b);
+                        if (depth < 0.0)
+                            consider(Candidate{a, b, true, depth, false, {}}, globalReach(a) + globalReach(b));
+                    }
+                    if (candidateCount >= 2 && gameCovers(candidates, candidateCount, count, penetrationAtVertices))
+                        return true;
+                }
                 bool inside = true;
                 for (int i = 0; i < N; ++i)
                     inside = inside && q(i) >= model_.lower(i) && q(i) <= model_.upper(i);
