@@ -20,7 +20,11 @@ namespace ompl_infeas::detail
     /// into the free pocket it encloses (benchmarks/RESULTS.md, "Shifted levels"). Tracing a
     /// level a little outside moves the chords into the obstacle; too far and the surface meets
     /// the free space on the other side. Shifts are along one direction only, away from the
-    /// first refusal's failures; failures on both sides end the search.
+    /// first refusal's failures; failures on both sides end the search, and so does a bracket
+    /// narrower than the failures were deep at its short end: the chords are about as deep at
+    /// every nearby level, and a band between the two free spaces that is thinner than them
+    /// cannot hold them (UR5 5-DoF ball, seed 4: failures 0.15 deep at M = 0, free vertices at
+    /// M = -0.115, and the level between still refused; benchmarks/RESULTS.md, "Shifted levels").
     class LevelSearch
     {
     public:
@@ -48,6 +52,7 @@ namespace ompl_infeas::detail
             {
                 // Still short: the level goes further, but not past the midpoint of a known bracket.
                 low_ = distance_;
+                depthAtLow_ = largest(values);
                 distance_ += step_ * largest(values);
                 if (high_ > 0.0)
                     distance_ = std::min(distance_, 0.5 * (low_ + high_));
@@ -59,12 +64,15 @@ namespace ompl_infeas::detail
         }
 
         /// \brief The trace at shift() met free space at its vertices (a shifted level only):
-        /// it went too far. Returns whether a level between it and the last short one is left.
+        /// it went too far. Returns whether a level between it and the last short one is worth
+        /// tracing.
         bool tooFar()
         {
             if (direction_ == 0)
                 return false;
             high_ = distance_;
+            if (high_ - low_ < depthAtLow_)
+                return false;
             distance_ = 0.5 * (low_ + high_);
             return distance_ > low_;
         }
@@ -92,6 +100,7 @@ namespace ompl_infeas::detail
         double step_;
         int direction_{0};  // +1: failures where M > 0, so levels below 0 are traced; -1: above
         double distance_{0.0}, low_{0.0}, high_{0.0};
+        double depthAtLow_{0.0};  // the deepest failure at low_
     };
 }  // namespace ompl_infeas::detail
 

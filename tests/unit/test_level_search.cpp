@@ -34,12 +34,24 @@ TEST_CASE("too far brackets the level: the next is the midpoint, and never beyon
     // Failures now on the other side of the traced level: 0.3 was too far.
     REQUIRE(search.refused({-0.01, -0.02}));
     CHECK_THAT(search.shift(), WithinAbs(0.15, 1e-12));
-    // Short at 0.15 by 0.2: 0.15 + 0.3 would pass the bracket's midpoint (0.225).
-    REQUIRE(search.refused({0.2}));
+    // Short at 0.15 by 0.05: 0.15 + 0.075 reaches the bracket's midpoint (0.225).
+    REQUIRE(search.refused({0.05}));
     CHECK_THAT(search.shift(), WithinAbs(0.225, 1e-12));
-    // Free vertices at 0.225: between 0.15 and 0.225.
+    // Free vertices at 0.225: between 0.15 and 0.225, a band wider than the 0.05 chords.
     REQUIRE(search.tooFar());
     CHECK_THAT(search.shift(), WithinAbs(0.1875, 1e-12));
+}
+
+TEST_CASE("a bracket narrower than the failures were deep ends the search", "[level_search]")
+{
+    // As on the UR5 5-DoF ball, seed 4: 0.15 deep at M = 0, free vertices at M = -0.23 and at
+    // M = -0.115; the band is thinner than the chords.
+    LevelSearch search(1.5);
+    REQUIRE(search.refused({0.15, 0.1}));
+    CHECK_THAT(search.shift(), WithinAbs(0.225, 1e-12));
+    REQUIRE(search.tooFar());  // 0.225 wide: worth the midpoint
+    CHECK_THAT(search.shift(), WithinAbs(0.1125, 1e-12));
+    CHECK_FALSE(search.tooFar());  // 0.1125 wide, narrower than 0.15
 }
 
 TEST_CASE("failures on both sides, or none, end the search", "[level_search]")
