@@ -9,12 +9,14 @@
 //      failures, up to three) on the proof's lattice from the proof's points moved onto it,
 //      checks its vertices and its separation, and certifies it the same way.
 // Not a timing benchmark: trace and certification seconds are reported beside the counts.
-//   level_shift [--threads N] [--edge-sample K] [--max-failures N] SCENE PROOF [SHIFT ...]
+//   level_shift [--threads N] [--edge-sample K] [--max-failures N] [--save FILE] SCENE PROOF [SHIFT ...]
+// --save writes the first traced level's proof (level vertices; `ompl_infeas verify` certifies it).
 //   level_shift --quick   a saved point-robot proof refused for one chord (tests/data, from
 //                         `prove scenes/point2d_enclosed_goal.yaml --seed 5` at level vertices,
 //                         2026-12-18): exit 1 unless its first proposed level verifies as certified
 #include <chrono>
 #include <cstdio>
+#include <exception>
 #include <memory>
 #include <string>
 #include <vector>
@@ -150,14 +152,32 @@ namespace
     }
 }  // namespace
 
+int run(std::vector<std::string> args);
+
 int main(int argc, char **argv)
 {
-    std::vector<std::string> args(argv + 1, argv + argc);
+    try
+    {
+        return run(std::vector<std::string>(argv + 1, argv + argc));
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "level_shift: %s\n", e.what());
+        return 2;
+    }
+}
+
+int run(std::vector<std::string> args)
+{
     Options o;
     bool quick = false;
-    while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--edge-sample" || args[0] == "--max-failures"))
+    std::string save;
+    while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--edge-sample" || args[0] == "--max-failures" ||
+                                args[0] == "--save"))
     {
-        if (args[0] == "--threads")
+        if (args[0] == "--save")
+            save = args[1];
+        else if (args[0] == "--threads")
             o.threads = static_cast<unsigned>(std::stoul(args[1]));
         else if (args[0] == "--edge-sample")
             o.edgeSample = std::max<std::size_t>(1, std::stoul(args[1]));
@@ -172,8 +192,8 @@ int main(int argc, char **argv)
     }
     if (args.size() < 2)
     {
-        std::fprintf(stderr, "usage: level_shift [--threads N] [--edge-sample K] [--max-failures N] SCENE PROOF "
-                             "[SHIFT ...] | --quick\n");
+        std::fprintf(stderr, "usage: level_shift [--threads N] [--edge-sample K] [--max-failures N] [--save FILE] "
+                             "SCENE PROOF [SHIFT ...] | --quick\n");
         return 2;
     }
     const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[0]));
@@ -202,6 +222,8 @@ int main(int argc, char **argv)
         std::size_t freeVertices = 0;
         double traceSeconds = 0.0;
         const proof::InfeasibilityProof shifted = retrace(original, shift, checker, o.threads, freeVertices, traceSeconds);
+        if (k == 0 && !save.empty())
+            proof::saveProof(shifted, save);
         proof::FacetCertification c;
         certifySeconds = 0.0;
         if (freeVertices == 0 && !shifted.edges.empty())

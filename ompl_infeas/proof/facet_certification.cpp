@@ -458,6 +458,44 @@ namespace ompl_infeas::proof
             double travel_[N];  // prismatic travel bounds, as for unitSpeed_
         };
 
+        // Every uncertified facet of a complete first pass (all of them are kept when there are
+        // at most retryFacets), examined again with the larger budget, in order.
+        template <int N>
+        void retryUncertified(const InfeasibilityProof &proof, const CertificationModel &model,
+                              const CertificationOptions &options,
+                              const std::vector<std::vector<SimplexValues<N>>> &uncertified, FacetCertification &out)
+        {
+            CertificationOptions patient = options;
+            patient.maxPiecesPerFacet = std::max(options.retryPiecesPerFacet, options.maxPiecesPerFacet);
+            const Certifier<N> certifier(proof, model, patient);
+            Tally retry;
+            for (const auto &slice : uncertified)
+                for (const SimplexValues<N> &simplex : slice)
+                {
+                    Piece<N> piece{};
+                    static_cast<SimplexValues<N> &>(piece) = simplex;
+                    piece.depth = 0;
+                    const std::size_t freeBefore = retry.freeFacets;
+                    if (certifier.facet(piece, retry))
+                    {
+                        --out.uncertified;
+                        ++out.certified;
+                        if (options.onFacet)
+                            options.onFacet(&simplex.x[0][0], simplex.f, N, true);
+                    }
+                    else if (retry.freeFacets > freeBefore)
+                    {
+                        --out.uncertified;
+                        ++out.freeFacets;
+                    }
+                }
+            out.pieces += retry.pieces;
+            out.piecesOutsideLimits += retry.outside;
+            out.deepest = std::max(out.deepest, retry.deepest);
+            out.freeExamples = std::move(retry.freeExamples);
+            out.uncertifiedExamples = std::move(retry.uncertifiedExamples);
+        }
+
         template <int N>
         FacetCertification certify(const InfeasibilityProof &proof, const CertificationModel &model,
                                    const CertificationOptions &options)
@@ -468,6 +506,7 @@ namespace ompl_infeas::proof
             const unsigned threads = resolveThreadCount(options.threads);
             std::vector<Tally> tallies(threads);
             std::vector<std::size_t> facets(threads, 0);
+            std::vector<std::vector<SimplexValues<N>>> uncertified(threads);  // kept for the retry
             std::atomic<bool> stopped{false};
             std::atomic<std::size_t> failures{0};
             const std::size_t stride = std::max<std::size_t>(1, options.edgeStride);
@@ -490,7 +529,11 @@ namespace ompl_infeas::proof
                             static_cast<SimplexValues<N> &>(piece) = simplex;
                             piece.depth = 0;
                             ++facets[slice];
+                            const std::size_t freeBefore = tallies[slice].freeFacets;
                             const bool certified = certifier.facet(piece, tallies[slice]);
+                            if (!certified && tallies[slice].freeFacets == freeBefore &&
+                                uncertified[slice].size() < options.retryFacets)
+                                uncertified[slice].push_back(simplex);
                             if (options.onFacet)
                                 options.onFacet(&simplex.x[0][0], simplex.f, N, certified);
                             if (!certified && options.maxFailures > 0 && ++failures >= options.maxFailures)
@@ -519,6 +562,8 @@ namespace ompl_infeas::proof
                     if (out.uncertifiedExamples.size() < options.examples)
                         out.uncertifiedExamples.push_back(std::move(q));
             }
+            if (!out.stopped && out.freeFacets == 0 && out.uncertified > 0 && out.uncertified <= options.retryFacets)
+                retryUncertified(proof, model, options, uncertified, out);
             return out;
         }
     }  // namespace

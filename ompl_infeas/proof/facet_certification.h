@@ -40,6 +40,13 @@ namespace ompl_infeas::proof
         /// With the first-order test almost every facet needs one piece; the few that need
         /// more get them (benchmarks/RESULTS.md, "Certification").
         std::size_t maxPiecesPerFacet{4096};
+        /// When a certification's only failures are at most this many facets without a witness
+        /// (none with a free point, none left unexamined), those facets are examined again with
+        /// retryPiecesPerFacet pieces each: a proof that close to certified is worth the time,
+        /// one with many such facets is not (0: never). The verdict does not depend on the thread
+        /// count: the facets retried are all the uncertified ones.
+        std::size_t retryFacets{64};
+        std::size_t retryPiecesPerFacet{65536};
         /// Examine only the facets owned by every edgeStride-th traced edge (each facet is owned
         /// by its smallest traced crossing edge): a sample of the surface, for benchmarks. A
         /// sampled certification is never complete().
@@ -74,7 +81,8 @@ namespace ompl_infeas::proof
         /// Called with each facet's fine simplex (N + 1 vertices of N unit coordinates each,
         /// row-major, and M's N + 1 values there), N, and whether it was certified: for
         /// independent checks of the verdicts (benchmarks/surface_sample --certified). Called from
-        /// the worker threads, concurrently unless threads is 1.
+        /// the worker threads, concurrently unless threads is 1; a facet certified when retried
+        /// (retryFacets) is reported again, certified, after the first pass.
         std::function<void(const double *vertices, const double *values, int dimension, bool certified)> onFacet;
     };
 

@@ -496,6 +496,37 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         CHECK(together.complete());
         CHECK(together.pieces == together.facets);
     }
+    SECTION("the last few facets without a witness are retried with a larger budget, only when few")
+    {
+        const auto s = world(0.6 * longest, false);
+        const proof::CertificationModel model = proof::certificationModel(*s);
+        // One ball alone covers half a segment: with one piece a facet, none is certified alone.
+        proof::CertificationOptions tight;
+        tight.multiPair = false;
+        tight.maxPiecesPerFacet = 1;
+        tight.retryFacets = 0;
+        const proof::FacetCertification first = proof::certifyFacets(saved, model, tight);
+        REQUIRE(first.freeFacets == 0);
+        REQUIRE(first.uncertified > 1);
+        REQUIRE(first.uncertifiedExamples.size() > 0);
+        proof::CertificationOptions retried = tight;
+        retried.retryFacets = first.uncertified;
+        retried.retryPiecesPerFacet = 64;
+        const proof::FacetCertification second = proof::certifyFacets(saved, model, retried);
+        CHECK(second.complete());
+        CHECK(second.uncertifiedExamples.empty());
+        CHECK(second.pieces > first.pieces);
+        for (unsigned threads : {1u, 2u})
+        {
+            proof::CertificationOptions tooMany = tight;
+            tooMany.threads = threads;
+            tooMany.retryFacets = first.uncertified - 1;  // one more than that: no retry at all
+            tooMany.retryPiecesPerFacet = 64;
+            const proof::FacetCertification third = proof::certifyFacets(saved, model, tooMany);
+            CHECK(third.uncertified == first.uncertified);
+            CHECK(third.certified == first.certified);
+        }
+    }
     SECTION("uneven balls, every size: certified only when no point of the surface is free")
     {
         int complete = 0, incomplete = 0;
