@@ -23,10 +23,9 @@
 
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
-#include "ompl_infeas/tracing/batch_triangulation.h"
-#include "ompl_infeas/tracing/separation.h"
 
 using namespace ompl_infeas;
 
@@ -35,22 +34,6 @@ namespace
     double secondsSince(std::chrono::steady_clock::time_point start)
     {
         return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-    }
-
-    // Newton steps along the gradient onto function = 0, from u (unit coordinates).
-    Eigen::VectorXd ontoZeroSet(const manifold::ImplicitFunction &function, Eigen::VectorXd u)
-    {
-        Eigen::VectorXd gradient(u.size());
-        for (int step = 0; step < 30; ++step)
-        {
-            double value = 0.0;
-            function.valuesAndGradients(u.data(), 1, &value, gradient.data());
-            const double squared = gradient.squaredNorm();
-            if (squared == 0.0 || std::abs(value) < 1e-12)
-                break;
-            u -= value / squared * gradient;
-        }
-        return u;
     }
 
     struct Failures
@@ -64,17 +47,13 @@ namespace
                         const scene::SceneChecker &checker)
     {
         Failures f;
+        f.values = proof::failureValues(p, c);
+        for (const double v : f.values)
+            (v > 0.0 ? f.inside : f.outside)++;
         const manifold::RbfFunction function = p.function();
-        for (const auto *examples : {&c.freeExamples, &c.uncertifiedExamples})
-            for (const Eigen::VectorXd &q : *examples)
-            {
-                const double v = function.value(p.toUnit(q));
-                f.values.push_back(v);
-                (v > 0.0 ? f.inside : f.outside)++;
-            }
         for (const Eigen::VectorXd &q : c.freeExamples)
         {
-            const Eigen::VectorXd onSurface = p.toConfiguration(ontoZeroSet(function, p.toUnit(q)).data());
+            const Eigen::VectorXd onSurface = p.toConfiguration(proof::ontoZeroSet(function, p.toUnit(q)).data());
             (checker.collides(onSurface.data()) ? f.chords : f.surface)++;
         }
         return f;
@@ -100,43 +79,18 @@ namespace
         return c;
     }
 
-    // The proof's function with \e shift added to its bias, traced on the proof's lattice from
-    // the proof's points moved onto the new level; vertices checked, separation counted.
+    // The shifted level's proof, its vertices checked.
     proof::InfeasibilityProof retrace(const proof::InfeasibilityProof &original, double shift,
                                       const scene::SceneChecker &checker, unsigned threads, std::size_t &freeVertices,
                                       double &seconds)
     {
-        proof::InfeasibilityProof p = original;
-        p.bias += shift;
-        p.level = "vertices";
-        const manifold::RbfFunction function = p.function();
-        const int n = p.dimension;
-        const std::size_t stride = std::max<std::size_t>(1, original.edges.size() / 4000);
-        Eigen::MatrixXd seeds((original.edges.size() + stride - 1) / stride, n);
-        Eigen::Index row = 0;
-        for (std::size_t e = 0; e < original.edges.size(); e += stride)
-            seeds.row(row++) =
-                ontoZeroSet(function, Eigen::Map<const Eigen::VectorXd>(&original.points[e * n], n)).transpose();
-        tracing::TracingOptions tracing;
-        tracing.threads = threads;
-        tracing::BatchOptions batch;
-        batch.k = p.k;
-        batch.threads = threads;
-        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
         const auto start = std::chrono::steady_clock::now();
-        const coxeter::CoxeterTriangulation fine = p.triangulation();
-        const tracing::BatchTriangulation traced = tracing::batchTriangulate(function, fine, seeds, unit, tracing, batch);
+        proof::InfeasibilityProof p = proof::traceShiftedLevel(original, shift, threads);
         seconds = secondsSince(start);
-        p.edges = traced.fine.edges;
-        p.points = traced.fine.points;
         freeVertices = 0;
         for (std::size_t e = 0; e < p.edges.size(); ++e)
-            if (!checker.collides(p.toConfiguration(&p.points[e * n]).data()))
+            if (!checker.collides(p.toConfiguration(&p.points[e * p.dimension]).data()))
                 ++freeVertices;
-        const Eigen::VectorXd startUnit = p.toUnit(p.start), goalUnit = p.toUnit(p.goal);
-        p.valueAtStart = function.value(startUnit);
-        p.valueAtGoal = function.value(goalUnit);
-        p.crossings = tracing::countCrossings(function, fine, p.edges, startUnit, goalUnit).crossings;
         return p;
     }
 

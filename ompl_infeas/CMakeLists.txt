@@ -46,6 +46,7 @@ add_library(ompl_infeas
   proof/verify_proof.cpp
   proof/proof_file.cpp
   proof/facet_certification.cpp
+  proof/level_retrace.cpp
   planner/infeasibility_prm.cpp
   planner/free_near.cpp
   planner/device_subdivision.cpp

@@ -33,6 +33,7 @@
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
 #include "ompl_infeas/tracing/edge_budget.h"
@@ -938,11 +939,7 @@ namespace ompl_infeas
             return true;
         }
         outcome_ = "proof not certified: " + proof::describe(c);
-        const manifold::RbfFunction traced = p.function();
-        level.failureValues.clear();
-        for (const auto *examples : {&c.freeExamples, &c.uncertifiedExamples})
-            for (const Eigen::VectorXd &q : *examples)
-                level.failureValues.push_back(traced.value(p.toUnit(q)));
+        level.failureValues = proof::failureValues(p, c);
         std::vector<std::vector<double>> colliding;
         std::vector<std::vector<double>> free =
             detail::freeNear(c.uncertifiedExamples, cycle.width,

@@ -38,6 +38,24 @@ ompl_infeas_add_cli_test(prove-certified
 ompl_infeas_add_cli_test(verify-certified ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/certified.proof"
   EXIT 0 OUTPUT "facets: [0-9]+ of [0-9]+ facets certified \\([0-9]+ pieces.*verdict: VALID \\(level certified\\)")
 set_tests_properties("cli: verify-certified" PROPERTIES DEPENDS "cli: prove-certified")
+# certify: a proof refused for one chord is certified at its first shifted level, and the
+# result verifies; the saved paper-level proof (its corners' free points) is not, and nothing is
+# written; on the open twin nothing is certified.
+ompl_infeas_add_cli_test(certify-shifted
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/shifted.proof"
+  EXIT 0 OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(verify-shifted ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/shifted.proof"
+  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
+set_tests_properties("cli: verify-shifted" PROPERTIES DEPENDS "cli: certify-shifted")
+ompl_infeas_add_cli_test(certify-not
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
+  EXIT 1 OUTPUT "2 with a collision-free point.*free vertices; not valid at level vertices.*not certified")
+ompl_infeas_add_cli_test(certify-open-twin
+  ARGS "certify|${scenes}/point2d_open_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
+  EXIT 1 OUTPUT "not valid at level vertices")
+ompl_infeas_add_cli_test(certify-bad-levels
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
+  EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")
 ompl_infeas_add_cli_test(prove-bad-scene ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/bad/unknown_joint.yaml" EXIT 2
   OUTPUT "robot.active_joints\\[1\\]")
 ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|soon" EXIT 2
