@@ -17,20 +17,37 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include "bench_timing.h"
+#include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas;
 
+int run(std::vector<std::string> args);
+
 int main(int argc, char **argv)
 {
-    std::vector<std::string> args(argv + 1, argv + argc);
+    try
+    {
+        return run(std::vector<std::string>(argv + 1, argv + argc));
+    }
+    catch (const std::exception &e)
+    {
+        std::fprintf(stderr, "certify_bench: %s\n", e.what());
+        return 2;
+    }
+}
+
+int run(std::vector<std::string> args)
+{
     unsigned threads = 0;
     std::size_t maxFailures = 0, maxPieces = proof::CertificationOptions{}.maxPiecesPerFacet;
     int maxDepth = proof::CertificationOptions{}.maxDepth;
@@ -47,18 +64,21 @@ int main(int argc, char **argv)
         if (args.size() < 2 || (args[0] != "--threads" && args[0] != "--max-failures" && args[0] != "--max-pieces" &&
                                 args[0] != "--max-depth" && args[0] != "--edge-sample" && args[0] != "--modes"))
             break;
+        long value = 0;
+        if (args[0] != "--modes" && (!parseWhole(args[1], value) || value < 0))
+            throw std::invalid_argument(args[0] + " expects a whole number >= 0, got '" + args[1] + "'");
         if (args[0] == "--modes")
             modes = args[1];
         else if (args[0] == "--threads")
-            threads = static_cast<unsigned>(std::stoul(args[1]));
+            threads = static_cast<unsigned>(value);
         else if (args[0] == "--max-failures")
-            maxFailures = std::stoul(args[1]);
+            maxFailures = static_cast<std::size_t>(value);
         else if (args[0] == "--max-depth")
-            maxDepth = std::stoi(args[1]);
+            maxDepth = static_cast<int>(value);
         else if (args[0] == "--edge-sample")
-            edgeSample = std::max<std::size_t>(1, std::stoul(args[1]));
+            edgeSample = std::max<std::size_t>(1, static_cast<std::size_t>(value));
         else
-            maxPieces = std::stoul(args[1]);
+            maxPieces = static_cast<std::size_t>(value);
         args.erase(args.begin(), args.begin() + 2);
     }
     if (args.size() == 1 && args[0] == "--quick")
