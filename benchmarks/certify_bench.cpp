@@ -17,12 +17,12 @@
 #include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <exception>
 #include <memory>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench_main.h"
 #include "bench_timing.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/proof/facet_certification.h"
@@ -31,22 +31,14 @@
 
 using namespace ompl_infeas;
 
-int run(std::vector<std::string> args);
+static int run(std::vector<std::string> args);
 
 int main(int argc, char **argv)
 {
-    try
-    {
-        return run(std::vector<std::string>(argv + 1, argv + argc));
-    }
-    catch (const std::exception &e)
-    {
-        std::fprintf(stderr, "certify_bench: %s\n", e.what());
-        return 2;
-    }
+    return bench_main::reportingErrors("certify_bench", argc, argv, run);
 }
 
-int run(std::vector<std::string> args)
+static int run(std::vector<std::string> args)
 {
     unsigned threads = 0;
     std::size_t maxFailures = 0, maxPieces = proof::CertificationOptions{}.maxPiecesPerFacet;

@@ -571,7 +571,11 @@ namespace ompl_infeas
         detail::LevelSearch levels;
         for (int retrace = 0;; ++retrace)
         {
-            const manifold::RbfFunction surface = withBias(learned.function, learned.function.bias() + levels.shift());
+            // The learned function itself at M = 0; a copy with its bias moved at a shifted level.
+            std::optional<manifold::RbfFunction> shifted;
+            if (levels.shift() != 0.0)
+                shifted.emplace(withBias(learned.function, learned.function.bias() + levels.shift()));
+            const manifold::RbfFunction &surface = shifted ? *shifted : learned.function;
             level.shift = levels.shift();
             level.chooseLambda = retrace == 0;
             level.retracesLeft = proofLevel_ == "certified" && retrace < levelRetraces_;

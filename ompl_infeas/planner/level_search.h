@@ -53,7 +53,7 @@ namespace ompl_infeas::detail
                 // Still short: the level goes further, but not past the midpoint of a known bracket.
                 low_ = distance_;
                 depthAtLow_ = largest(values);
-                distance_ += step_ * largest(values);
+                distance_ += step_ * depthAtLow_;
                 if (high_ > 0.0)
                     distance_ = std::min(distance_, 0.5 * (low_ + high_));
                 return true;

@@ -26,6 +26,16 @@ namespace ompl_infeas::proof
             int depth;
         };
 
+        /// A facet's fine simplex as the first piece of its bisection.
+        template <int N>
+        Piece<N> wholeFacet(const SimplexValues<N> &simplex)
+        {
+            Piece<N> piece{};
+            static_cast<SimplexValues<N> &>(piece) = simplex;
+            piece.depth = 0;
+            return piece;
+        }
+
         enum class PieceVerdict
         {
             Certified,
@@ -472,11 +482,8 @@ namespace ompl_infeas::proof
             for (const auto &slice : uncertified)
                 for (const SimplexValues<N> &simplex : slice)
                 {
-                    Piece<N> piece{};
-                    static_cast<SimplexValues<N> &>(piece) = simplex;
-                    piece.depth = 0;
                     const std::size_t freeBefore = retry.freeFacets;
-                    if (certifier.facet(piece, retry))
+                    if (certifier.facet(wholeFacet(simplex), retry))
                     {
                         --out.uncertified;
                         ++out.certified;
@@ -525,12 +532,9 @@ namespace ompl_infeas::proof
                         if (e % stride != 0)
                             continue;
                         facetsOf.forEachOwned(e, [&](const SimplexValues<N> &simplex) {
-                            Piece<N> piece{};
-                            static_cast<SimplexValues<N> &>(piece) = simplex;
-                            piece.depth = 0;
                             ++facets[slice];
                             const std::size_t freeBefore = tallies[slice].freeFacets;
-                            const bool certified = certifier.facet(piece, tallies[slice]);
+                            const bool certified = certifier.facet(wholeFacet(simplex), tallies[slice]);
                             if (!certified && tallies[slice].freeFacets == freeBefore &&
                                 uncertified[slice].size() < options.retryFacets)
                                 uncertified[slice].push_back(simplex);
