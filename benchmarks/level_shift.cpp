@@ -16,11 +16,13 @@
 //                         2026-12-18): exit 1 unless its first proposed level verifies as certified
 #include <chrono>
 #include <cstdio>
-#include <exception>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench_main.h"
+#include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_retrace.h"
@@ -106,22 +108,14 @@ namespace
     }
 }  // namespace
 
-int run(std::vector<std::string> args);
+static int run(std::vector<std::string> args);
 
 int main(int argc, char **argv)
 {
-    try
-    {
-        return run(std::vector<std::string>(argv + 1, argv + argc));
-    }
-    catch (const std::exception &e)
-    {
-        std::fprintf(stderr, "level_shift: %s\n", e.what());
-        return 2;
-    }
+    return bench_main::reportingErrors("level_shift", argc, argv, run);
 }
 
-int run(std::vector<std::string> args)
+static int run(std::vector<std::string> args)
 {
     Options o;
     bool quick = false;
@@ -129,14 +123,17 @@ int run(std::vector<std::string> args)
     while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--edge-sample" || args[0] == "--max-failures" ||
                                 args[0] == "--save"))
     {
+        long value = 0;
+        if (args[0] != "--save" && (!parseWhole(args[1], value) || value < 0))
+            throw std::invalid_argument(args[0] + " expects a whole number >= 0, got '" + args[1] + "'");
         if (args[0] == "--save")
             save = args[1];
         else if (args[0] == "--threads")
-            o.threads = static_cast<unsigned>(std::stoul(args[1]));
+            o.threads = static_cast<unsigned>(value);
         else if (args[0] == "--edge-sample")
-            o.edgeSample = std::max<std::size_t>(1, std::stoul(args[1]));
+            o.edgeSample = std::max<std::size_t>(1, static_cast<std::size_t>(value));
         else
-            o.maxFailures = std::stoul(args[1]);
+            o.maxFailures = static_cast<std::size_t>(value);
         args.erase(args.begin(), args.begin() + 2);
     }
     if (args.size() == 1 && args[0] == "--quick")
@@ -156,7 +153,12 @@ int run(std::vector<std::string> args)
     const proof::CertificationModel model = proof::certificationModel(*scene);
     std::vector<double> shifts;
     for (std::size_t a = 2; a < args.size(); ++a)
-        shifts.push_back(std::stod(args[a]));
+    {
+        double shift = 0.0;
+        if (!parseWhole(args[a], shift))
+            throw std::invalid_argument("a SHIFT must be a number, got '" + args[a] + "'");
+        shifts.push_back(shift);
+    }
 
     std::printf("| surface | level M = | edges | free vertices | crossings | facets examined | certified | free | "
                 "no witness | failures M > 0 / M < 0 | free points: chord / surface free | level | trace s | certify s |\n"
