@@ -15,6 +15,13 @@ function(ompl_infeas_add_benchmark name)
     add_test(NAME "bench: ${name} --quick" COMMAND ${name} --quick)
     set_tests_properties("bench: ${name} --quick" PROPERTIES LABELS bench)
   endif()
+  if(OMPL_INFEAS_BUILD_TESTS)
+    # A mistyped option must stop the run (exit 2, the option named), not run the defaults.
+    add_test(NAME "bench: ${name} refuses an unknown option"
+      COMMAND bash -c "out=$($<TARGET_FILE:${name}> --no-such-option 2>&1); rc=$?; echo \"$out\"
+        test $rc -eq 2 && echo \"$out\" | grep -q \"${name}: unknown argument '--no-such-option'\"")
+    set_tests_properties("bench: ${name} refuses an unknown option" PROPERTIES LABELS bench)
+  endif()
 endfunction()
 
 ompl_infeas_add_benchmark(tracer_bench QUICK LIBS GUDHI::GUDHI)
@@ -42,6 +49,18 @@ if(OMPL_INFEAS_HAVE_CUDA)
 endif()
 
 if(OMPL_INFEAS_BUILD_TESTS)
+  # A bad number in an option is named with the option (exit 2), never an uncaught "stoul".
+  add_test(NAME "bench: bad numbers are named with their option"
+    COMMAND bash -c "set -u
+      expect() { out=$(\"$@\" 2>&1); rc=$?; echo \"$out\"; test $rc -eq 2 || { echo \"exit $rc: $*\"; exit 1; }; }
+      expect $<TARGET_FILE:surface_sample> --edges 12x a b; echo \"$out\" | grep -q -- \"--edges expects a whole number\" || exit 1
+      expect $<TARGET_FILE:ompl_benchmark> s --runs x; echo \"$out\" | grep -q -- \"--runs expects a whole number\" || exit 1
+      expect $<TARGET_FILE:ompl_benchmark> s --time nan; echo \"$out\" | grep -q -- \"--time expects a number > 0\" || exit 1
+      expect $<TARGET_FILE:ptc_latency> 0; echo \"$out\" | grep -q \"RUNS expects a whole number >= 1\" || exit 1
+      expect $<TARGET_FILE:certify_bench> --threads -1 a b; echo \"$out\" | grep -q -- \"--threads expects a whole number\" || exit 1
+      expect $<TARGET_FILE:level_shift> --edge-sample y a b; echo \"$out\" | grep -q -- \"--edge-sample expects a whole number\" || exit 1")
+  set_tests_properties("bench: bad numbers are named with their option" PROPERTIES LABELS bench)
+
   # The harness end to end: logs from a tiny benchmark, the SQLite database, a query (seconds).
   add_test(NAME "bench: OMPL benchmark log to database"
     COMMAND bash -c "set -e

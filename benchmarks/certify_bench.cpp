@@ -24,7 +24,6 @@
 
 #include "bench_main.h"
 #include "bench_timing.h"
-#include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
@@ -56,9 +55,7 @@ static int run(std::vector<std::string> args)
         if (args.size() < 2 || (args[0] != "--threads" && args[0] != "--max-failures" && args[0] != "--max-pieces" &&
                                 args[0] != "--max-depth" && args[0] != "--edge-sample" && args[0] != "--modes"))
             break;
-        long value = 0;
-        if (args[0] != "--modes" && (!parseWhole(args[1], value) || value < 0))
-            throw std::invalid_argument(args[0] + " expects a whole number >= 0, got '" + args[1] + "'");
+        const long value = args[0] != "--modes" ? bench_main::wholeNumber(args[0], args[1], 0) : 0;
         if (args[0] == "--modes")
             modes = args[1];
         else if (args[0] == "--threads")
@@ -75,12 +72,13 @@ static int run(std::vector<std::string> args)
     }
     if (args.size() == 1 && args[0] == "--quick")
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
+    const char *usage = "certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
+                        "[--default-only] [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...] | --quick";
+    for (const std::string &a : args)
+        if (a.rfind("--", 0) == 0)
+            bench_main::unknownArgument(a, usage);
     if (args.empty() || args.size() % 2 != 0)
-    {
-        std::fprintf(stderr, "usage: certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
-                             "[--default-only] [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...] | --quick\n");
-        return 2;
-    }
+        throw std::invalid_argument(std::string("expected pairs of a scene and a proof; usage: ") + usage);
     std::printf("| scene | bounds | edges | facets examined | certified | free | no witness | pieces | depth | level | "
                 "verify (vertices) s | certify s | certify / verify |\n"
                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");

@@ -14,6 +14,7 @@
 
 #include <fcl/narrowphase/collision.h>
 
+#include "bench_main.h"
 #include "bench_timing.h"
 #include "fcl_conversions.h"
 #include "ompl_infeas/cuda/collision_checker.h"
@@ -103,15 +104,27 @@ namespace
     }
 }  // namespace
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
 {
-    bool quick = false;
+    return bench_main::reportingErrors("collision_bench", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
+{
+    bool quick = false, fileGiven = false;
     std::string file = OMPL_INFEAS_SCENE_DIR "/ur5_6dof_cup.yaml";
-    for (int i = 1; i < argc; ++i)
-        if (std::strcmp(argv[i], "--quick") == 0)
+    for (const std::string &a : args)
+        if (a == "--quick")
             quick = true;
+        else if (a.rfind("--", 0) == 0 || a.empty() || fileGiven)
+            bench_main::unknownArgument(a, "collision_bench [--quick] [SCENE]");
         else
-            file = argv[i];
+        {
+            file = a;
+            fileGiven = true;
+        }
     const auto scene = std::make_shared<const Scene>(loadScene(file));
     const SceneChecker checker(scene);
     FclChecker fcl(*scene);

@@ -3,12 +3,14 @@
 // keep the faster). The keys are what a BFS level produces: 6-D edge keys of a lattice
 // neighbourhood, each repeated 1-4 times, shuffled. Both ways must find the same set.
 //   dedupe_bench [--quick]
+#include <string>
 #include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <random>
 #include <vector>
 
+#include "bench_main.h"
 #include "dedupe_compare.h"
 #include "ompl_infeas/coxeter/edge_key.h"
 #include "ompl_infeas/cuda/devices.h"
@@ -40,9 +42,17 @@ namespace
     }
 }  // namespace
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
 {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    return bench_main::reportingErrors("dedupe_bench", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
+{
+    bench_main::onlyFlags(args, {"--quick"}, "dedupe_bench [--quick]");
+    const bool quick = !args.empty();
     if (!cuda::available())
     {
         std::printf("no usable CUDA device (%s): nothing to compare\n", cuda::queryDevices().whyNone.c_str());

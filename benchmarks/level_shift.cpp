@@ -123,9 +123,7 @@ static int run(std::vector<std::string> args)
     while (args.size() >= 2 && (args[0] == "--threads" || args[0] == "--edge-sample" || args[0] == "--max-failures" ||
                                 args[0] == "--save"))
     {
-        long value = 0;
-        if (args[0] != "--save" && (!parseWhole(args[1], value) || value < 0))
-            throw std::invalid_argument(args[0] + " expects a whole number >= 0, got '" + args[1] + "'");
+        const long value = args[0] != "--save" ? bench_main::wholeNumber(args[0], args[1], 0) : 0;
         if (args[0] == "--save")
             save = args[1];
         else if (args[0] == "--threads")
@@ -141,12 +139,13 @@ static int run(std::vector<std::string> args)
         quick = true;
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
     }
+    const char *usage =
+        "level_shift [--threads N] [--edge-sample K] [--max-failures N] [--save FILE] SCENE PROOF [SHIFT ...] | --quick";
+    for (const std::string &a : args)
+        if (a.rfind("--", 0) == 0)
+            bench_main::unknownArgument(a, usage);
     if (args.size() < 2)
-    {
-        std::fprintf(stderr, "usage: level_shift [--threads N] [--edge-sample K] [--max-failures N] [--save FILE] "
-                             "SCENE PROOF [SHIFT ...] | --quick\n");
-        return 2;
-    }
+        throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
     const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[0]));
     const proof::InfeasibilityProof original = proof::loadProof(args[1]);
     const scene::SceneChecker checker(scene);

@@ -9,6 +9,7 @@
 #include <memory>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include <ompl/geometric/planners/prm/LazyPRM.h>
 #include <ompl/geometric/planners/prm/PRM.h>
@@ -17,6 +18,7 @@
 #include <ompl/tools/benchmark/Benchmark.h>
 #include <ompl/util/Console.h>
 
+#include "bench_main.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -24,7 +26,14 @@
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
+{
+    return bench_main::reportingErrors("ompl_benchmark", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
 {
     std::string sceneFile, log, planners = "InfeasibilityPRM,PRM,LazyPRM,SPARS,RRTConnect";
     // The GPU backend joins the default list where a device is usable.
@@ -32,28 +41,26 @@ int main(int argc, char **argv)
         planners = "InfeasibilityPRM,InfeasibilityPRM_cuda,PRM,LazyPRM,SPARS,RRTConnect";
     unsigned runs = 10;
     double seconds = 30.0, memory = 4096.0;
-    for (int i = 1; i < argc; ++i)
+    for (std::size_t i = 0; i < args.size(); ++i)
     {
-        const std::string a = argv[i];
-        const bool hasValue = i + 1 < argc;
+        const std::string &a = args[i];
+        const bool hasValue = i + 1 < args.size();
         if (a == "--runs" && hasValue)
-            runs = static_cast<unsigned>(std::stoul(argv[++i]));
+            runs = static_cast<unsigned>(bench_main::wholeNumber(a, args[++i], 1));
         else if (a == "--time" && hasValue)
-            seconds = std::stod(argv[++i]);
+            seconds = bench_main::positiveNumber(a, args[++i]);
         else if (a == "--memory" && hasValue)
-            memory = std::stod(argv[++i]);
+            memory = bench_main::positiveNumber(a, args[++i]);
         else if (a == "--log" && hasValue)
-            log = argv[++i];
+            log = args[++i];
         else if (a == "--planners" && hasValue)
-            planners = argv[++i];
+            planners = args[++i];
         else if (!a.empty() && a[0] != '-' && sceneFile.empty())
             sceneFile = a;
         else
-        {
-            std::cerr << "usage: ompl_benchmark SCENE [--runs N] [--time S] [--memory MB] [--log FILE] "
-                         "[--planners InfeasibilityPRM,InfeasibilityPRM_cuda,PRM,LazyPRM,SPARS,RRTConnect]\n";
-            return 2;
-        }
+            bench_main::unknownArgument(a, "ompl_benchmark SCENE [--runs N] [--time S] [--memory MB] [--log FILE] "
+                                           "[--planners InfeasibilityPRM,InfeasibilityPRM_cuda,PRM,LazyPRM,SPARS,"
+                                           "RRTConnect]");
     }
     if (sceneFile.empty())
     {

@@ -18,13 +18,23 @@
 #include <ompl/base/PlannerTerminationCondition.h>
 #include <ompl/util/Console.h>
 
+#include "bench_main.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
 {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    const int runs = quick ? 1 : (argc > 1 ? std::max(1, std::atoi(argv[1])) : 20);
+    return bench_main::reportingErrors("ptc_latency", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
+{
+    if (args.size() > 1 || (args.size() == 1 && args[0].rfind("--", 0) == 0 && args[0] != "--quick"))
+        bench_main::unknownArgument(args.back(), "ptc_latency [--quick | RUNS]");
+    const bool quick = args.size() == 1 && args[0] == "--quick";
+    const int runs = quick ? 1 : (args.empty() ? 20 : static_cast<int>(bench_main::wholeNumber("RUNS", args[0], 1)));
     std::setvbuf(stdout, nullptr, _IOLBF, 0);
     ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
     const std::vector<std::string> scenes =

@@ -2,6 +2,7 @@
 // CPU with 1 thread and with all threads, against the GPU kernel alone and with its transfers,
 // side by side in one run on the same points; the GPU's values are compared bit for bit.
 //   rbf_bench [--quick]
+#include <string>
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
@@ -10,6 +11,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_main.h"
 #include "bench_timing.h"
 #include "random_rbf.h"
 #include "ompl_infeas/core/parallel_for.h"
@@ -30,9 +32,17 @@ namespace
     }
 }  // namespace
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
 {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    return bench_main::reportingErrors("rbf_bench", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
+{
+    bench_main::onlyFlags(args, {"--quick"}, "rbf_bench [--quick]");
+    const bool quick = !args.empty();
     std::setvbuf(stdout, nullptr, _IOLBF, 0);  // lines reach a log even if the run is cut short
     const int n = 6, supportVectors = quick ? 100 : 500, repeats = quick ? 1 : 5;
     // The CPU gets a tenth of the points (its rate does not change with the count), the GPU all

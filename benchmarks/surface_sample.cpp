@@ -14,9 +14,11 @@
 #include <cstdio>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "bench_main.h"
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -137,9 +139,15 @@ namespace
     }
 }  // namespace
 
+static int run(std::vector<std::string> args);
+
 int main(int argc, char **argv)
 {
-    std::vector<std::string> args(argv + 1, argv + argc);
+    return bench_main::reportingErrors("surface_sample", argc, argv, run);
+}
+
+static int run(std::vector<std::string> args)
+{
     std::size_t edges = 20000;
     int perFacet = 10;
     unsigned seed = 1;
@@ -152,70 +160,64 @@ int main(int argc, char **argv)
             args.erase(args.begin());
             continue;
         }
-        if (args.size() < 2 || (args[0] != "--edges" && args[0] != "--per-facet" && args[0] != "--seed"))
+        if (args[0] != "--edges" && args[0] != "--per-facet" && args[0] != "--seed")
             break;
+        if (args.size() < 2)
+            throw std::invalid_argument(args[0] + " expects a value");
         if (args[0] == "--edges")
-            edges = std::stoul(args[1]);
+            edges = static_cast<std::size_t>(bench_main::wholeNumber(args[0], args[1], 1));
         else if (args[0] == "--per-facet")
-            perFacet = std::stoi(args[1]);
+            perFacet = static_cast<int>(bench_main::wholeNumber(args[0], args[1], 1));
         else
-            seed = static_cast<unsigned>(std::stoul(args[1]));
+            seed = static_cast<unsigned>(bench_main::wholeNumber(args[0], args[1], 0));
         args.erase(args.begin(), args.begin() + 2);
     }
+    const char *usage = "surface_sample [--edges K] [--per-facet P] [--seed S] [--certified] SCENE PROOF | --quick";
     const bool quick = args.size() == 1 && args[0] == "--quick";
     if (quick)
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
+    for (const std::string &a : args)
+        if (a.rfind("--", 0) == 0)
+            bench_main::unknownArgument(a, usage);
     if (args.size() != 2)
+        throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
+    const scene::Scene scene = scene::loadScene(args[0]);
+    const proof::InfeasibilityProof p = proof::loadProof(args[1]);
+    if (p.dimension != scene.dimension())
     {
-        std::fprintf(stderr, "usage: surface_sample [--edges K] [--per-facet P] [--seed S] [--certified] SCENE PROOF "
-                             "| --quick\n");
+        std::fprintf(stderr, "surface_sample: %s has dimension %d, the scene %s has %d\n", args[1].c_str(),
+                     p.dimension, args[0].c_str(), scene.dimension());
         return 2;
     }
-    try
+    auto timed = [](auto &&f) {
+        const auto start = std::chrono::steady_clock::now();
+        auto result = f();
+        return std::make_pair(result,
+                              std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+    };
+    Tally all, certified;
+    if (!certifiedOnly || quick)
     {
-        const scene::Scene scene = scene::loadScene(args[0]);
-        const proof::InfeasibilityProof p = proof::loadProof(args[1]);
-        if (p.dimension != scene.dimension())
-        {
-            std::fprintf(stderr, "surface_sample: %s has dimension %d, the scene %s has %d\n", args[1].c_str(),
-                         p.dimension, args[0].c_str(), scene.dimension());
-            return 2;
-        }
-        auto timed = [](auto &&f) {
-            const auto start = std::chrono::steady_clock::now();
-            auto result = f();
-            return std::make_pair(result,
-                                  std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
-        };
-        Tally all, certified;
-        if (!certifiedOnly || quick)
-        {
-            const auto [t, seconds] = timed([&] {
-                return coxeter::dispatchDimension(
-                    p.dimension, [&](auto n) { return sampleAll<decltype(n)::value>(p, scene, edges, perFacet, seed); });
-            });
-            all = t;
-            print(scene, "all", all, seconds);
-        }
-        if (certifiedOnly || quick)
-        {
-            proof::FacetCertification c;
-            const auto [t, seconds] = timed([&] {
-                return coxeter::dispatchDimension(p.dimension, [&](auto n) {
-                    return sampleCertified<decltype(n)::value>(p, scene, edges, perFacet, seed, c);
-                });
-            });
-            certified = t;
-            std::printf("%s: certification of the sample: %s\n", scene.name.c_str(), proof::describe(c).c_str());
-            print(scene, "certified", certified, seconds);
-        }
-        if (quick)
-            return all.free > 0 && certified.facets > 0 && certified.free == 0 ? 0 : 1;
-        return all.free + certified.free == 0 ? 0 : 1;
+        const auto [t, seconds] = timed([&] {
+            return coxeter::dispatchDimension(
+                p.dimension, [&](auto n) { return sampleAll<decltype(n)::value>(p, scene, edges, perFacet, seed); });
+        });
+        all = t;
+        print(scene, "all", all, seconds);
     }
-    catch (const std::exception &e)
+    if (certifiedOnly || quick)
     {
-        std::fprintf(stderr, "surface_sample: %s\n", e.what());
-        return 2;
+        proof::FacetCertification c;
+        const auto [t, seconds] = timed([&] {
+            return coxeter::dispatchDimension(p.dimension, [&](auto n) {
+                return sampleCertified<decltype(n)::value>(p, scene, edges, perFacet, seed, c);
+            });
+        });
+        certified = t;
+        std::printf("%s: certification of the sample: %s\n", scene.name.c_str(), proof::describe(c).c_str());
+        print(scene, "certified", certified, seconds);
     }
+    if (quick)
+        return all.free > 0 && certified.facets > 0 && certified.free == 0 ? 0 : 1;
+    return all.free + certified.free == 0 ? 0 : 1;
 }

@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_main.h"
 #include "bench_timing.h"
 #include "libsvm_reference.h"
 #include "ompl_infeas/learning/smo_solver.h"
@@ -29,9 +30,17 @@ namespace
     }
 }  // namespace
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
 {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+    return bench_main::reportingErrors("svm_bench", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
+{
+    bench_main::onlyFlags(args, {"--quick"}, "svm_bench [--quick]");
+    const bool quick = !args.empty();
     const int repeats = quick ? 1 : 3;
     struct Case
     {

@@ -19,6 +19,7 @@
 #include <thread>
 #include <vector>
 
+#include "bench_main.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/tracer.h"
 #include "tracing_test_support.h"
@@ -129,10 +130,26 @@ namespace
     }
 }  // namespace
 
+static int run(const std::vector<std::string> &args);
+
 int main(int argc, char **argv)
 {
-    const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
-    const bool big = argc > 1 && std::strcmp(argv[1], "--big") == 0;
+    return bench_main::reportingErrors("tracer_bench", argc, argv, run);
+}
+
+static int run(const std::vector<std::string> &args)
+{
+    const char *usage = "tracer_bench [--quick | --big | --six] [--only sphere|rbf200|rbf2000]";
+    std::string mode, onlyFunction;
+    for (std::size_t a = 0; a < args.size(); ++a)
+        if ((args[a] == "--quick" || args[a] == "--big" || args[a] == "--six") && mode.empty())
+            mode = args[a];
+        else if (args[a] == "--only" && a + 1 < args.size() && onlyFunction.empty())
+            onlyFunction = args[++a];
+        else
+            bench_main::unknownArgument(args[a], usage);
+    const bool quick = mode == "--quick";
+    const bool big = mode == "--big";
     const std::vector<Case> full = {
         {"sphere", 3, 0.03, true},  {"sphere", 4, 0.1, true},   {"sphere", 5, 0.3, true},   {"sphere", 6, 0.4, true},
         {"sphere", 7, 0.6, true},   {"rbf200", 3, 0.05, true},  {"rbf200", 4, 0.2, true},   {"rbf200", 5, 0.4, true},
@@ -144,7 +161,7 @@ int main(int argc, char **argv)
     // per level no longer dominate; the planner's traces are larger still (1-3 million edges).
     const std::vector<Case> large = {{"sphere", 6, 0.25, true}, {"rbf200", 6, 0.45, true}};
     // --six: the N = 6 rows alone (the CUDA issue's target is at N = 6), GUDHI on the small ones.
-    const bool six = argc > 1 && std::strcmp(argv[1], "--six") == 0;
+    const bool six = mode == "--six";
     const std::vector<Case> sixes = {{"sphere", 6, 0.4, true},    {"rbf200", 6, 0.65, true}, {"rbf2000", 6, 0.65, true},
                                      {"sphere", 6, 0.2, false},   {"rbf200", 6, 0.35, false},
                                      {"rbf2000", 6, 0.35, false}};
@@ -155,7 +172,7 @@ int main(int argc, char **argv)
                 cuda::available() ? cuda::queryDevices().devices.front().name.c_str() : "none");
     std::printf("| function | N | lambda | edges | GUDHI | ours, 1 thread | ours, all threads | GPU | GPU kernels | "
                 "speed-up 1 thread | speed-up all | speed-up GPU |\n|---|---|---|---|---|---|---|---|---|---|---|---|\n");
-    const char *only = argc > 3 && std::strcmp(argv[2], "--only") == 0 ? argv[3] : nullptr;
+    const char *only = onlyFunction.empty() ? nullptr : onlyFunction.c_str();
     bool ok = true, any = false;
     for (const Case &c : quick ? small : big ? large : six ? sixes : full)
     {
