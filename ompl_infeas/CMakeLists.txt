@@ -34,6 +34,7 @@ add_library(ompl_infeas
   scene/scene_checker.cpp
   scene/ompl_setup.cpp
   scene/motion_resolution.cpp
+  scene/inert_joints.cpp
   learning/kernel_row_cache.cpp
   learning/smo_solver.cpp
   learning/manifold_learner.cpp
@@ -47,6 +48,7 @@ add_library(ompl_infeas
   proof/proof_file.cpp
   proof/facet_certification.cpp
   proof/level_retrace.cpp
+  proof/proof_scene.cpp
   planner/infeasibility_prm.cpp
   planner/free_near.cpp
   planner/device_subdivision.cpp

@@ -46,6 +46,7 @@ ompl_infeas_add_catch_test(scene_tests SOURCES
   scene/test_shipped_scenes.cpp
   scene/test_scene_checker.cpp
   scene/test_motion_resolution.cpp
+  scene/test_inert_joints.cpp
   LIBS fcl)
 target_compile_definitions(scene_tests PRIVATE
   OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"

@@ -6,6 +6,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "proof_input.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
@@ -49,24 +50,24 @@ namespace ompl_infeas::cli
             return badInput("certify", "needs SCENE, PROOF and OUT", kCertifyUsage);
         try
         {
-            const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(files[0]));
-            const proof::InfeasibilityProof original = proof::loadProof(files[1]);
-            if (original.dimension != scene->dimension())
-                return badInput("certify",
-                                files[1] + " is a " + std::to_string(original.dimension) + "-D proof; " + files[0] +
-                                    " has " + std::to_string(scene->dimension()) + " active joints",
-                                kCertifyUsage);
-            const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(scene->start.data(), scene->dimension());
-            const Eigen::VectorXd goal = Eigen::Map<const Eigen::VectorXd>(scene->goal.data(), scene->dimension());
-            if (!original.start.isApprox(start, 0.0) || !original.goal.isApprox(goal, 0.0))
+            const ProofInput in = loadProofInput(files[0], files[1]);
+            const proof::InfeasibilityProof &original = in.proof;
+            if (!in.sameProblem)
             {
                 std::printf("%s: its start or goal is not the scene's\nnot certified\n", files[1].c_str());
                 return 1;
             }
-            const scene::SceneChecker checker(scene);
+            for (const std::string &reason : in.held.notInert)
+                std::printf("%s: %s\n", files[1].c_str(), reason.c_str());
+            if (!in.held.notInert.empty())
+            {
+                std::printf("not certified\n");
+                return 1;
+            }
+            const scene::SceneChecker checker(in.held.scene);
             const auto validity = [&checker](const double *q) { return !checker.collides(q); };
-            const proof::CertificationModel model = proof::certificationModel(*scene);
             proof::CertificationOptions options;
+            const proof::CertificationModel model = heldModel(in, options);
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;
             options.examples = options.maxFailures;

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "ompl_infeas/scene/inert_joints.h"
 #include "ompl_infeas/scene/motion_resolution.h"
 #include "ompl_infeas/scene/scene.h"
 
@@ -27,8 +28,10 @@ namespace ompl_infeas::cli
             std::printf("robot: %zu links, %zu spheres, %d active joints\n", s.robot.links.size(),
                         s.robot.spheres.size(), s.dimension());
             for (int i = 0; i < s.dimension(); ++i)
-                std::printf("  %-24s [%9.4f, %9.4f]  start %9.4f  goal %9.4f\n", s.robot.jointNames[i].c_str(),
-                            s.robot.lower[i], s.robot.upper[i], s.start[i], s.goal[i]);
+                std::printf("  %-24s [%9.4f, %9.4f]  start %9.4f  goal %9.4f%s\n", s.robot.jointNames[i].c_str(),
+                            s.robot.lower[i], s.robot.upper[i], s.start[i], s.goal[i],
+                            scene::jointMotion(s, i).inert ? "  inert: moves no collision geometry (prove holds it)"
+                                                           : "");
             std::printf("motion checks: sphere speed <= %.4g m per unit of joint motion, step %.4g\n",
                         scene::sphereSpeedBound(s.robot), scene::motionCheckStep(s));
             std::printf("obstacles: %zu\n", s.obstacles.size());

@@ -17,6 +17,7 @@
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/scene/inert_joints.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 
 namespace ompl_infeas::cli
@@ -26,9 +27,11 @@ namespace ompl_infeas::cli
         const char *kUsage =
             "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
             "                            [--lambda L] [--subdivision K] [--set PARAMETER=VALUE]...\n"
-            "                            [--render FILE.svg|.png|.html] [--quiet]\n"
+            "                            [--render FILE.svg|.png|.html] [--keep-inert-joints] [--quiet]\n"
             "--set: any planner parameter by name, as MoveIt sets them (e.g. svm_gamma=2000,\n"
             "       colliding_labels=nearest); docs/planner.md lists them\n"
+            "--keep-inert-joints: plan in every active joint, also those that move no collision geometry\n"
+            "       (by default they are held at their start values: docs/soundness.md, \"Held joints\")\n"
             "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
 
         int bad(const std::string &message)
@@ -90,7 +93,7 @@ namespace ompl_infeas::cli
     {
         std::string sceneFile, proofFile, renderFile, backend = "auto";
         double seconds = 60.0, seed = -1, lambda = -1, subdivision = -1;
-        bool quiet = false;
+        bool quiet = false, keepInert = false;
         std::vector<std::pair<std::string, std::string>> settings;
         for (std::size_t i = 0; i < args.size(); ++i)
         {
@@ -146,6 +149,8 @@ namespace ompl_infeas::cli
             }
             else if (a == "--quiet")
                 quiet = true;
+            else if (a == "--keep-inert-joints")
+                keepInert = true;
             else if (const auto error = takeSceneArgument(a, sceneFile))
                 return bad(*error);
         }
@@ -156,7 +161,29 @@ namespace ompl_infeas::cli
             ompl::RNG::setSeed(static_cast<std::uint_fast32_t>(seed));
         try
         {
-            auto setup = scene::makeSimpleSetup(sceneFile);
+            auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile));
+            // A joint that moves no collision geometry leaves every path's validity unchanged:
+            // the problem of the other joints is the same problem, one dimension lower.
+            std::vector<std::string> held;
+            if (!keepInert)
+            {
+                const std::vector<int> inert = scene::inertJoints(*scene);
+                if (!inert.empty() && static_cast<int>(inert.size()) < scene->dimension())
+                {
+                    for (const int j : inert)
+                    {
+                        held.push_back(scene->robot.jointNames[j]);
+                        if (!quiet)
+                            std::printf("joint '%s' moves no collision geometry: held at its start value %.6g\n",
+                                        held.back().c_str(), scene->start[j]);
+                    }
+                    scene = std::make_shared<const scene::Scene>(scene::holdJoints(*scene, inert));
+                    if (!quiet)
+                        std::printf("planning in the %d-D problem of the other joints (--keep-inert-joints: all %d)\n",
+                                    scene->dimension(), scene->dimension() + static_cast<int>(inert.size()));
+                }
+            }
+            auto setup = scene::makeSimpleSetup(scene);
             auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
             planner->setBackend(backend);
             if (lambda >= 0)
@@ -203,13 +230,15 @@ namespace ompl_infeas::cli
                 drawOutcome(*setup, *planner, renderFile);
             if (status == ompl::base::PlannerStatus::EXACT_SOLUTION)
             {
-                std::printf("path found: %zu states, length %.4f, %.2f s\n",
-                            setup->getSolutionPath().getStateCount(), setup->getSolutionPath().length(), elapsed);
+                std::printf("path found: %zu states, length %.4f, %.2f s%s\n",
+                            setup->getSolutionPath().getStateCount(), setup->getSolutionPath().length(), elapsed,
+                            held.empty() ? "" : " (in the joints not held; the held ones may move as they like)");
                 return kPathFound;
             }
             if (status == ompl::base::PlannerStatus::INFEASIBLE)
             {
-                const auto proof = planner->getProof();
+                auto proof = std::make_shared<proof::InfeasibilityProof>(*planner->getProof());
+                proof->heldJoints = held;
                 std::printf("proven infeasible in %.2f s: %zu intersection points, all in collision; closed surface; "
                             "start and goal separated (%d crossings); level '%s'%s\n",
                             elapsed, proof->edges.size(), proof->crossings, proof->level.c_str(),

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "proof_input.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
@@ -18,34 +19,33 @@ namespace ompl_infeas::cli
         }
         try
         {
-            const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[0]));
-            const proof::InfeasibilityProof p = proof::loadProof(args[1]);
-            if (p.dimension != scene->dimension())
-            {
-                std::cerr << "ompl_infeas verify: " << args[1] << " is a " << p.dimension << "-D proof; " << args[0]
-                          << " has " << scene->dimension() << " active joints\n";
-                return kBadInput;
-            }
+            const ProofInput in = loadProofInput(args[0], args[1]);
+            const proof::InfeasibilityProof &p = in.proof;
+            const auto &scene = in.held.scene;
+            if (!p.heldJoints.empty())
+                std::printf("%s holds %zu joint(s) of %s at their start values; checked against the %d-D problem of "
+                            "the others\n",
+                            args[1].c_str(), p.heldJoints.size(), args[0].c_str(), scene->dimension());
             const scene::SceneChecker checker(scene);
             // The scene's sphere model also certifies the facets between the points; after 1,000
             // failed facets the answer (level vertices at most) is clear.
             proof::CertificationOptions certification;
             certification.maxFailures = 1000;
+            const proof::CertificationModel model = heldModel(in, certification);
             const proof::ProofVerdict verdict =
-                proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); },
-                                   proof::certificationModel(*scene), certification);
-            const Eigen::VectorXd start = Eigen::Map<const Eigen::VectorXd>(scene->start.data(), scene->dimension());
-            const Eigen::VectorXd goal = Eigen::Map<const Eigen::VectorXd>(scene->goal.data(), scene->dimension());
-            const bool sameProblem = p.start.isApprox(start, 0.0) && p.goal.isApprox(goal, 0.0);
+                proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); }, model,
+                                   certification);
             std::printf("%s: %zu edges checked, %zu of %zu points in collision\n", args[1].c_str(), verdict.edgesChecked,
                         verdict.pointsInvalid, p.edges.size());
             for (const std::string &note : verdict.notes)
                 std::printf("  facets: %s\n", note.c_str());
             for (const std::string &reason : verdict.reasons)
                 std::printf("  invalid: %s\n", reason.c_str());
-            if (!sameProblem)
+            for (const std::string &reason : in.held.notInert)
+                std::printf("  invalid: %s\n", reason.c_str());
+            if (!in.sameProblem)
                 std::printf("  invalid: the proof's start or goal is not the scene's\n");
-            const bool valid = verdict.valid && sameProblem;
+            const bool valid = verdict.valid && in.sameProblem && in.held.notInert.empty();
             std::printf("verdict: %s (level %s)\n", valid ? "VALID" : "INVALID", valid ? verdict.level.c_str() : "none");
             return valid ? 0 : 1;
         }

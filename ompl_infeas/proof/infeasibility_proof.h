@@ -49,6 +49,10 @@ namespace ompl_infeas::proof
         /// paper's level) or "certified" (every point of the surface invalid under the scene's
         /// sphere model; proof/facet_certification.h). verifyProof checks the claim.
         std::string level{"vertices"};
+        /// \brief Active joints of the scene that the proof holds at their start values, by name
+        /// (scene/inert_joints.h): joints that move no collision geometry, so that the proof is
+        /// one of the other joints' problem. verify checks that each is inert in the scene.
+        std::vector<std::string> heldJoints;
 
         manifold::RbfFunction function() const;
         coxeter::CoxeterTriangulation triangulation() const;

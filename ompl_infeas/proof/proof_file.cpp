@@ -103,7 +103,19 @@ namespace ompl_infeas::proof
                << "inner_side " << p.innerSide << "\n"
                << "crossings " << p.crossings << "\n"
                << "cycles " << p.cycles << "\n"
-               << "level " << p.level << "\n"
+               << "level " << p.level << "\n";
+        if (!p.heldJoints.empty())
+        {
+            for (const std::string &name : p.heldJoints)
+                if (name.empty() || name.find_first_of(", \n\r") != std::string::npos)
+                    throw ProofFileError(path + ": held joint name '" + name.substr(0, 80) +
+                                         "' cannot be written (empty, or with a comma, space or line break)");
+            header << "held_joints ";
+            for (std::size_t j = 0; j < p.heldJoints.size(); ++j)
+                header << (j > 0 ? "," : "") << p.heldJoints[j];
+            header << "\n";
+        }
+        header
                << "payload_bytes " << payload.size() << "\n"
                << "payload_fnv1a " << fnv1a(payload) << "\n"
                << "end_header\n";
@@ -178,6 +190,19 @@ namespace ompl_infeas::proof
         if (!isProofLevel(p.level))
             throw ProofFileError(path + ": header field 'level' is '" + p.level.substr(0, 40) +
                                  "'; expected vertices or certified");
+        if (const auto held = fields.find("held_joints"); held != fields.end())
+        {
+            std::stringstream names(held->second);
+            for (std::string name; std::getline(names, name, ',');)
+            {
+                if (name.empty() || name.find(' ') != std::string::npos)
+                    throw ProofFileError(path + ": header field 'held_joints' is '" + held->second.substr(0, 80) +
+                                         "'; expected joint names separated by commas");
+                p.heldJoints.push_back(name);
+            }
+            if (p.heldJoints.empty())
+                throw ProofFileError(path + ": header field 'held_joints' is empty; expected joint names");
+        }
         const long bytes = integer("payload_bytes", 0, 1L << 40);
         const int n = p.dimension;
         const long expected = 8L * (5L * n + static_cast<long>(n) * n + sv * n + sv) + 16L * edges + 8L * edges * n;

@@ -1,9 +1,13 @@
 # The command-line tool as a user runs it.
 function(ompl_infeas_add_cli_test name)
-  cmake_parse_arguments(arg "" "ARGS;EXIT;OUTPUT" "" ${ARGN})
+  cmake_parse_arguments(arg "" "ARGS;EXIT;OUTPUT;REJECT" "" ${ARGN})
+  set(reject)
+  if(DEFINED arg_REJECT)
+    set(reject "-DREJECT_OUTPUT=${arg_REJECT}")
+  endif()
   add_test(NAME "cli: ${name}"
     COMMAND ${CMAKE_COMMAND} -DCOMMAND=$<TARGET_FILE:ompl_infeas_cli> "-DARGS=${arg_ARGS}"
-            -DEXPECT_EXIT=${arg_EXIT} "-DEXPECT_OUTPUT=${arg_OUTPUT}"
+            -DEXPECT_EXIT=${arg_EXIT} "-DEXPECT_OUTPUT=${arg_OUTPUT}" ${reject}
             -P "${CMAKE_CURRENT_SOURCE_DIR}/run_and_match.cmake")
   set_tests_properties("cli: ${name}" PROPERTIES LABELS cli)
 endfunction()
@@ -56,6 +60,30 @@ ompl_infeas_add_cli_test(certify-open-twin
 ompl_infeas_add_cli_test(certify-bad-levels
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
   EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")
+# Held joints: the roll about the point robot's sphere moves no collision geometry, so prove
+# holds it and proves the 2-D problem of x and y; verify and certify check that it is inert in
+# the scene they are given, and the feasible twin still has its path.
+set(data "${PROJECT_SOURCE_DIR}/tests/data")
+ompl_infeas_add_cli_test(info-inert ARGS "info|${data}/point2d_roll_enclosed.yaml" EXIT 0
+  OUTPUT "roll .*inert: moves no collision geometry")
+ompl_infeas_add_cli_test(prove-held-joint
+  ARGS "prove|${data}/point2d_roll_enclosed.yaml|--time|120|--set|proof_level=certified|--proof|${CMAKE_CURRENT_BINARY_DIR}/held.proof"
+  EXIT 10 OUTPUT "joint 'roll' moves no collision geometry: held at its start value 0\\.5.*planning in the 2-D problem of the other joints.*proven infeasible.*level 'certified'.*proof written")
+ompl_infeas_add_cli_test(verify-held-joint ARGS "verify|${data}/point2d_roll_enclosed.yaml|${CMAKE_CURRENT_BINARY_DIR}/held.proof"
+  EXIT 0 OUTPUT "holds 1 joint\\(s\\).*2-D problem.*verdict: VALID \\(level certified\\)")
+ompl_infeas_add_cli_test(verify-held-not-inert ARGS "verify|${data}/point2d_roll_offset.yaml|${CMAKE_CURRENT_BINARY_DIR}/held.proof"
+  EXIT 1 OUTPUT "invalid: the held joint 'roll' moves collision geometry: a sphere it carries lies 0\\.03 m from its axis.*verdict: INVALID")
+ompl_infeas_add_cli_test(certify-held-not-inert
+  ARGS "certify|${data}/point2d_roll_offset.yaml|${CMAKE_CURRENT_BINARY_DIR}/held.proof|${CMAKE_CURRENT_BINARY_DIR}/never-held.proof"
+  EXIT 1 OUTPUT "moves collision geometry.*not certified")
+ompl_infeas_add_cli_test(verify-held-other-scene ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/held.proof"
+  EXIT 2 OUTPUT "'roll' is not an active joint of the scene")
+set_tests_properties("cli: verify-held-joint" "cli: verify-held-not-inert" "cli: certify-held-not-inert"
+  "cli: verify-held-other-scene" PROPERTIES DEPENDS "cli: prove-held-joint")
+ompl_infeas_add_cli_test(prove-held-twin ARGS "prove|${data}/point2d_roll_open.yaml|--time|60|--quiet" EXIT 0
+  OUTPUT "path found.*the held ones may move as they like")
+ompl_infeas_add_cli_test(prove-keep-inert ARGS "prove|${data}/point2d_roll_open.yaml|--time|60|--keep-inert-joints" EXIT 0
+  OUTPUT "path found" REJECT "held|moves no collision geometry")
 ompl_infeas_add_cli_test(prove-bad-scene ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/bad/unknown_joint.yaml" EXIT 2
   OUTPUT "robot.active_joints\\[1\\]")
 ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|soon" EXIT 2
