@@ -26,6 +26,7 @@
 #include "bench_timing.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/proof/proof_scene.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas;
@@ -84,9 +85,11 @@ static int run(std::vector<std::string> args)
                 "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     for (std::size_t a = 0; a < args.size(); a += 2)
     {
-        const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[a]));
         // The plain check times level vertices, whatever level the file claims.
         proof::InfeasibilityProof p = proof::loadProof(args[a + 1]);
+        // A proof that holds joints is one of the other joints' problem (docs/soundness.md).
+        const auto scene =
+            proof::proofScene(std::make_shared<const scene::Scene>(scene::loadScene(args[a])), p).scene;
         p.level = "vertices";
         const scene::SceneChecker checker(scene);
         const proof::CertificationModel model = proof::certificationModel(*scene);

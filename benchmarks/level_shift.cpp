@@ -27,6 +27,7 @@
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/proof/proof_scene.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas;
@@ -146,8 +147,10 @@ static int run(std::vector<std::string> args)
             bench_main::unknownArgument(a, usage);
     if (args.size() < 2)
         throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
-    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(args[0]));
     const proof::InfeasibilityProof original = proof::loadProof(args[1]);
+    // A proof that holds joints is one of the other joints' problem (docs/soundness.md).
+    const auto scene =
+        proof::proofScene(std::make_shared<const scene::Scene>(scene::loadScene(args[0])), original).scene;
     const scene::SceneChecker checker(scene);
     const proof::CertificationModel model = proof::certificationModel(*scene);
     std::vector<double> shifts;

@@ -22,6 +22,7 @@
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/proof/proof_scene.h"
 #include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
@@ -181,8 +182,10 @@ static int run(std::vector<std::string> args)
             bench_main::unknownArgument(a, usage);
     if (args.size() != 2)
         throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
-    const scene::Scene scene = scene::loadScene(args[0]);
     const proof::InfeasibilityProof p = proof::loadProof(args[1]);
+    // A proof that holds joints is one of the other joints' problem (docs/soundness.md).
+    const auto heldScene = proof::proofScene(std::make_shared<const scene::Scene>(scene::loadScene(args[0])), p).scene;
+    const scene::Scene &scene = *heldScene;
     if (p.dimension != scene.dimension())
     {
         std::fprintf(stderr, "surface_sample: %s has dimension %d, the scene %s has %d\n", args[1].c_str(),

@@ -1,7 +1,9 @@
 #include <cstdio>
+#include <memory>
 #include <iostream>
 
 #include "commands.h"
+#include "ompl_infeas/proof/proof_scene.h"
 #include "render_output.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/render/canvas.h"
@@ -48,15 +50,18 @@ namespace ompl_infeas::cli
             return bad("no scene file given");
         try
         {
-            const scene::Scene s = scene::loadScene(sceneFile);
+            auto loaded = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile));
             proof::InfeasibilityProof p;
             render::PictureInput input;
-            input.scene = &s;
             if (!proofFile.empty())
             {
                 p = proof::loadProof(proofFile);
                 input.proof = &p;
+                // A proof that holds joints is drawn in the problem of the others.
+                loaded = proof::proofScene(loaded, p).scene;
             }
+            const scene::Scene &s = *loaded;
+            input.scene = &s;
             if (out.empty())
                 out = s.name + ".svg";
             writeRenderOutput(input, out, view);
