@@ -120,3 +120,20 @@ ompl_infeas_add_cli_test(prove-set-rejected ARGS "prove|${scenes}/point2d_open_g
 ompl_infeas_add_cli_test(prove-set-outer
   ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--seed|3|--set|colliding_labels=outer|--set|svm_c=1e4"
   EXIT 10 OUTPUT "proven infeasible")
+
+# Soak (label "soak", outside the default run): the open twins of the six scenes with an inert
+# joint, through prove as a user runs it, so with that joint held. A held joint must never turn a
+# feasible problem into INFEASIBLE (exit 10): each run ends in a path (0) or the time limit (20).
+add_test(NAME "cli: soak: held-joint twins are never proven infeasible"
+  COMMAND bash -c "set -u; bad=0
+    for twin in ur5_6dof_ball_open ur5_6dof_cup_open packbot_5dof_ball_open packbot_5dof_crate_open lwa4d_6dof_ball_open lwa4d_6dof_shelf_open; do
+      for seed in 1 2 3; do
+        $<TARGET_FILE:ompl_infeas_cli> prove ${scenes}/$twin.yaml --seed $seed --time 60 --set inner_samples=500 --set threads=1 > out.txt 2>&1; rc=$?
+        echo \"$twin seed $seed: exit $rc: $(tail -n 1 out.txt)\"
+        grep -q 'moves no collision geometry' out.txt || { echo \"$twin: no joint was held\"; bad=1; }
+        if [ $rc -ne 0 ] && [ $rc -ne 20 ]; then bad=1; fi
+      done
+    done
+    exit $bad"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties("cli: soak: held-joint twins are never proven infeasible" PROPERTIES LABELS soak TIMEOUT 1800)
