@@ -117,4 +117,12 @@ namespace ompl_infeas::learning
         return set;
     }
 
+    void keepRow(Eigen::MatrixXd &rows, const Eigen::VectorXd &row)
+    {
+        for (Eigen::Index r = 0; r < rows.rows(); ++r)
+            if (rows.row(r).transpose() == row)
+                return;
+        rows.conservativeResize(rows.rows() + 1, row.size());
+        rows.row(rows.rows() - 1) = row.transpose();
+    }
 }  // namespace ompl_infeas::learning

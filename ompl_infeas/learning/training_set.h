@@ -58,6 +58,9 @@ namespace ompl_infeas::learning
                                   const Eigen::VectorXd &width, const TrainingCaps &caps = {},
                                   std::size_t gapRows = static_cast<std::size_t>(-1));
 
+    /// \brief Appends \e row to \e rows unless an identical row is there already.
+    void keepRow(Eigen::MatrixXd &rows, const Eigen::VectorXd &row);
+
 }  // namespace ompl_infeas::learning
 
 #endif

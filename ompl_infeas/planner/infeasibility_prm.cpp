@@ -516,8 +516,15 @@ namespace ompl_infeas
         caps.innerBoundaryFirst = innerThinning_ == "boundary";
         caps.inner = static_cast<std::size_t>(svmInnerRows_);
         caps.outer = static_cast<std::size_t>(svmOuterRows_);
-        const learning::TrainingSet training =
+        learning::TrainingSet training =
             learning::selectTrainingSet(inner, outer, cycle.lower, cycle.width, caps, sampledOuter);
+        // A proof needs M(start) and M(goal) of opposite signs, but thinning may drop both rows,
+        // and far from every row a narrow kernel leaves M at its bias, one sign at both: the
+        // gamma boost that follows narrows it further (seen with the gap rule on the point robot).
+        const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
+        const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
+        learning::keepRow(training.inner, innerIsStart ? startUnit : goalUnit);
+        learning::keepRow(training.outer, innerIsStart ? goalUnit : startUnit);
         learning::SvmOptions svm;
         svm.gamma = svmGamma_;
         if (svmGamma_ <= 0.0 && svmGammaRule_ == "gap" && std::isfinite(freeGap) && freeGap > 0.0)
@@ -541,8 +548,6 @@ namespace ompl_infeas
             return false;
         supportVectors_ = static_cast<std::size_t>(learned.function.supportVectorCount());
         lastGamma_ = learned.gamma;
-        const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
-        const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
         const double mStart = learned.function.value(startUnit), mGoal = learned.function.value(goalUnit);
         outcome_ = "start and goal on one side";
         if (!(mStart * mGoal < 0.0))
