@@ -21,6 +21,15 @@ namespace bench_main
         throw std::invalid_argument("unknown argument '" + argument + "'; usage: " + usage);
     }
 
+    /// Throws unknownArgument for the first argument that looks like an option ("--..."): for
+    /// the positional arguments left once a benchmark has taken its options.
+    inline void noOptionsLeft(const std::vector<std::string> &args, const char *usage)
+    {
+        for (const std::string &a : args)
+            if (a.rfind("--", 0) == 0)
+                unknownArgument(a, usage);
+    }
+
     /// Throws unknownArgument unless every argument is one of \e allowed.
     inline void onlyFlags(const std::vector<std::string> &args, std::initializer_list<const char *> allowed,
                           const char *usage)

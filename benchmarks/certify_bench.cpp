@@ -75,9 +75,7 @@ static int run(std::vector<std::string> args)
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
     const char *usage = "certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
                         "[--default-only] [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...] | --quick";
-    for (const std::string &a : args)
-        if (a.rfind("--", 0) == 0)
-            bench_main::unknownArgument(a, usage);
+    bench_main::noOptionsLeft(args, usage);
     if (args.empty() || args.size() % 2 != 0)
         throw std::invalid_argument(std::string("expected pairs of a scene and a proof; usage: ") + usage);
     std::printf("| scene | bounds | edges | facets examined | certified | free | no witness | pieces | depth | level | "

@@ -142,9 +142,7 @@ static int run(std::vector<std::string> args)
     }
     const char *usage =
         "level_shift [--threads N] [--edge-sample K] [--max-failures N] [--save FILE] SCENE PROOF [SHIFT ...] | --quick";
-    for (const std::string &a : args)
-        if (a.rfind("--", 0) == 0)
-            bench_main::unknownArgument(a, usage);
+    bench_main::noOptionsLeft(args, usage);
     if (args.size() < 2)
         throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
     const proof::InfeasibilityProof original = proof::loadProof(args[1]);

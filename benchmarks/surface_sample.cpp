@@ -177,9 +177,7 @@ static int run(std::vector<std::string> args)
     const bool quick = args.size() == 1 && args[0] == "--quick";
     if (quick)
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
-    for (const std::string &a : args)
-        if (a.rfind("--", 0) == 0)
-            bench_main::unknownArgument(a, usage);
+    bench_main::noOptionsLeft(args, usage);
     if (args.size() != 2)
         throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
     const proof::InfeasibilityProof p = proof::loadProof(args[1]);
