@@ -125,6 +125,7 @@ namespace ompl_infeas
     {
         Clock::time_point solveStart;
         Eigen::VectorXd lower, width, start, goal;  // configuration coordinates
+        Eigen::VectorXd startUnit, goalUnit;        // start and goal in the unit cube (empty without a goal state)
     };
 
     struct InfeasibilityPRM::LevelTrace
@@ -360,9 +361,13 @@ namespace ompl_infeas
         if (goalState != nullptr && (!si_->satisfiesBounds(goalState->getState()) || !si_->isValid(goalState->getState())))
             return ob::PlannerStatus::INVALID_GOAL;
         cycle.start = Eigen::Map<const Eigen::VectorXd>(start->as<ob::RealVectorStateSpace::StateType>()->values, n);
+        cycle.startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
         if (goalState != nullptr)
+        {
             cycle.goal = Eigen::Map<const Eigen::VectorXd>(
                 goalState->getState()->as<ob::RealVectorStateSpace::StateType>()->values, n);
+            cycle.goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
+        }
 
         // The user may change start or goal between solves: PRM's query follows each time (its
         // roadmap stays; PRM re-adds start and goal as milestones).
@@ -521,8 +526,7 @@ namespace ompl_infeas
         // A proof needs M(start) and M(goal) of opposite signs, but thinning may drop both rows,
         // and far from every row a narrow kernel leaves M at its bias, one sign at both: the
         // gamma boost that follows narrows it further (seen with the gap rule on the point robot).
-        const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
-        const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
+        const Eigen::VectorXd &startUnit = cycle.startUnit, &goalUnit = cycle.goalUnit;
         learning::keepRow(training.inner, innerIsStart ? startUnit : goalUnit);
         learning::keepRow(training.outer, innerIsStart ? goalUnit : startUnit);
         learning::SvmOptions svm;
@@ -603,8 +607,7 @@ namespace ompl_infeas
                                                                 LevelTrace &level)
     {
         const int n = static_cast<int>(si_->getStateDimension());
-        const Eigen::VectorXd startUnit = (cycle.start - cycle.lower).cwiseQuotient(cycle.width);
-        const Eigen::VectorXd goalUnit = (cycle.goal - cycle.lower).cwiseQuotient(cycle.width);
+        const Eigen::VectorXd &startUnit = cycle.startUnit, &goalUnit = cycle.goalUnit;
         const double mStart = surface.value(startUnit), mGoal = surface.value(goalUnit);
         const std::string where = level.shift == 0.0 ? std::string() : "level M = " + formatLevel(-level.shift) + ": ";
         outcome_ = where + "start and goal on one side";

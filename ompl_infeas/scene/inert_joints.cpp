@@ -21,8 +21,7 @@ namespace ompl_infeas::scene
         {
             if (link.type == kFixedJoint)
                 return link.origin;
-            return compose(link.origin, link.type == kRevolute ? axisRotation(link.axis, link.fixedValue)
-                                                               : axisTranslation(link.axis, link.fixedValue));
+            return compose(link.origin, jointDisplacement(link, link.fixedValue));
         }
     }  // namespace
 

@@ -60,6 +60,13 @@ namespace ompl_infeas::scene
         int selfPairCount;
     };
 
+    /// \brief The motion of a movable link's joint at joint value \a value, in the frame after its origin.
+    template <class Real>
+    OMPL_INFEAS_HD inline RigidTransform<Real> jointDisplacement(const ChainLink<Real> &link, Real value)
+    {
+        return link.type == kRevolute ? axisRotation(link.axis, value) : axisTranslation(link.axis, value);
+    }
+
     /// \brief The pose of every link for configuration q.
     template <class Real>
     OMPL_INFEAS_HD inline void forwardKinematics(const SceneView<Real> &s, const Real *q, RigidTransform<Real> *poses)
@@ -72,8 +79,7 @@ namespace ompl_infeas::scene
             if (link.type != kFixedJoint)
             {
                 const Real value = link.variable < 0 ? link.fixedValue : q[link.variable];
-                joint = compose(joint, link.type == kRevolute ? axisRotation(link.axis, value)
-                                                              : axisTranslation(link.axis, value));
+                joint = compose(joint, jointDisplacement(link, value));
             }
             poses[l] = joint;
         }
