@@ -61,6 +61,20 @@ if(OMPL_INFEAS_BUILD_TESTS)
       expect $<TARGET_FILE:level_shift> --edge-sample y a b; echo \"$out\" | grep -q -- \"--edge-sample expects a whole number\" || exit 1")
   set_tests_properties("bench: bad numbers are named with their option" PROPERTIES LABELS bench)
 
+  # A proof whose held joint moves geometry in the scene given is of another problem: the proof
+  # benchmarks refuse to measure it (exit 2, the joint named) rather than measure the wrong one.
+  set(held_proof "${PROJECT_BINARY_DIR}/tests/cli/held.proof")
+  set(offset_scene "${PROJECT_SOURCE_DIR}/tests/data/point2d_roll_offset.yaml")
+  add_test(NAME "bench: proof benchmarks refuse a held joint that moves geometry"
+    COMMAND bash -c "set -u
+      for b in $<TARGET_FILE:certify_bench> $<TARGET_FILE:surface_sample> $<TARGET_FILE:level_shift>; do
+        out=$(\"$b\" ${offset_scene} ${held_proof} 2>&1); rc=$?; echo \"$out\"
+        test $rc -eq 2 || { echo \"exit $rc: $b\"; exit 1; }
+        echo \"$out\" | grep -q \"point2d_roll_offset.yaml: the proof is not one of this scene's problem; the held joint 'roll' moves collision geometry\" || exit 1
+      done")
+  set_tests_properties("bench: proof benchmarks refuse a held joint that moves geometry" PROPERTIES LABELS bench
+    DEPENDS "cli: prove-held-joint")
+
   # The harness end to end: logs from a tiny benchmark, the SQLite database, a query (seconds).
   add_test(NAME "bench: OMPL benchmark log to database"
     COMMAND bash -c "set -e

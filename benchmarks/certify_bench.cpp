@@ -26,7 +26,7 @@
 #include "bench_timing.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
-#include "ompl_infeas/proof/proof_scene.h"
+#include "ompl_infeas/proof/proof_input.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas;
@@ -84,19 +84,20 @@ static int run(std::vector<std::string> args)
     for (std::size_t a = 0; a < args.size(); a += 2)
     {
         // The plain check times level vertices, whatever level the file claims.
-        proof::InfeasibilityProof p = proof::loadProof(args[a + 1]);
         // A proof that holds joints is one of the other joints' problem (docs/soundness.md).
-        const auto scene =
-            proof::proofScene(std::make_shared<const scene::Scene>(scene::loadScene(args[a])), p).scene;
+        proof::ProofInput in = proof::loadProofInput(args[a], args[a + 1]);
+        proof::requireInertHeldJoints(in, args[a]);
+        proof::InfeasibilityProof &p = in.proof;
+        const std::shared_ptr<const scene::Scene> &scene = in.held.scene;
         p.level = "vertices";
         const scene::SceneChecker checker(scene);
-        const proof::CertificationModel model = proof::certificationModel(*scene);
         proof::CertificationOptions options;
         options.threads = threads;
         options.maxFailures = maxFailures;
         options.maxPiecesPerFacet = maxPieces;
         options.maxDepth = maxDepth;
         options.edgeStride = edgeSample;
+        const proof::CertificationModel model = proof::certificationModel(in, options);
         const int repeats = p.edges.size() > 200000 ? 0 : 3;  // 0: one timed run, no warm-up
         auto timed = [&](auto &&f) {
             if (repeats > 0)

@@ -27,7 +27,7 @@
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
-#include "ompl_infeas/proof/proof_scene.h"
+#include "ompl_infeas/proof/proof_input.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 using namespace ompl_infeas;
@@ -66,6 +66,7 @@ namespace
     {
         unsigned threads{0};
         std::size_t edgeSample{1}, maxFailures{400};
+        double heldSlack{0.0};  // how far the proof's held joints may move a sphere
     };
 
     proof::FacetCertification certify(const proof::InfeasibilityProof &p, const proof::CertificationModel &model,
@@ -76,6 +77,7 @@ namespace
         options.edgeStride = o.edgeSample;
         options.maxFailures = o.maxFailures;
         options.examples = o.maxFailures;
+        options.slack += o.heldSlack;
         const auto start = std::chrono::steady_clock::now();
         proof::FacetCertification c = proof::certifyFacets(p, model, options);
         seconds = secondsSince(start);
@@ -145,12 +147,13 @@ static int run(std::vector<std::string> args)
     bench_main::noOptionsLeft(args, usage);
     if (args.size() < 2)
         throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
-    const proof::InfeasibilityProof original = proof::loadProof(args[1]);
     // A proof that holds joints is one of the other joints' problem (docs/soundness.md).
-    const auto scene =
-        proof::proofScene(std::make_shared<const scene::Scene>(scene::loadScene(args[0])), original).scene;
-    const scene::SceneChecker checker(scene);
-    const proof::CertificationModel model = proof::certificationModel(*scene);
+    const proof::ProofInput in = proof::loadProofInput(args[0], args[1]);
+    proof::requireInertHeldJoints(in, args[0]);
+    const proof::InfeasibilityProof &original = in.proof;
+    const scene::SceneChecker checker(in.held.scene);
+    const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
+    o.heldSlack = proof::heldJointSlack(in);
     std::vector<double> shifts;
     for (std::size_t a = 2; a < args.size(); ++a)
     {

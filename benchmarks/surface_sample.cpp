@@ -22,7 +22,7 @@
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
-#include "ompl_infeas/proof/proof_scene.h"
+#include "ompl_infeas/proof/proof_input.h"
 #include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
@@ -106,13 +106,14 @@ namespace
     }
 
     template <int N>
-    Tally sampleCertified(const proof::InfeasibilityProof &p, const scene::Scene &scene, std::size_t edges,
-                          int perFacet, unsigned seed, proof::FacetCertification &c)
+    Tally sampleCertified(const proof::InfeasibilityProof &p, const scene::Scene &scene, double heldSlack,
+                          std::size_t edges, int perFacet, unsigned seed, proof::FacetCertification &c)
     {
         FacetSampler<N> sampler(p, scene, perFacet, seed);
         Tally t;
         proof::CertificationOptions options;
         options.threads = 1;  // onFacet then runs on one thread
+        options.slack += heldSlack;
         options.edgeStride = edges == 0 ? 1 : std::max<std::size_t>(1, p.edges.size() / edges);
         options.onFacet = [&](const double *vertices, const double *values, int, bool certified) {
             if (!certified)
@@ -180,16 +181,11 @@ static int run(std::vector<std::string> args)
     bench_main::noOptionsLeft(args, usage);
     if (args.size() != 2)
         throw std::invalid_argument(std::string("expected a scene and a proof; usage: ") + usage);
-    const proof::InfeasibilityProof p = proof::loadProof(args[1]);
     // A proof that holds joints is one of the other joints' problem (docs/soundness.md).
-    const auto heldScene = proof::proofScene(std::make_shared<const scene::Scene>(scene::loadScene(args[0])), p).scene;
-    const scene::Scene &scene = *heldScene;
-    if (p.dimension != scene.dimension())
-    {
-        std::fprintf(stderr, "surface_sample: %s has dimension %d, the scene %s has %d\n", args[1].c_str(),
-                     p.dimension, args[0].c_str(), scene.dimension());
-        return 2;
-    }
+    const proof::ProofInput in = proof::loadProofInput(args[0], args[1]);
+    proof::requireInertHeldJoints(in, args[0]);
+    const proof::InfeasibilityProof &p = in.proof;
+    const scene::Scene &scene = *in.held.scene;
     auto timed = [](auto &&f) {
         const auto start = std::chrono::steady_clock::now();
         auto result = f();
@@ -211,7 +207,7 @@ static int run(std::vector<std::string> args)
         proof::FacetCertification c;
         const auto [t, seconds] = timed([&] {
             return coxeter::dispatchDimension(p.dimension, [&](auto n) {
-                return sampleCertified<decltype(n)::value>(p, scene, edges, perFacet, seed, c);
+                return sampleCertified<decltype(n)::value>(p, scene, proof::heldJointSlack(in), edges, perFacet, seed, c);
             });
         });
         certified = t;

@@ -49,6 +49,7 @@ add_library(ompl_infeas
   proof/facet_certification.cpp
   proof/level_retrace.cpp
   proof/proof_scene.cpp
+  proof/proof_input.cpp
   planner/infeasibility_prm.cpp
   planner/free_near.cpp
   planner/device_subdivision.cpp

@@ -6,12 +6,12 @@
 #include <memory>
 
 #include "commands.h"
-#include "proof_input.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/proof/proof_input.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 namespace ompl_infeas::cli
@@ -50,7 +50,7 @@ namespace ompl_infeas::cli
             return badInput("certify", "needs SCENE, PROOF and OUT", kCertifyUsage);
         try
         {
-            const ProofInput in = loadProofInput(files[0], files[1]);
+            const proof::ProofInput in = proof::loadProofInput(files[0], files[1]);
             const proof::InfeasibilityProof &original = in.proof;
             if (!in.sameProblem)
             {
@@ -67,7 +67,7 @@ namespace ompl_infeas::cli
             const scene::SceneChecker checker(in.held.scene);
             const auto validity = [&checker](const double *q) { return !checker.collides(q); };
             proof::CertificationOptions options;
-            const proof::CertificationModel model = heldModel(in, options);
+            const proof::CertificationModel model = proof::certificationModel(in, options);
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;
             options.examples = options.maxFailures;

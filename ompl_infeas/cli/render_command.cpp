@@ -57,8 +57,13 @@ namespace ompl_infeas::cli
             {
                 p = proof::loadProof(proofFile);
                 input.proof = &p;
-                // A proof that holds joints is drawn in the problem of the others.
-                loaded = proof::proofScene(loaded, p).scene;
+                // A proof that holds joints is drawn in the problem of the others; one whose held
+                // joint moves geometry here is still drawn, as verify would refuse it, with a warning.
+                const proof::ProofScene held = proof::proofScene(loaded, p);
+                for (const std::string &line : held.notInert)
+                    std::fprintf(stderr, "ompl_infeas render: warning: %s: %s; the proof is not valid for it\n",
+                                 sceneFile.c_str(), line.c_str());
+                loaded = held.scene;
             }
             const scene::Scene &s = *loaded;
             input.scene = &s;

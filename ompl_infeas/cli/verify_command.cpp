@@ -3,9 +3,9 @@
 #include <memory>
 
 #include "commands.h"
-#include "proof_input.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/proof/proof_input.h"
 #include "ompl_infeas/scene/scene_checker.h"
 
 namespace ompl_infeas::cli
@@ -19,7 +19,7 @@ namespace ompl_infeas::cli
         }
         try
         {
-            const ProofInput in = loadProofInput(args[0], args[1]);
+            const proof::ProofInput in = proof::loadProofInput(args[0], args[1]);
             const proof::InfeasibilityProof &p = in.proof;
             const auto &scene = in.held.scene;
             if (!p.heldJoints.empty())
@@ -31,7 +31,7 @@ namespace ompl_infeas::cli
             // failed facets the answer (level vertices at most) is clear.
             proof::CertificationOptions certification;
             certification.maxFailures = 1000;
-            const proof::CertificationModel model = heldModel(in, certification);
+            const proof::CertificationModel model = proof::certificationModel(in, certification);
             const proof::ProofVerdict verdict =
                 proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); }, model,
                                    certification);

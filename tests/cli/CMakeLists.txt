@@ -81,8 +81,12 @@ ompl_infeas_add_cli_test(verify-held-other-scene ARGS "verify|${scenes}/point2d_
 ompl_infeas_add_cli_test(render-held-joint
   ARGS "render|${data}/point2d_roll_enclosed.yaml|--proof|${CMAKE_CURRENT_BINARY_DIR}/held.proof|--out|${CMAKE_CURRENT_BINARY_DIR}/held.svg"
   EXIT 0 OUTPUT "wrote .*held.svg")
+ompl_infeas_add_cli_test(render-held-not-inert
+  ARGS "render|${data}/point2d_roll_offset.yaml|--proof|${CMAKE_CURRENT_BINARY_DIR}/held.proof|--out|${CMAKE_CURRENT_BINARY_DIR}/held-offset.svg"
+  EXIT 0 OUTPUT "wrote .*held-offset\\.svg.*warning: .*point2d_roll_offset\\.yaml: the held joint 'roll' moves collision geometry.*not valid for it")
 set_tests_properties("cli: verify-held-joint" "cli: verify-held-not-inert" "cli: certify-held-not-inert"
-  "cli: verify-held-other-scene" "cli: render-held-joint" PROPERTIES DEPENDS "cli: prove-held-joint")
+  "cli: verify-held-other-scene" "cli: render-held-joint" "cli: render-held-not-inert"
+  PROPERTIES DEPENDS "cli: prove-held-joint")
 ompl_infeas_add_cli_test(prove-held-twin ARGS "prove|${data}/point2d_roll_open.yaml|--time|60|--quiet" EXIT 0
   OUTPUT "path found.*the held ones may move as they like")
 ompl_infeas_add_cli_test(prove-keep-inert ARGS "prove|${data}/point2d_roll_open.yaml|--time|60|--keep-inert-joints" EXIT 0

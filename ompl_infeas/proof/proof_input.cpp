@@ -1,18 +1,18 @@
-#include "proof_input.h"
+#include "ompl_infeas/proof/proof_input.h"
 
 #include <memory>
 #include <stdexcept>
 
 #include "ompl_infeas/proof/proof_file.h"
 
-namespace ompl_infeas::cli
+namespace ompl_infeas::proof
 {
     ProofInput loadProofInput(const std::string &sceneFile, const std::string &proofFile)
     {
         const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(sceneFile));
         ProofInput in;
-        in.proof = proof::loadProof(proofFile);
-        in.held = proof::proofScene(scene, in.proof);
+        in.proof = loadProof(proofFile);
+        in.held = proofScene(scene, in.proof);
         const scene::Scene &s = *in.held.scene;
         if (in.proof.dimension != s.dimension())
             throw std::invalid_argument(
@@ -26,9 +26,24 @@ namespace ompl_infeas::cli
         return in;
     }
 
-    proof::CertificationModel heldModel(const ProofInput &input, proof::CertificationOptions &options)
+    double heldJointSlack(const ProofInput &input)
     {
-        options.slack += 2.0 * input.held.farthestFromAxis;
-        return proof::certificationModel(*input.held.scene);
+        return 2.0 * input.held.farthestFromAxis;
     }
-}  // namespace ompl_infeas::cli
+
+    CertificationModel certificationModel(const ProofInput &input, CertificationOptions &options)
+    {
+        options.slack += heldJointSlack(input);
+        return certificationModel(*input.held.scene);
+    }
+
+    void requireInertHeldJoints(const ProofInput &input, const std::string &sceneFile)
+    {
+        if (input.held.notInert.empty())
+            return;
+        std::string why = sceneFile + ": the proof is not one of this scene's problem";
+        for (const std::string &line : input.held.notInert)
+            why += "; " + line;
+        throw std::invalid_argument(why);
+    }
+}  // namespace ompl_infeas::proof
