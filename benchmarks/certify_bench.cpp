@@ -91,13 +91,13 @@ static int run(std::vector<std::string> args)
         const std::shared_ptr<const scene::Scene> &scene = in.held.scene;
         p.level = "vertices";
         const scene::SceneChecker checker(scene);
+        const proof::CertificationModel model = proof::certificationModel(in);
         proof::CertificationOptions options;
         options.threads = threads;
         options.maxFailures = maxFailures;
         options.maxPiecesPerFacet = maxPieces;
         options.maxDepth = maxDepth;
         options.edgeStride = edgeSample;
-        const proof::CertificationModel model = proof::certificationModel(in, options);
         const int repeats = p.edges.size() > 200000 ? 0 : 3;  // 0: one timed run, no warm-up
         auto timed = [&](auto &&f) {
             if (repeats > 0)

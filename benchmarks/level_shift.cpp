@@ -66,7 +66,6 @@ namespace
     {
         unsigned threads{0};
         std::size_t edgeSample{1}, maxFailures{400};
-        double heldSlack{0.0};  // how far the proof's held joints may move a sphere
     };
 
     proof::FacetCertification certify(const proof::InfeasibilityProof &p, const proof::CertificationModel &model,
@@ -77,7 +76,6 @@ namespace
         options.edgeStride = o.edgeSample;
         options.maxFailures = o.maxFailures;
         options.examples = o.maxFailures;
-        options.slack += o.heldSlack;
         const auto start = std::chrono::steady_clock::now();
         proof::FacetCertification c = proof::certifyFacets(p, model, options);
         seconds = secondsSince(start);
@@ -152,8 +150,7 @@ static int run(std::vector<std::string> args)
     proof::requireInertHeldJoints(in, args[0]);
     const proof::InfeasibilityProof &original = in.proof;
     const scene::SceneChecker checker(in.held.scene);
-    const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
-    o.heldSlack = proof::heldJointSlack(in);
+    const proof::CertificationModel model = proof::certificationModel(in);
     std::vector<double> shifts;
     for (std::size_t a = 2; a < args.size(); ++a)
     {

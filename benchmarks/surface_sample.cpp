@@ -106,14 +106,14 @@ namespace
     }
 
     template <int N>
-    Tally sampleCertified(const proof::InfeasibilityProof &p, const scene::Scene &scene, double heldSlack,
-                          std::size_t edges, int perFacet, unsigned seed, proof::FacetCertification &c)
+    Tally sampleCertified(const proof::InfeasibilityProof &p, const scene::Scene &scene,
+                          const proof::CertificationModel &model, std::size_t edges, int perFacet, unsigned seed,
+                          proof::FacetCertification &c)
     {
         FacetSampler<N> sampler(p, scene, perFacet, seed);
         Tally t;
         proof::CertificationOptions options;
         options.threads = 1;  // onFacet then runs on one thread
-        options.slack += heldSlack;
         options.edgeStride = edges == 0 ? 1 : std::max<std::size_t>(1, p.edges.size() / edges);
         options.onFacet = [&](const double *vertices, const double *values, int, bool certified) {
             if (!certified)
@@ -123,7 +123,7 @@ namespace
             std::copy(values, values + N + 1, simplex.f);
             sampler.sample(simplex, t);
         };
-        c = proof::certifyFacets(p, proof::certificationModel(scene), options);
+        c = proof::certifyFacets(p, model, options);
         return t;
     }
 
@@ -186,6 +186,7 @@ static int run(std::vector<std::string> args)
     proof::requireInertHeldJoints(in, args[0]);
     const proof::InfeasibilityProof &p = in.proof;
     const scene::Scene &scene = *in.held.scene;
+    const proof::CertificationModel model = proof::certificationModel(in);
     auto timed = [](auto &&f) {
         const auto start = std::chrono::steady_clock::now();
         auto result = f();
@@ -207,7 +208,7 @@ static int run(std::vector<std::string> args)
         proof::FacetCertification c;
         const auto [t, seconds] = timed([&] {
             return coxeter::dispatchDimension(p.dimension, [&](auto n) {
-                return sampleCertified<decltype(n)::value>(p, scene, proof::heldJointSlack(in), edges, perFacet, seed, c);
+                return sampleCertified<decltype(n)::value>(p, scene, model, edges, perFacet, seed, c);
             });
         });
         certified = t;

@@ -589,8 +589,10 @@ namespace ompl_infeas::proof
             throw std::invalid_argument("certifyFacets: the model's joint limits (" +
                                         std::to_string(model.lower.size()) + ") and the proof (" +
                                         std::to_string(proof.dimension) + ") disagree in dimension");
+        CertificationOptions covering = options;
+        covering.slack += model.sphereSlack;
         return coxeter::dispatchDimension(proof.dimension,
-                                          [&](auto n) { return certify<decltype(n)::value>(proof, model, options); });
+                                          [&](auto n) { return certify<decltype(n)::value>(proof, model, covering); });
     }
 
     std::string describe(const FacetCertification &c)

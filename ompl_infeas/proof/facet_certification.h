@@ -24,6 +24,10 @@ namespace ompl_infeas::proof
     {
         scene::SceneView<double> view{};
         Eigen::VectorXd lower, upper;
+        /// How far (world units) a sphere of the problem may lie from where \e view places it:
+        /// certification's margins cover it on top of CertificationOptions::slack. Twice a held
+        /// joint's sphere-to-axis distance (proof/proof_input.h); 0 for a scene as it is.
+        double sphereSlack{0.0};
     };
 
     /// \brief The model of a loaded scene (a view of it: keep the scene alive and unchanged).

@@ -26,15 +26,11 @@ namespace ompl_infeas::proof
         return in;
     }
 
-    double heldJointSlack(const ProofInput &input)
+    CertificationModel certificationModel(const ProofInput &input)
     {
-        return 2.0 * input.held.farthestFromAxis;
-    }
-
-    CertificationModel certificationModel(const ProofInput &input, CertificationOptions &options)
-    {
-        options.slack += heldJointSlack(input);
-        return certificationModel(*input.held.scene);
+        CertificationModel model = certificationModel(*input.held.scene);
+        model.sphereSlack = 2.0 * input.held.farthestFromAxis;
+        return model;
     }
 
     void requireInertHeldJoints(const ProofInput &input, const std::string &sceneFile)

@@ -27,13 +27,10 @@ namespace ompl_infeas::proof
     /// of the scene's or when the dimensions disagree: the proof is then of another problem.
     ProofInput loadProofInput(const std::string &sceneFile, const std::string &proofFile);
 
-    /// \brief How far holding the proof's joints may move a sphere in the input's scene: twice the
-    /// farthest distance of an inert held joint's spheres from its axis (0 without held joints).
-    double heldJointSlack(const ProofInput &input);
-
-    /// \brief The certification model of the input's scene; \e options' slack grows by
-    /// heldJointSlack().
-    CertificationModel certificationModel(const ProofInput &input, CertificationOptions &options);
+    /// \brief The certification model of the input's scene (a view of it: keep \e input alive),
+    /// its sphereSlack how far holding the proof's joints may move a sphere: twice the farthest
+    /// distance of an inert held joint's spheres from its axis (0 without held joints).
+    CertificationModel certificationModel(const ProofInput &input);
 
     /// \brief Throws std::invalid_argument, naming \e sceneFile and each joint, when a joint the
     /// proof holds moves collision geometry there: for tools that measure a proof rather than
