@@ -150,7 +150,7 @@ static int run(std::vector<std::string> args)
     proof::requireInertHeldJoints(in, args[0]);
     const proof::InfeasibilityProof &original = in.proof;
     const scene::SceneChecker checker(in.held.scene);
-    const proof::CertificationModel model = proof::certificationModel(in);
+    const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
     std::vector<double> shifts;
     for (std::size_t a = 2; a < args.size(); ++a)
     {

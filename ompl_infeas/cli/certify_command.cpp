@@ -67,7 +67,7 @@ namespace ompl_infeas::cli
             const scene::SceneChecker checker(in.held.scene);
             const auto validity = [&checker](const double *q) { return !checker.collides(q); };
             proof::CertificationOptions options;
-            const proof::CertificationModel model = proof::certificationModel(in);
+            const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;
             options.examples = options.maxFailures;

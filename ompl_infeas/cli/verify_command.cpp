@@ -31,7 +31,7 @@ namespace ompl_infeas::cli
             // failed facets the answer (level vertices at most) is clear.
             proof::CertificationOptions certification;
             certification.maxFailures = 1000;
-            const proof::CertificationModel model = proof::certificationModel(in);
+            const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
             const proof::ProofVerdict verdict =
                 proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); }, model,
                                    certification);

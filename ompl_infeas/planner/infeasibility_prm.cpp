@@ -930,8 +930,8 @@ namespace ompl_infeas
     bool InfeasibilityPRM::certify(proof::InfeasibilityProof &p, const Cycle &cycle, LevelTrace &level,
                                    const ob::PlannerTerminationCondition &ptc)
     {
-        proof::CertificationModel model;
-        model.view = sceneChecker_->scene().view();
+        // The scene's model (its held-joint slack included, as verify has it), in the space's bounds.
+        proof::CertificationModel model = proof::certificationModel(sceneChecker_->scene());
         model.lower = cycle.lower;
         model.upper = cycle.lower + cycle.width;
         proof::CertificationOptions options;

@@ -579,6 +579,7 @@ namespace ompl_infeas::proof
         const auto n = static_cast<Eigen::Index>(scene.dimension());
         model.lower = Eigen::Map<const Eigen::VectorXd>(scene.robot.lower.data(), n);
         model.upper = Eigen::Map<const Eigen::VectorXd>(scene.robot.upper.data(), n);
+        model.sphereSlack = scene.heldSphereSlack;
         return model;
     }
 

@@ -25,8 +25,8 @@ namespace ompl_infeas::proof
         scene::SceneView<double> view{};
         Eigen::VectorXd lower, upper;
         /// How far (world units) a sphere of the problem may lie from where \e view places it:
-        /// certification's margins cover it on top of CertificationOptions::slack. Twice a held
-        /// joint's sphere-to-axis distance (proof/proof_input.h); 0 for a scene as it is.
+        /// certification's margins cover it on top of CertificationOptions::slack. The scene's
+        /// heldSphereSlack: twice a held joint's sphere-to-axis distance; 0 for a scene as loaded.
         double sphereSlack{0.0};
     };
 

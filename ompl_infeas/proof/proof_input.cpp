@@ -26,13 +26,6 @@ namespace ompl_infeas::proof
         return in;
     }
 
-    CertificationModel certificationModel(const ProofInput &input)
-    {
-        CertificationModel model = certificationModel(*input.held.scene);
-        model.sphereSlack = 2.0 * input.held.farthestFromAxis;
-        return model;
-    }
-
     void requireInertHeldJoints(const ProofInput &input, const std::string &sceneFile)
     {
         if (input.held.notInert.empty())

@@ -27,11 +27,6 @@ namespace ompl_infeas::proof
     /// of the scene's or when the dimensions disagree: the proof is then of another problem.
     ProofInput loadProofInput(const std::string &sceneFile, const std::string &proofFile);
 
-    /// \brief The certification model of the input's scene (a view of it: keep \e input alive),
-    /// its sphereSlack how far holding the proof's joints may move a sphere: twice the farthest
-    /// distance of an inert held joint's spheres from its axis (0 without held joints).
-    CertificationModel certificationModel(const ProofInput &input);
-
     /// \brief Throws std::invalid_argument, naming \e sceneFile and each joint, when a joint the
     /// proof holds moves collision geometry there: for tools that measure a proof rather than
     /// judge it, which would otherwise measure another problem.

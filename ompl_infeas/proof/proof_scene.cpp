@@ -1,7 +1,5 @@
 #include "ompl_infeas/proof/proof_scene.h"
 
-#include <algorithm>
-
 #include "ompl_infeas/scene/inert_joints.h"
 
 namespace ompl_infeas::proof
@@ -16,9 +14,7 @@ namespace ompl_infeas::proof
         for (const int j : held)
         {
             const scene::JointMotion motion = scene::jointMotion(*scene, j);
-            if (motion.inert)
-                out.farthestFromAxis = std::max(out.farthestFromAxis, motion.farthestFromAxis);
-            else
+            if (!motion.inert)
                 out.notInert.push_back("the held joint '" + scene->robot.jointNames[j] +
                                        "' moves collision geometry: " + motion.why);
         }

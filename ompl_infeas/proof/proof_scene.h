@@ -16,15 +16,12 @@ namespace ompl_infeas::proof
     /// \brief A scene with a proof's held joints held (scene/inert_joints.h).
     struct ProofScene
     {
-        /// The scene of the proof's dimension: the given one, or it with the held joints held.
+        /// The scene of the proof's dimension: the given one, or it with the held joints held
+        /// (its heldSphereSlack covers how far holding the inert ones may move a sphere).
         std::shared_ptr<const scene::Scene> scene;
         /// One line per held joint that moves collision geometry in the given scene: each makes
         /// the proof invalid there, whatever the rest of it shows.
         std::vector<std::string> notInert;
-        /// The farthest an inert held joint's spheres lie from its axis (at most
-        /// scene::kInertAxisTolerance): how far holding it may move a sphere is twice this, and
-        /// certification's slack must cover it.
-        double farthestFromAxis{0.0};
     };
 
     /// \brief The scene \e p is to be checked against. Throws scene::SceneError when a held joint

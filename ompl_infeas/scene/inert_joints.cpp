@@ -111,6 +111,11 @@ namespace ompl_infeas::scene
         if (static_cast<int>(joints.size()) >= n)
             throw SceneError(scene.file + ": holding every active joint leaves no problem");
         Scene out = scene;
+        double farthest = 0.0;
+        for (const int j : joints)
+            if (const JointMotion m = jointMotion(scene, j); m.inert)
+                farthest = std::max(farthest, m.farthestFromAxis);
+        out.heldSphereSlack += 2.0 * farthest;
         std::vector<int> newIndex(n, -1);
         Robot &robot = out.robot;
         robot.jointNames.clear();

@@ -46,8 +46,10 @@ namespace ompl_infeas::scene
 
     /// \brief The scene with the active joints \e joints (indices, any order) held at their start
     /// values: the same robot, obstacles and limits of the other joints, one dimension less per
-    /// joint. Throws SceneError for an index out of range or listed twice, or when no active
-    /// joint would be left.
+    /// joint. Its heldSphereSlack grows by twice the farthest an inert held joint's sphere lies
+    /// from its axis; a held joint that is not inert is not covered by it (jointMotion says so).
+    /// Throws SceneError for an index out of range or listed twice, or when no active joint
+    /// would be left.
     Scene holdJoints(const Scene &scene, const std::vector<int> &joints);
 
     /// \brief The indices of the active joints named \e names; throws SceneError naming the

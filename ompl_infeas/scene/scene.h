@@ -64,6 +64,10 @@ namespace ompl_infeas::scene
         std::vector<Obstacle<double>> obstacles;
         std::vector<double> start;
         std::vector<double> goal;
+        /// \brief How far holding joints (scene/inert_joints.h) may move a sphere centre from where
+        /// this scene places it: twice the farthest an inert held joint's sphere lies from its axis.
+        /// 0 for a scene as loaded. Certification's margins must cover it (proof/facet_certification.h).
+        double heldSphereSlack{0.0};
 
         int dimension() const
         {

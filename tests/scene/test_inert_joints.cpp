@@ -1,5 +1,6 @@
 // Inert joints (scene/inert_joints.h): which joints move no collision geometry, and that holding
 // them changes no collision verdict, the property the held-joint proofs rest on.
+#include <cmath>
 #include <fstream>
 #include <map>
 #include <random>
@@ -9,6 +10,7 @@
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/inert_joints.h"
 #include "ompl_infeas/scene/scene_checker.h"
@@ -129,6 +131,36 @@ TEST_CASE("holding joints: start and goal lose the held coordinates; bad request
     CHECK(held.robot.jointNames == std::vector<std::string>{"x", "y"});
     CHECK(held.start == std::vector<double>{-0.6, -0.6});
     CHECK(held.goal == std::vector<double>{0.4, 0.4});
+    // Holding the roll may move its spheres by up to twice their distance from its axis, and the
+    // certification model of the held scene carries that, as verify's does: spheres moved 4e-13
+    // off the axis, inside the inert tolerance.
+    scene::Scene nearly = s;
+    int rollLink = -1;
+    for (std::size_t l = 0; l < nearly.robot.links.size(); ++l)
+        if (nearly.robot.links[l].variable == 2)
+            rollLink = static_cast<int>(l);
+    REQUIRE(rollLink >= 0);
+    const double *axis = nearly.robot.links[rollLink].axis;
+    const double e[3] = {std::abs(axis[0]) < 0.9 ? 1.0 : 0.0, std::abs(axis[0]) < 0.9 ? 0.0 : 1.0, 0.0};
+    const double along = e[0] * axis[0] + e[1] * axis[1] + e[2] * axis[2];
+    int moved = 0;
+    for (scene::RobotSphere<double> &sphere : nearly.robot.spheres)
+        if (sphere.link == rollLink)
+        {
+            for (int c = 0; c < 3; ++c)
+                sphere.centre[c] += 4e-13 * (e[c] - along * axis[c]);
+            ++moved;
+        }
+    REQUIRE(moved > 0);
+    const scene::JointMotion roll = scene::jointMotion(nearly, 2);
+    REQUIRE(roll.inert);
+    CHECK(roll.farthestFromAxis > 3e-13);
+    CHECK(s.heldSphereSlack == 0.0);
+    const scene::Scene nearlyHeld = scene::holdJoints(nearly, {2});
+    CHECK(nearlyHeld.heldSphereSlack == 2.0 * roll.farthestFromAxis);
+    CHECK(proof::certificationModel(nearlyHeld).sphereSlack == nearlyHeld.heldSphereSlack);
+    const scene::Scene offset = scene::loadScene(OMPL_INFEAS_TEST_DATA_DIR "/point2d_roll_offset.yaml");
+    CHECK(scene::holdJoints(offset, {2}).heldSphereSlack == 0.0);  // not inert: not covered, proofScene says so
     CHECK_THROWS_WITH(scene::holdJoints(s, {3}), ContainsSubstring("joint index 3 to hold is not in [0, 3)"));
     CHECK_THROWS_WITH(scene::holdJoints(s, {2, 2}), ContainsSubstring("'roll' is held twice"));
     CHECK_THROWS_WITH(scene::holdJoints(s, {0, 1, 2}), ContainsSubstring("leaves no problem"));
