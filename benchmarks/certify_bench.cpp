@@ -91,7 +91,7 @@ static int run(std::vector<std::string> args)
         const std::shared_ptr<const scene::Scene> &scene = in.held.scene;
         p.level = "vertices";
         const scene::SceneChecker checker(scene);
-        const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
+        const proof::CertificationModel model = proof::certificationModel(*scene);
         proof::CertificationOptions options;
         options.threads = threads;
         options.maxFailures = maxFailures;

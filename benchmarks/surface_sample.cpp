@@ -186,7 +186,7 @@ static int run(std::vector<std::string> args)
     proof::requireInertHeldJoints(in, args[0]);
     const proof::InfeasibilityProof &p = in.proof;
     const scene::Scene &scene = *in.held.scene;
-    const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
+    const proof::CertificationModel model = proof::certificationModel(scene);
     auto timed = [](auto &&f) {
         const auto start = std::chrono::steady_clock::now();
         auto result = f();

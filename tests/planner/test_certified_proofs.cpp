@@ -621,8 +621,9 @@ TEST_CASE("a proof refused for chords into the enclosed room is traced again at 
     // the shifted function in the proof (planner/level_search.h). Seeds 1-3 each did so at the
     // first refusal on 2026-12-18. PRM grows its roadmap in time slices, so under load a seed's
     // run differs: in a fresh-clone CI run of 2026-12-21 all three runs proved without a shift.
-    // One of six runs is asked for; the loop stops at the first. (OMPL takes only the first
-    // seed of a process: the later runs go on with its random stream, and warn so.)
+    // One of six runs is asked for; the loop stops at the first. (OMPL warns at each later
+    // seed that random generators made before it keep their streams; the planner's, made after,
+    // take the new seed.)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
     const scene::SceneChecker checker(s);
