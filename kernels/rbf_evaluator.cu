@@ -39,7 +39,7 @@ namespace ompl_infeas::cuda
     {
         detail::selectDevice(device, "DeviceRbfEvaluator");
         Impl &d = *impl_;
-        const auto rows = static_cast<std::size_t>(host.count);
+        const auto rows = static_cast<std::size_t>(manifold::centreCount(host));
         d.supportVectors = detail::DeviceBuffer<double>(rows * host.dimension);
         d.coefficients = detail::DeviceBuffer<double>(rows);
         if (rows > 0)

@@ -203,7 +203,7 @@ namespace ompl_infeas::cuda
                 in_.pointCount = static_cast<int>(local.points.size());
                 in_.edges = edges_.data();
                 in_.edgeCount = static_cast<int>(local.edges.size());
-                const auto rows = static_cast<std::size_t>(function.count);
+                const auto rows = static_cast<std::size_t>(manifold::centreCount(function));
                 supportVectors_ = detail::DeviceBuffer<double>(rows * N);
                 coefficients_ = detail::DeviceBuffer<double>(rows);
                 if (rows > 0)

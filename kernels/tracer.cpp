@@ -22,7 +22,7 @@ namespace ompl_infeas::cuda
     {
         detail::selectDevice(device, "DeviceTracer");
         detail::TracerState &s = impl_->state;
-        const auto rows = static_cast<std::size_t>(function.count);
+        const auto rows = static_cast<std::size_t>(manifold::centreCount(function));
         const auto n = static_cast<std::size_t>(function.dimension);
         s.supportVectors = detail::DeviceBuffer<double>(rows * n);
         s.coefficients = detail::DeviceBuffer<double>(rows);

@@ -47,6 +47,7 @@ add_library(ompl_infeas
   proof/verify_proof.cpp
   proof/proof_file.cpp
   proof/facet_certification.cpp
+  proof/level_patches.cpp
   proof/level_retrace.cpp
   proof/proof_scene.cpp
   proof/proof_input.cpp

@@ -63,9 +63,11 @@ target_compile_definitions(render_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
 
 ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp
-  planner/test_certified_proofs.cpp planner/test_termination.cpp planner/test_collision_memory.cpp)
+  planner/test_certified_proofs.cpp planner/test_level_patches.cpp planner/test_termination.cpp
+  planner/test_collision_memory.cpp)
 target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
-  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof")
+  OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof"
+  OMPL_INFEAS_CHORD_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof")
 
 # Long soaks against false proofs (label "soak", outside the default run: ctest -L soak).
 ompl_infeas_add_catch_test(soak_tests SOURCES planner/test_soak.cpp LABELS soak)

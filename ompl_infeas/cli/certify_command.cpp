@@ -1,14 +1,16 @@
 // ompl_infeas certify: a saved proof brought to level certified where it can be, by tracing its
-// own function at shifted levels (docs/planner.md, "Shifted levels"), as the planner does after
-// a refusal.
+// own function at shifted levels (docs/planner.md, "Shifted levels"), then with local patches at
+// the best level's failures (proof/level_patches.h), as the planner does after a refusal.
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <optional>
 
 #include "commands.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_patches.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/proof/proof_input.h"
@@ -19,27 +21,55 @@ namespace ompl_infeas::cli
     namespace
     {
         const char *const kCertifyUsage =
-            "usage: ompl_infeas certify SCENE PROOF OUT [--levels N]\n"
+            "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W]\n"
             "certifies PROOF's facets; where certification fails on one side of its surface only, traces its\n"
-            "function again at up to N shifted levels (default 3) and writes the first proof certified to OUT\n"
+            "function again at up to N shifted levels (default 3); then, from the level with the fewest failures,\n"
+            "up to R rounds of local patches at the failures (default 0), each W fine simplices wide (default 3);\n"
+            "writes the first proof certified to OUT\n"
             "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
+
+        /// A count option's value: an integer in [0, most], or false.
+        bool countOption(const std::string &text, long most, int &out)
+        {
+            long n = 0;
+            if (!parseWhole(text, n) || n < 0 || n > most)
+                return false;
+            out = static_cast<int>(n);
+            return true;
+        }
+
+        /// Whether certification \e a left less to mend than \e b: one that examined every facet
+        /// before one that stopped, then the fewer failed facets.
+        bool fewerFailures(const proof::FacetCertification &a, const proof::FacetCertification &b)
+        {
+            if (a.stopped != b.stopped)
+                return !a.stopped;
+            return a.freeFacets + a.uncertified < b.freeFacets + b.uncertified;
+        }
     }  // namespace
 
     int certify(const std::vector<std::string> &args)
     {
         std::vector<std::string> files;
-        int levels = 3;
+        int levels = 3, patchRounds = 0;
+        double patchWidth = 3.0;
         for (std::size_t a = 0; a < args.size(); ++a)
         {
-            if (args[a] == "--levels")
+            if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width")
             {
+                const std::string option = args[a];
                 if (a + 1 >= args.size())
-                    return badInput("certify", "--levels needs a count", kCertifyUsage);
-                long n = 0;
-                if (!parseWhole(args[++a], n) || n < 0 || n > 16)
-                    return badInput("certify", "--levels must be an integer 0-16, got '" + args[a] + "'",
+                    return badInput("certify", option + " needs a value", kCertifyUsage);
+                const std::string &value = args[++a];
+                if (option == "--levels" && !countOption(value, 16, levels))
+                    return badInput("certify", "--levels must be an integer 0-16, got '" + value + "'", kCertifyUsage);
+                if (option == "--patches" && !countOption(value, 64, patchRounds))
+                    return badInput("certify", "--patches must be an integer 0-64, got '" + value + "'",
                                     kCertifyUsage);
-                levels = static_cast<int>(n);
+                if (option == "--patch-width" &&
+                    (!parseWhole(value, patchWidth) || !(patchWidth >= 0.5) || !(patchWidth <= 100.0)))
+                    return badInput("certify", "--patch-width must be a number 0.5-100, got '" + value + "'",
+                                    kCertifyUsage);
             }
             else if (!args[a].empty() && args[a][0] == '-')
                 return badInput("certify", "unknown option '" + args[a] + "'", kCertifyUsage);
@@ -71,44 +101,82 @@ namespace ompl_infeas::cli
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;
             options.examples = options.maxFailures;
+            // One level's proof and what certification said of it: the one with the fewest
+            // failures is where the patches start.
+            struct Examined
+            {
+                proof::InfeasibilityProof proof;
+                proof::FacetCertification certification;
+            };
+            std::optional<Examined> best;
+            // The vertices first (and closure, parity, the start and goal): a level that meets
+            // free space went too far, and an invalid proof is not certified at any level.
+            // Returns the certification when the vertices hold.
+            auto examine = [&](const proof::InfeasibilityProof &p, const std::string &what,
+                               bool &freeVertices) -> std::optional<proof::FacetCertification> {
+                const proof::ProofVerdict vertices = proof::verifyProof(p, validity);
+                freeVertices = vertices.pointsInvalid < p.edges.size();
+                std::printf("%s: %zu edges, %zu free vertices", what.c_str(), p.edges.size(),
+                            p.edges.size() - vertices.pointsInvalid);
+                if (!vertices.valid)
+                {
+                    std::printf("; not valid at level vertices\n");
+                    return std::nullopt;
+                }
+                proof::FacetCertification c = proof::certifyFacets(p, model, options);
+                std::printf("; %s\n", proof::describe(c).c_str());
+                if (!c.complete() && (!best || fewerFailures(c, best->certification)))
+                    best = Examined{p, c};
+                return c;
+            };
+            auto save = [&](proof::InfeasibilityProof p) {
+                p.level = "certified";
+                proof::saveProof(p, files[2]);
+                std::printf("certified: written to %s\n", files[2].c_str());
+                return 0;
+            };
+            char what[64];
             detail::LevelSearch search;
             proof::InfeasibilityProof p = original;
             for (int level = 0;; ++level)
             {
-                // The vertices first (and closure, parity, the start and goal): a shifted level that
-                // meets free space is too far, and an invalid proof is not certified at any level.
-                const proof::ProofVerdict vertices = proof::verifyProof(p, validity);
-                const bool freeVertices = vertices.pointsInvalid < p.edges.size();
-                std::printf("level M = %.4g: %zu edges, %zu free vertices", level == 0 ? 0.0 : -search.shift(),
-                            p.edges.size(), p.edges.size() - vertices.pointsInvalid);
-                bool another = false;
-                if (vertices.valid)
-                {
-                    const proof::FacetCertification c = proof::certifyFacets(p, model, options);
-                    std::printf("; %s\n", proof::describe(c).c_str());
-                    if (c.complete())
-                    {
-                        p.level = "certified";
-                        proof::saveProof(p, files[2]);
-                        std::printf("certified: written to %s\n", files[2].c_str());
-                        return 0;
-                    }
-                    another = search.refused(proof::failureValues(p, c));
-                }
-                else
-                {
-                    std::printf("; not valid at level vertices\n");
-                    if (level == 0)
-                        return 1;
-                    another = freeVertices && search.tooFar();
-                }
-                if (!another || level >= levels)
-                {
-                    std::printf("not certified\n");
+                std::snprintf(what, sizeof what, "level M = %.4g", level == 0 ? 0.0 : -search.shift());
+                bool freeVertices = false;
+                const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
+                if (c && c->complete())
+                    return save(p);
+                if (!c && level == 0)
                     return 1;
-                }
+                const bool another = c ? search.refused(proof::failureValues(p, *c)) : freeVertices && search.tooFar();
+                if (!another || level >= levels)
+                    break;
                 p = proof::traceShiftedLevel(original, search.shift());
             }
+            proof::PatchOptions patching;
+            patching.halfWidth = patchWidth * original.lambda;
+            // A patch mends only the failures it is placed at: each round wants all of them.
+            options.maxFailures = 2000;
+            options.examples = options.maxFailures;
+            for (int round = 1; round <= patchRounds && best; ++round)
+            {
+                const manifold::RbfFunction from = best->proof.function();
+                const manifold::RbfFunction patched =
+                    proof::addPatches(from, proof::patchSites(best->proof, best->certification), patching);
+                if (patched.patchCount() == from.patchCount())
+                    break;
+                p = proof::traceFunction(best->proof, patched);
+                std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
+                bool freeVertices = false;
+                const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
+                if (c && c->complete())
+                    return save(p);
+                // Patches that moved the surface into free space elsewhere went too far there:
+                // the rounds stop, rather than guess which way those vertices should go.
+                if (!c || best->proof.patchCentres.rows() != p.patchCentres.rows())
+                    break;
+            }
+            std::printf("not certified\n");
+            return 1;
         }
         catch (const std::exception &e)
         {

@@ -20,9 +20,11 @@ namespace ompl_infeas::manifold
         int dimension;
     };
 
-    /// \brief M(q) = sum_i a_i exp(-gamma |q - x_i|^2) + b: an RBF-SVM decision function with
-    /// support vectors x_i (row-major, count x dimension), dual coefficients a_i (label times
-    /// alpha), kernel width gamma and bias b.
+    /// \brief M(q) = sum_i a_i exp(-gamma |q - x_i|^2) + sum_j c_j exp(-patchGamma |q - p_j|^2) + b:
+    /// an RBF-SVM decision function with support vectors x_i (row-major, count x dimension), dual
+    /// coefficients a_i (label times alpha), kernel width gamma and bias b, plus patchCount local
+    /// patches p_j of a narrower width (proof/level_patches.h), stored after the support vectors
+    /// in the same two arrays: count + patchCount rows of supportVectors and coefficients.
     struct RbfView
     {
         const double *supportVectors;
@@ -31,7 +33,15 @@ namespace ompl_infeas::manifold
         int dimension;
         double gamma;
         double bias;
+        int patchCount;
+        double patchGamma;
     };
+
+    /// \brief The rows of a view's arrays: its support vectors and its patches.
+    OMPL_INFEAS_HD inline int centreCount(const RbfView &f)
+    {
+        return f.count + f.patchCount;
+    }
 
     /// \brief |q - x|^2 over n coordinates.
     OMPL_INFEAS_HD inline double squaredDistance(const double *q, const double *x, int n)
@@ -58,32 +68,38 @@ namespace ompl_infeas::manifold
         return evaluate(f, q);
     }
 
-    OMPL_INFEAS_HD inline double evaluate(const RbfView &f, const double *q)
+    /// \brief \e sum plus, over rows [first, last) of a view's arrays, a_s exp(-g |q - x_s|^2),
+    /// added in row order (so that the CPU and the GPU round alike); when \e gradient is not null
+    /// the terms' gradients are added to it.
+    OMPL_INFEAS_HD inline double rbfTerms(const RbfView &f, const double *q, int first, int last, double g,
+                                          double sum, double *gradient)
     {
-        double sum = f.bias;
-        for (int s = 0; s < f.count; ++s)
+        for (int s = first; s < last; ++s)
         {
             const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
-            sum += f.coefficients[s] * portableExp(-f.gamma * squaredDistance(q, x, f.dimension));
+            const double term = f.coefficients[s] * portableExp(-g * squaredDistance(q, x, f.dimension));
+            sum += term;
+            if (gradient != nullptr)
+                for (int i = 0; i < f.dimension; ++i)
+                    gradient[i] += -2.0 * g * term * (q[i] - x[i]);
         }
         return sum;
     }
 
-    /// \brief Value and gradient, sum_i -2 gamma a_i exp(-gamma |q - x_i|^2) (q - x_i).
+    OMPL_INFEAS_HD inline double evaluate(const RbfView &f, const double *q)
+    {
+        const double svm = rbfTerms(f, q, 0, f.count, f.gamma, f.bias, nullptr);
+        return rbfTerms(f, q, f.count, centreCount(f), f.patchGamma, svm, nullptr);
+    }
+
+    /// \brief Value and gradient, sum_i -2 gamma a_i exp(-gamma |q - x_i|^2) (q - x_i) and the
+    /// patches' alike.
     OMPL_INFEAS_HD inline double evaluate(const RbfView &f, const double *q, double *gradient)
     {
         for (int i = 0; i < f.dimension; ++i)
             gradient[i] = 0.0;
-        double sum = f.bias;
-        for (int s = 0; s < f.count; ++s)
-        {
-            const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
-            const double term = f.coefficients[s] * portableExp(-f.gamma * squaredDistance(q, x, f.dimension));
-            sum += term;
-            for (int i = 0; i < f.dimension; ++i)
-                gradient[i] += -2.0 * f.gamma * term * (q[i] - x[i]);
-        }
-        return sum;
+        const double svm = rbfTerms(f, q, 0, f.count, f.gamma, f.bias, gradient);
+        return rbfTerms(f, q, f.count, centreCount(f), f.patchGamma, svm, gradient);
     }
 }  // namespace ompl_infeas::manifold
 

@@ -94,9 +94,75 @@ namespace ompl_infeas::manifold
         return dimension_;
     }
 
+    RbfFunction RbfFunction::withBias(double bias) const
+    {
+        if (!std::isfinite(bias))
+            throw std::invalid_argument("RbfFunction: bias must be finite");
+        RbfFunction f = *this;
+        f.bias_ = bias;
+        return f;
+    }
+
+    RbfFunction RbfFunction::withPatches(const Eigen::MatrixXd &centres, const Eigen::VectorXd &coefficients,
+                                         double patchGamma) const
+    {
+        if (centres.cols() != dimension_)
+            throw std::invalid_argument("RbfFunction: patch centres have " + std::to_string(centres.cols()) +
+                                        " columns; expected the dimension, " + std::to_string(dimension_));
+        if (coefficients.size() != centres.rows())
+            throw std::invalid_argument("RbfFunction: patch coefficients has " + std::to_string(coefficients.size()) +
+                                        " entries; expected one per patch centre (" +
+                                        std::to_string(centres.rows()) + ")");
+        if (!(patchGamma > 0.0) || !std::isfinite(patchGamma))
+            throw std::invalid_argument("RbfFunction: patchGamma is " + std::to_string(patchGamma) +
+                                        "; expected finite > 0");
+        if (patchCount_ > 0 && patchGamma != patchGamma_)
+            throw std::invalid_argument("RbfFunction: patchGamma differs from the existing patches' width");
+        if (!centres.allFinite() || !coefficients.allFinite())
+            throw std::invalid_argument("RbfFunction: patch centres and coefficients must be finite");
+        RbfFunction f = *this;
+        for (Eigen::Index r = 0; r < centres.rows(); ++r)
+        {
+            for (Eigen::Index c = 0; c < centres.cols(); ++c)
+                f.supportVectors_.push_back(centres(r, c));
+            f.coefficients_.push_back(coefficients(r));
+        }
+        f.patchCount_ += static_cast<int>(centres.rows());
+        f.patchGamma_ = f.patchCount_ > 0 ? patchGamma : 0.0;
+        return f;
+    }
+
     int RbfFunction::supportVectorCount() const
     {
-        return static_cast<int>(coefficients_.size());
+        return static_cast<int>(coefficients_.size()) - patchCount_;
+    }
+
+    int RbfFunction::patchCount() const
+    {
+        return patchCount_;
+    }
+
+    double RbfFunction::patchGamma() const
+    {
+        return patchGamma_;
+    }
+
+    Eigen::MatrixXd RbfFunction::patchCentres() const
+    {
+        Eigen::MatrixXd centres(patchCount_, dimension_);
+        const std::size_t first = static_cast<std::size_t>(supportVectorCount()) * static_cast<std::size_t>(dimension_);
+        for (int r = 0; r < patchCount_; ++r)
+            for (int c = 0; c < dimension_; ++c)
+                centres(r, c) = supportVectors_[first + static_cast<std::size_t>(r * dimension_ + c)];
+        return centres;
+    }
+
+    Eigen::VectorXd RbfFunction::patchCoefficients() const
+    {
+        Eigen::VectorXd c(patchCount_);
+        for (int r = 0; r < patchCount_; ++r)
+            c(r) = coefficients_[static_cast<std::size_t>(supportVectorCount() + r)];
+        return c;
     }
 
     double RbfFunction::gamma() const
@@ -111,7 +177,8 @@ namespace ompl_infeas::manifold
 
     RbfView RbfFunction::view() const
     {
-        return RbfView{supportVectors_.data(), coefficients_.data(), supportVectorCount(), dimension_, gamma_, bias_};
+        return RbfView{supportVectors_.data(), coefficients_.data(), supportVectorCount(), dimension_, gamma_, bias_,
+                       patchCount_, patchGamma_};
     }
 
     void RbfFunction::values(const double *points, std::size_t count, double *values) const

@@ -67,20 +67,37 @@ namespace ompl_infeas::manifold
         void valuesAndGradients(const double *points, std::size_t count, double *values,
                                 double *gradients) const override;
 
-        /// \brief The number of support vectors.
+        /// \brief This function with its bias replaced: its zero set is this one's level M = b - bias.
+        RbfFunction withBias(double bias) const;
+
+        /// \brief This function plus the local patches sum_j c_j exp(-patchGamma |q - p_j|^2), after
+        /// any it has already (which must have the same width): \e centres one row per p_j,
+        /// \e coefficients the c_j. Throws std::invalid_argument naming a mismatched field.
+        RbfFunction withPatches(const Eigen::MatrixXd &centres, const Eigen::VectorXd &coefficients,
+                                double patchGamma) const;
+
+        /// \brief The number of support vectors (the patches not counted).
         int supportVectorCount() const;
         double gamma() const;
         double bias() const;
+        /// \brief The number of patches, and their kernel width (0 without patches).
+        int patchCount() const;
+        double patchGamma() const;
+        /// \brief The patches' centres (one row each) and coefficients.
+        Eigen::MatrixXd patchCentres() const;
+        Eigen::VectorXd patchCoefficients() const;
 
         /// \brief A view for shared host/device code; valid while this object lives.
         RbfView view() const;
 
     private:
         int dimension_;
-        std::vector<double> supportVectors_;  // row-major
-        std::vector<double> coefficients_;
+        std::vector<double> supportVectors_;  // row-major, the support vectors then the patches
+        std::vector<double> coefficients_;    // likewise
         double gamma_;
         double bias_;
+        int patchCount_{0};
+        double patchGamma_{0.0};
     };
 }  // namespace ompl_infeas::manifold
 

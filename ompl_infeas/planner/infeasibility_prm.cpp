@@ -33,6 +33,7 @@
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_patches.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
@@ -75,18 +76,6 @@ namespace ompl_infeas
             for (std::size_t r = 0; r < picked.size(); ++r)
                 out.row(static_cast<Eigen::Index>(r)) = rows.row(static_cast<Eigen::Index>(picked[r]));
             return out;
-        }
-
-        // The learned function with its bias replaced: with the learned bias plus s, its zero set
-        // is the learned M's level M = -s.
-        manifold::RbfFunction withBias(const manifold::RbfFunction &function, double bias)
-        {
-            const manifold::RbfView view = function.view();
-            const Eigen::MatrixXd supportVectors =
-                Eigen::Map<const Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>>(
-                    view.supportVectors, view.count, view.dimension);
-            return manifold::RbfFunction(supportVectors, Eigen::Map<const Eigen::VectorXd>(view.coefficients, view.count),
-                                         view.gamma, bias);
         }
 
         std::string formatLevel(double level)
@@ -136,7 +125,8 @@ namespace ompl_infeas
         bool innerIsStart{true};
         double shift{0.0};           // the traced level is M = -shift
         bool retracesLeft{false};    // another level may follow this one's refusal
-        std::vector<double> failureValues;  // certification's failures, the traced function there
+        int patchRound{0};           // 0: no patches; else the round of proof/level_patches.h
+        proof::PatchSites failures;  // certification's failures, and the traced function there
     };
 
     InfeasibilityPRM::InfeasibilityPRM(const ob::SpaceInformationPtr &si)
@@ -178,6 +168,10 @@ namespace ompl_infeas
                                   &InfeasibilityPRM::getProofLevel);
         declareParam<int>("level_retraces", this, &InfeasibilityPRM::setLevelRetraces,
                           &InfeasibilityPRM::getLevelRetraces, "0:1:16");
+        declareParam<int>("patch_rounds", this, &InfeasibilityPRM::setPatchRounds, &InfeasibilityPRM::getPatchRounds,
+                          "0:1:64");
+        declareParam<double>("patch_width", this, &InfeasibilityPRM::setPatchWidth, &InfeasibilityPRM::getPatchWidth,
+                             "0.5:0.5:100.");
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
@@ -578,28 +572,51 @@ namespace ompl_infeas
         // A proof refused by certification for chords through free space on one side is traced
         // again at a level shifted away from them, with the same training (planner/level_search.h).
         detail::LevelSearch levels;
+        LevelOutcome outcome = LevelOutcome::Other;
+        std::optional<manifold::RbfFunction> last;  // the surface of the last refusal
         for (int retrace = 0;; ++retrace)
         {
             // The learned function itself at M = 0; a copy with its bias moved at a shifted level.
             std::optional<manifold::RbfFunction> shifted;
             if (levels.shift() != 0.0)
-                shifted.emplace(withBias(learned.function, learned.function.bias() + levels.shift()));
+                shifted.emplace(learned.function.withBias(learned.function.bias() + levels.shift()));
             const manifold::RbfFunction &surface = shifted ? *shifted : learned.function;
             level.shift = levels.shift();
             level.chooseLambda = retrace == 0;
             level.retracesLeft = proofLevel_ == "certified" && retrace < levelRetraces_;
-            const LevelOutcome outcome = traceLevel(ptc, cycle, surface, level);
+            outcome = traceLevel(ptc, cycle, surface, level);
             if (outcome == LevelOutcome::Proof)
                 return true;
-            if (!level.retracesLeft || ptc())
+            if (ptc())
                 return false;
-            const bool again = outcome == LevelOutcome::Refused      ? levels.refused(level.failureValues)
+            if (outcome == LevelOutcome::Refused)
+                last.emplace(surface);
+            const bool again = !level.retracesLeft                  ? false
+                               : outcome == LevelOutcome::Refused   ? levels.refused(level.failures.values)
                                : outcome == LevelOutcome::FreePoints ? retrace > 0 && levels.tooFar()
                                                                      : false;
             if (!again)
-                return false;
+                break;
             report();
         }
+        // Where no one level is certified, the last refused one is patched at its failures
+        // (proof/level_patches.h), round after round from the latest refusal, while refusals come.
+        proof::PatchOptions patching;
+        patching.halfWidth = patchWidth_ * level.lambda;
+        level.retracesLeft = false;
+        for (int round = 1; round <= patchRounds_ && outcome == LevelOutcome::Refused && last && !ptc(); ++round)
+        {
+            manifold::RbfFunction patched = proof::addPatches(*last, level.failures, patching);
+            if (patched.patchCount() == last->patchCount())
+                break;
+            report();
+            level.patchRound = round;
+            outcome = traceLevel(ptc, cycle, patched, level);
+            if (outcome == LevelOutcome::Proof)
+                return true;
+            last.emplace(std::move(patched));
+        }
+        return false;
     }
 
     InfeasibilityPRM::LevelOutcome InfeasibilityPRM::traceLevel(const ob::PlannerTerminationCondition &ptc,
@@ -609,7 +626,10 @@ namespace ompl_infeas
         const int n = static_cast<int>(si_->getStateDimension());
         const Eigen::VectorXd &startUnit = cycle.startUnit, &goalUnit = cycle.goalUnit;
         const double mStart = surface.value(startUnit), mGoal = surface.value(goalUnit);
-        const std::string where = level.shift == 0.0 ? std::string() : "level M = " + formatLevel(-level.shift) + ": ";
+        const std::string where = (level.shift == 0.0 ? std::string() : "level M = " + formatLevel(-level.shift) + ": ") +
+                                  (level.patchRound == 0 ? std::string()
+                                                         : "patch round " + std::to_string(level.patchRound) + " (" +
+                                                               std::to_string(surface.patchCount()) + " patches): ");
         outcome_ = where + "start and goal on one side";
         // The inner class trains as M > 0, and a proof claims its side by that sign.
         if (!(mStart * mGoal < 0.0) || !((level.innerIsStart ? mStart : mGoal) > 0.0))
@@ -852,6 +872,9 @@ namespace ompl_infeas
         p->coefficients = Eigen::Map<const Eigen::VectorXd>(view.coefficients, view.count);
         p->gamma = view.gamma;
         p->bias = view.bias;
+        p->patchCentres = surface.patchCentres();
+        p->patchCoefficients = surface.patchCoefficients();
+        p->patchGamma = surface.patchGamma();
         p->lambda = lambda;
         p->k = subdivision_;
         p->matrix = fine.matrix();
@@ -951,7 +974,7 @@ namespace ompl_infeas
             return true;
         }
         outcome_ = "proof not certified: " + proof::describe(c);
-        level.failureValues = proof::failureValues(p, c);
+        level.failures = proof::patchSites(p, c);
         std::vector<std::vector<double>> colliding;
         std::vector<std::vector<double>> free =
             detail::freeNear(c.uncertifiedExamples, cycle.width,
@@ -1151,6 +1174,30 @@ namespace ompl_infeas
     int InfeasibilityPRM::getLevelRetraces() const
     {
         return levelRetraces_;
+    }
+
+    void InfeasibilityPRM::setPatchRounds(int rounds)
+    {
+        if (rounds < 0)
+            throw ompl::Exception(getName(), "patch_rounds must be >= 0, got " + std::to_string(rounds));
+        patchRounds_ = rounds;
+    }
+
+    int InfeasibilityPRM::getPatchRounds() const
+    {
+        return patchRounds_;
+    }
+
+    void InfeasibilityPRM::setPatchWidth(double width)
+    {
+        if (!(width > 0.0) || !std::isfinite(width))
+            throw ompl::Exception(getName(), "patch_width must be a finite number > 0, got " + std::to_string(width));
+        patchWidth_ = width;
+    }
+
+    double InfeasibilityPRM::getPatchWidth() const
+    {
+        return patchWidth_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

@@ -185,6 +185,15 @@ namespace ompl_infeas
         /// roadmap and the next cycle trains again, as before).
         void setLevelRetraces(int retraces);
         int getLevelRetraces() const;
+        /// \brief proof_level certified: after the shifted levels, how many rounds of local
+        /// patches one training's surface may get (proof/level_patches.h): narrow bumps at the
+        /// failures of the last refusal that move the surface there only, each round traced and
+        /// certified again (0: none). See docs/planner.md, "Local patches".
+        void setPatchRounds(int rounds);
+        int getPatchRounds() const;
+        /// \brief The half-value width of a patch, in fine simplices (lambda): > 0.
+        void setPatchWidth(double width);
+        double getPatchWidth() const;
         /// \brief Which colliding manifold points the next trainings keep (outer rows): "first"
         /// (default: the first 20,000, sampled configurations' included, and no later ones) or
         /// "recent" (a uniform sample of 5,000 of each trace's, the last four traces' worth, and
@@ -243,7 +252,8 @@ namespace ompl_infeas
         // points found on them go to the roadmap, and so do free configurations found next to
         // the pieces without a witness (planner/free_near.h); those without one go to the
         // colliding samples.
-        // Records the traced function's values at the failures in \e level (for LevelSearch).
+        // Records the failures and the traced function's values there in \e level (for
+        // LevelSearch and the patches).
         struct LevelTrace;
         bool certify(proof::InfeasibilityProof &proof, const Cycle &cycle, LevelTrace &level,
                      const ompl::base::PlannerTerminationCondition &ptc);
@@ -257,7 +267,8 @@ namespace ompl_infeas
             Other
         };
         // Seeds, traces and checks the zero set of \e surface (the training's function, its
-        // level shifted by level.shift), and builds and verifies its proof.
+        // level shifted by level.shift, and patched in round level.patchRound), and builds and
+        // verifies its proof.
         LevelOutcome traceLevel(const ompl::base::PlannerTerminationCondition &ptc, Cycle &cycle,
                                 const manifold::RbfFunction &surface, LevelTrace &level);
         // Checks configurations; the free ones become milestones, the others colliding samples.
@@ -285,6 +296,8 @@ namespace ompl_infeas
         int innerSamples_{0};
         int freePointSamples_{0};
         int levelRetraces_{3};
+        int patchRounds_{0};
+        double patchWidth_{3.0};
         std::string proofLevel_{"vertices"};
         bool svmWarmStart_{true};
         int threads_{0};

@@ -22,11 +22,17 @@ namespace ompl_infeas::proof
         int dimension{0};
         /// \brief The unit cube's map: q = lower + u .* width.
         Eigen::VectorXd lower, width;
-        /// \brief The manifold M(u) = sum_i a_i exp(-gamma |u - x_i|^2) + bias (one row per x_i).
+        /// \brief The manifold M(u) = sum_i a_i exp(-gamma |u - x_i|^2) + bias (one row per x_i), plus
+        /// the patches below.
         Eigen::MatrixXd supportVectors;
         Eigen::VectorXd coefficients;
         double gamma{0.0};
         double bias{0.0};
+        /// \brief Local patches added to M, sum_j c_j exp(-patchGamma |u - p_j|^2) (one row per p_j;
+        /// none for a proof of the learned function or one of its levels; proof/level_patches.h).
+        Eigen::MatrixXd patchCentres;
+        Eigen::VectorXd patchCoefficients;
+        double patchGamma{0.0};
         /// \brief The fine triangulation (lambda times GUDHI's A~n matrix, and its offset), and
         /// the subdivision factor k it was reached with.
         double lambda{0.0};

@@ -3,8 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ompl_infeas/tracing/batch_triangulation.h"
-#include "ompl_infeas/tracing/separation.h"
+#include "ompl_infeas/proof/level_patches.h"
 
 namespace ompl_infeas::proof
 {
@@ -25,43 +24,12 @@ namespace ompl_infeas::proof
 
     InfeasibilityProof traceShiftedLevel(const InfeasibilityProof &original, double shift, unsigned threads)
     {
-        InfeasibilityProof p = original;
-        p.bias += shift;
-        p.level = "vertices";
-        const manifold::RbfFunction function = p.function();
-        const int n = p.dimension;
-        // A few thousand seeds spread over the old surface reach every component of the new one
-        // that lies near it; batch triangulation's closure finds the rest of each.
-        const std::size_t stride = std::max<std::size_t>(1, original.edges.size() / 4000);
-        Eigen::MatrixXd seeds((original.edges.size() + stride - 1) / stride, n);
-        Eigen::Index row = 0;
-        for (std::size_t e = 0; e < original.edges.size(); e += stride)
-            seeds.row(row++) =
-                ontoZeroSet(function, Eigen::Map<const Eigen::VectorXd>(&original.points[e * n], n)).transpose();
-        tracing::TracingOptions tracing;
-        tracing.threads = threads;
-        tracing::BatchOptions batch;
-        batch.k = p.k;
-        batch.threads = threads;
-        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
-        const coxeter::CoxeterTriangulation fine = p.triangulation();
-        const tracing::BatchTriangulation traced = tracing::batchTriangulate(function, fine, seeds, unit, tracing, batch);
-        p.edges = traced.fine.edges;
-        p.points = traced.fine.points;
-        const Eigen::VectorXd startUnit = p.toUnit(p.start), goalUnit = p.toUnit(p.goal);
-        p.valueAtStart = function.value(startUnit);
-        p.valueAtGoal = function.value(goalUnit);
-        p.crossings = tracing::countCrossings(function, fine, p.edges, startUnit, goalUnit).crossings;
-        return p;
+        const manifold::RbfFunction function = original.function();
+        return traceFunction(original, function.withBias(function.bias() + shift), threads);
     }
 
     std::vector<double> failureValues(const InfeasibilityProof &proof, const FacetCertification &certification)
     {
-        const manifold::RbfFunction function = proof.function();
-        std::vector<double> values;
-        for (const auto *examples : {&certification.freeExamples, &certification.uncertifiedExamples})
-            for (const Eigen::VectorXd &q : *examples)
-                values.push_back(function.value(proof.toUnit(q)));
-        return values;
+        return patchSites(proof, certification).values;
     }
 }  // namespace ompl_infeas::proof

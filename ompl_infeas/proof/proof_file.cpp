@@ -16,7 +16,10 @@ namespace ompl_infeas::proof
     namespace
     {
         // 2 added the level line; version 1 files (no level) load as level vertices.
-        constexpr int kVersion = 2;
+        // Version 3 adds the local patches (proof/level_patches.h); a proof without them is still
+        // written as version 2, byte for byte as before, so that readers of version 2 read it.
+        constexpr int kVersion = 3;
+        constexpr int kVersionWithoutPatches = 2;
         static_assert(sizeof(double) == 8, "IEEE doubles");
 
         std::uint64_t fnv1a(const std::string &bytes)
@@ -81,6 +84,14 @@ namespace ompl_infeas::proof
         putMatrix(payload, p.goal.transpose());
         putMatrix(payload, p.supportVectors);
         putMatrix(payload, p.coefficients.transpose());
+        const bool patched = p.patchCentres.rows() > 0;
+        if (patched)
+        {
+            if (p.patchCentres.cols() != n || p.patchCoefficients.size() != p.patchCentres.rows())
+                throw ProofFileError(path + ": the proof's patch centres and coefficients disagree");
+            putMatrix(payload, p.patchCentres);
+            putMatrix(payload, p.patchCoefficients.transpose());
+        }
         for (const coxeter::EdgeKey &e : p.edges)
         {
             put<std::uint64_t>(payload, e.hi);
@@ -90,7 +101,7 @@ namespace ompl_infeas::proof
             put<double>(payload, v);
         std::ostringstream header;
         header << std::setprecision(17) << "ompl_infeas proof\n"
-               << "version " << kVersion << "\n"
+               << "version " << (patched ? kVersion : kVersionWithoutPatches) << "\n"
                << "dimension " << n << "\n"
                << "support_vectors " << p.supportVectors.rows() << "\n"
                << "edges " << p.edges.size() << "\n"
@@ -104,6 +115,9 @@ namespace ompl_infeas::proof
                << "crossings " << p.crossings << "\n"
                << "cycles " << p.cycles << "\n"
                << "level " << p.level << "\n";
+        if (patched)
+            header << "patches " << p.patchCentres.rows() << "\n"
+                   << "patch_gamma " << p.patchGamma << "\n";
         if (!p.heldJoints.empty())
         {
             for (const std::string &name : p.heldJoints)
@@ -170,8 +184,8 @@ namespace ompl_infeas::proof
             return v;
         };
         const long version = integer("version", 0, 1000000);
-        if (version != 1 && version != kVersion)
-            throw ProofFileError(path + ": format version " + field("version") + " is not supported (expected 1 or " +
+        if (version < 1 || version > kVersion)
+            throw ProofFileError(path + ": format version " + field("version") + " is not supported (expected 1 to " +
                                  std::to_string(kVersion) + ")");
         InfeasibilityProof p;
         p.dimension = static_cast<int>(integer("dimension", 2, 8));
@@ -203,9 +217,13 @@ namespace ompl_infeas::proof
             if (p.heldJoints.empty())
                 throw ProofFileError(path + ": header field 'held_joints' is empty; expected joint names");
         }
+        const long patches = version >= 3 ? integer("patches", 1, 100000000) : 0;
+        if (patches > 0)
+            p.patchGamma = real("patch_gamma");
         const long bytes = integer("payload_bytes", 0, 1L << 40);
         const int n = p.dimension;
-        const long expected = 8L * (5L * n + static_cast<long>(n) * n + sv * n + sv) + 16L * edges + 8L * edges * n;
+        const long expected = 8L * (5L * n + static_cast<long>(n) * n + (sv + patches) * (n + 1L)) + 16L * edges +
+                              8L * edges * n;
         if (bytes != expected)
             throw ProofFileError(path + ": payload_bytes is " + std::to_string(bytes) + " but the header's sizes need " +
                                  std::to_string(expected));
@@ -238,6 +256,11 @@ namespace ompl_infeas::proof
             for (int c = 0; c < n; ++c)
                 p.supportVectors(r, c) = get<double>(payload, at);
         vector(p.coefficients, sv);
+        p.patchCentres.resize(patches, n);
+        for (long r = 0; r < patches; ++r)
+            for (int c = 0; c < n; ++c)
+                p.patchCentres(r, c) = get<double>(payload, at);
+        vector(p.patchCoefficients, patches);
         p.edges.resize(static_cast<std::size_t>(edges));
         for (auto &e : p.edges)
         {

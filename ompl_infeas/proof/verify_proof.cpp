@@ -17,7 +17,8 @@ namespace ompl_infeas::proof
 {
     manifold::RbfFunction InfeasibilityProof::function() const
     {
-        return manifold::RbfFunction(supportVectors, coefficients, gamma, bias);
+        const manifold::RbfFunction learned(supportVectors, coefficients, gamma, bias);
+        return patchCentres.rows() == 0 ? learned : learned.withPatches(patchCentres, patchCoefficients, patchGamma);
     }
 
     coxeter::CoxeterTriangulation InfeasibilityProof::triangulation() const
@@ -101,6 +102,11 @@ namespace ompl_infeas::proof
                 r.add("arrays disagree with the dimension", std::to_string(n));
             if (p.coefficients.size() != p.supportVectors.rows() || p.supportVectors.rows() == 0)
                 r.add("coefficients and support vectors disagree", std::to_string(p.coefficients.size()));
+            if (p.patchCentres.rows() > 0 &&
+                (p.patchCentres.cols() != n || p.patchCoefficients.size() != p.patchCentres.rows() ||
+                 !(p.patchGamma > 0.0) || !std::isfinite(p.patchGamma) || !p.patchCentres.allFinite() ||
+                 !p.patchCoefficients.allFinite()))
+                r.add("patches malformed", "centres, coefficients and a finite width > 0 expected");
             if (p.points.size() != p.edges.size() * static_cast<std::size_t>(std::max<long>(n, 0)))
                 r.add("points and edges disagree", std::to_string(p.points.size()));
             if (p.edges.empty())

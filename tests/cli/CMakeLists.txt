@@ -57,6 +57,19 @@ ompl_infeas_add_cli_test(certify-not
 ompl_infeas_add_cli_test(certify-open-twin
   ARGS "certify|${scenes}/point2d_open_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
   EXIT 1 OUTPUT "not valid at level vertices")
+# With no shifted level, patches at the chord's failure mend it instead (docs/planner.md, "Local
+# patches"); the result is a version 3 file that verifies, and on the open twin it is invalid.
+ompl_infeas_add_cli_test(certify-patched
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/patched.proof|--levels|0|--patches|3"
+  EXIT 0 OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 116 of 116 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(verify-patched ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/patched.proof"
+  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
+ompl_infeas_add_cli_test(verify-patched-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/patched.proof"
+  EXIT 1 OUTPUT "verdict: INVALID")
+set_tests_properties("cli: verify-patched" "cli: verify-patched-open-twin" PROPERTIES DEPENDS "cli: certify-patched")
+ompl_infeas_add_cli_test(certify-bad-patches
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-width|0"
+  EXIT 2 OUTPUT "--patch-width must be a number 0.5-100, got '0'")
 ompl_infeas_add_cli_test(certify-bad-levels
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
   EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")

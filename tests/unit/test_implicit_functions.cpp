@@ -66,3 +66,41 @@ TEST_CASE("implicit functions reject malformed parameters", "[manifold]")
     const SphereFunction sphere(Eigen::Vector2d(0, 0), 1.0);
     CHECK_THROWS_WITH(sphere.value(Eigen::Vector3d(0, 0, 0)), ContainsSubstring("expected 2"));
 }
+
+TEST_CASE("patches add narrow bumps of their own width; the function without them is unchanged", "[manifold]")
+{
+    Eigen::MatrixXd x(2, 2);
+    x << 0.2, 0.3, 0.7, 0.6;
+    const RbfFunction learned(x, Eigen::Vector2d(1.0, -0.8), 1.5, 0.1);
+    Eigen::MatrixXd centres(2, 2);
+    centres << 0.5, 0.5, 0.1, 0.9;
+    const RbfFunction patched = learned.withPatches(centres, Eigen::Vector2d(0.3, -0.2), 40.0);
+    CHECK(patched.supportVectorCount() == 2);
+    CHECK(patched.patchCount() == 2);
+    CHECK(patched.patchGamma() == 40.0);
+    CHECK(patched.patchCentres() == centres);
+    CHECK(patched.patchCoefficients() == Eigen::Vector2d(0.3, -0.2));
+    CHECK(learned.patchCount() == 0);
+    const Eigen::Vector2d q(0.45, 0.52);
+    const double bumps = 0.3 * std::exp(-40.0 * (q - Eigen::Vector2d(0.5, 0.5)).squaredNorm()) -
+                         0.2 * std::exp(-40.0 * (q - Eigen::Vector2d(0.1, 0.9)).squaredNorm());
+    CHECK(std::abs(patched.value(q) - (learned.value(q) + bumps)) < 1e-15);
+    checkGradients(patched, 2);
+
+    // More patches go after the first; a new bias keeps them.
+    Eigen::MatrixXd more(1, 2);
+    more << 0.9, 0.1;
+    const RbfFunction twice = patched.withPatches(more, Eigen::VectorXd::Constant(1, 0.05), 40.0).withBias(-0.3);
+    CHECK(twice.patchCount() == 3);
+    CHECK(twice.bias() == -0.3);
+    CHECK(std::abs(twice.value(q) - (patched.value(q) - 0.4 +
+                                     0.05 * std::exp(-40.0 * (q - Eigen::Vector2d(0.9, 0.1)).squaredNorm()))) < 1e-15);
+
+    CHECK_THROWS_WITH(learned.withPatches(Eigen::MatrixXd::Zero(1, 3), Eigen::VectorXd::Zero(1), 40.0),
+                      ContainsSubstring("expected the dimension, 2"));
+    CHECK_THROWS_WITH(learned.withPatches(centres, Eigen::VectorXd::Zero(3), 40.0),
+                      ContainsSubstring("patch coefficients has 3 entries"));
+    CHECK_THROWS_WITH(learned.withPatches(centres, Eigen::Vector2d(0.3, -0.2), 0.0), ContainsSubstring("patchGamma"));
+    CHECK_THROWS_WITH(patched.withPatches(more, Eigen::VectorXd::Constant(1, 0.05), 20.0),
+                      ContainsSubstring("differs"));
+}

@@ -1,0 +1,67 @@
+#ifndef OMPL_INFEAS_PROOF_LEVEL_PATCHES_H
+#define OMPL_INFEAS_PROOF_LEVEL_PATCHES_H
+
+/// \file
+/// \brief Local patches of a traced level: narrow Gaussian bumps added to the function at the
+/// failures certification found, so that the surface moves there and nowhere else.
+///
+/// Why: on the Schunk scenes no single level of one training is certified. Its failures lie on
+/// both sides of the surface in different places, and the band of collision between the two free
+/// spaces is thinner than the level search can thread with one shift for the whole surface
+/// (docs/planner.md, "Local patches"). A patch shifts the level near one failure only: where the
+/// failure's value says the surface cut into the free space on the inner side (M > 0 there), the
+/// patch raises M, moving the surface outward, as a shift does, and lowers it for the other side.
+
+#include <cstddef>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "ompl_infeas/manifold/implicit_function.h"
+#include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/infeasibility_proof.h"
+
+namespace ompl_infeas::proof
+{
+    /// \brief How patches are placed and sized.
+    struct PatchOptions
+    {
+        /// Half-value width of each bump (unit coordinates): exp(-patchGamma d^2) = 1/2 at d.
+        /// The planner takes a few fine simplices (patch_width times lambda).
+        double halfWidth{0.05};
+        /// Each patch raises (or lowers) the function at its centre by step times the failure's
+        /// depth there, as planner/level_search.h's shift does for the whole surface.
+        double step{1.5};
+        /// Failures closer than this many half-widths to a centre already placed share its patch
+        /// (the deepest of them places it), so that the bumps' interpolation stays well posed.
+        double spacing{1.0};
+    };
+
+    /// \brief Where a round of patches goes: the failures' unit coordinates and the traced
+    /// function's values there.
+    struct PatchSites
+    {
+        std::vector<Eigen::VectorXd> points;
+        std::vector<double> values;
+    };
+
+    /// \brief The failures of \e certification (free facet points, then centres of pieces
+    /// without a witness) in \e proof's unit coordinates, with the proof's function there.
+    PatchSites patchSites(const InfeasibilityProof &proof, const FacetCertification &certification);
+
+    /// \brief \e function plus one round of patches at \e sites (sites whose value is exactly 0
+    /// give no direction and are skipped). Centres are the deepest sites at least
+    /// spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
+    /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
+    manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
+                                     const PatchOptions &options);
+
+    /// \brief \e proof's function replaced by \e function (its bias and patches; the support
+    /// vectors must be the proof's), traced again by batch triangulation on the proof's lattice
+    /// from the proof's points moved onto the new zero set, with the start and goal values and
+    /// the crossing count recomputed. Level vertices; its points are not checked: verifyProof does.
+    InfeasibilityProof traceFunction(const InfeasibilityProof &proof, const manifold::RbfFunction &function,
+                                     unsigned threads = 0);
+}  // namespace ompl_infeas::proof
+
+#endif

@@ -1,0 +1,240 @@
+// Local patches of a traced level (proof/level_patches.h): where they go, how large they are,
+// the proof file that carries them, and a refused proof mended by them.
+#include <algorithm>
+#include <cmath>
+#include <fstream>
+#include <iterator>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <catch2/catch_test_macros.hpp>
+#include <catch2/matchers/catch_matchers_string.hpp>
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_infeas/planner/infeasibility_prm.h"
+
+#include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/proof/proof_file.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+#include "ompl_infeas/scene/scene_checker.h"
+#include "temporary_file.h"
+#include "test_time.h"
+
+using namespace ompl_infeas;
+namespace ob = ompl::base;
+
+namespace
+{
+    const std::string kScenes = OMPL_INFEAS_SCENE_DIR;
+
+    manifold::RbfFunction plainBowl()
+    {
+        Eigen::MatrixXd x(1, 2);
+        x << 0.5, 0.5;
+        return manifold::RbfFunction(x, Eigen::VectorXd::Constant(1, 1.0), 2.0, -0.5);
+    }
+
+    std::string header(const std::string &file)
+    {
+        std::ifstream in(file, std::ios::binary);
+        std::string all((std::istreambuf_iterator<char>(in)), {});
+        return all.substr(0, all.find("end_header"));
+    }
+}  // namespace
+
+TEST_CASE("a patch changes the function at its site by step times the value there, and nowhere far", "[proof][patches]")
+{
+    const manifold::RbfFunction f = plainBowl();
+    proof::PatchSites sites;
+    sites.points = {Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.21, 0.5), Eigen::Vector2d(0.8, 0.5),
+                    Eigen::Vector2d(0.5, 0.9)};
+    sites.values = {0.01, 0.004, -0.02, 0.0};
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    options.step = 1.5;
+    const manifold::RbfFunction patched = proof::addPatches(f, sites, options);
+    // The second site lies within the spacing of the first, deeper one; the last has no direction.
+    REQUIRE(patched.patchCount() == 2);
+    CHECK(patched.patchGamma() == std::log(2.0) / (0.03 * 0.03));
+    // The deepest first: the one at 0.8 (|-0.02|), then the one at 0.2.
+    CHECK(patched.patchCentres().row(0) == Eigen::RowVector2d(0.8, 0.5));
+    const auto changeAt = [&](const Eigen::Vector2d &q) { return patched.value(q) - f.value(q); };
+    CHECK(std::abs(changeAt(Eigen::Vector2d(0.8, 0.5)) - 1.5 * -0.02) < 1e-12);
+    CHECK(std::abs(changeAt(Eigen::Vector2d(0.2, 0.5)) - 1.5 * 0.01) < 1e-12);
+    // Half the change one half-width away; nothing to speak of ten half-widths away.
+    CHECK(std::abs(changeAt(Eigen::Vector2d(0.2, 0.53)) - 0.5 * 1.5 * 0.01) < 1e-6);
+    CHECK(std::abs(changeAt(Eigen::Vector2d(0.5, 0.5))) < 1e-12);
+    // A second round goes after the first.
+    const manifold::RbfFunction again = proof::addPatches(patched, sites, options);
+    CHECK(again.patchCount() == 4);
+    // No site with a direction: no patch.
+    proof::PatchSites flat;
+    flat.points = {Eigen::Vector2d(0.3, 0.3)};
+    flat.values = {0.0};
+    CHECK(proof::addPatches(f, flat, options).patchCount() == 0);
+}
+
+TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",
+          "[proof][patches]")
+{
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_CHORD_PROOF);
+    const std::string plainFile = test_support::temporaryFile("patches_plain.proof");
+    proof::saveProof(saved, plainFile);
+    CHECK_THAT(header(plainFile), Catch::Matchers::ContainsSubstring("version 2\n"));
+    CHECK_THAT(header(plainFile), !Catch::Matchers::ContainsSubstring("patches"));
+
+    proof::InfeasibilityProof p = saved;
+    p.patchCentres = Eigen::MatrixXd(2, 2);
+    p.patchCentres << 0.4, 0.5, 0.6, 0.7;
+    p.patchCoefficients = Eigen::Vector2d(0.25, -0.125);
+    p.patchGamma = 500.0;
+    const std::string file = test_support::temporaryFile("patches.proof");
+    proof::saveProof(p, file);
+    CHECK_THAT(header(file), Catch::Matchers::ContainsSubstring("version 3\n"));
+    CHECK_THAT(header(file), Catch::Matchers::ContainsSubstring("patches 2\npatch_gamma 500\n"));
+    const proof::InfeasibilityProof loaded = proof::loadProof(file);
+    CHECK(loaded.patchCentres == p.patchCentres);
+    CHECK(loaded.patchCoefficients == p.patchCoefficients);
+    CHECK(loaded.patchGamma == 500.0);
+    CHECK(loaded.edges == p.edges);
+    CHECK(loaded.points == p.points);
+    const Eigen::Vector2d q(0.45, 0.55);
+    CHECK(loaded.function().value(q) == p.function().value(q));
+    CHECK(p.function().value(q) != saved.function().value(q));
+
+    // A version 3 file must say how many patches it has; a version 2 file has none.
+    std::ifstream in(file, std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), {});
+    const std::string line = "patches 2\n";
+    std::string noCount = bytes;
+    noCount.erase(noCount.find(line), line.size());
+    std::ofstream(file + ".nocount", std::ios::binary) << noCount;
+    CHECK_THROWS_WITH(proof::loadProof(file + ".nocount"), Catch::Matchers::ContainsSubstring("'patches' is missing"));
+
+    // A malformed patch width makes the proof invalid, with the reason, rather than a crash.
+    proof::InfeasibilityProof bad = p;
+    bad.patchGamma = -1.0;
+    const auto scene = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(scene);
+    const proof::ProofVerdict v = proof::verifyProof(bad, [&checker](const double *x) { return !checker.collides(x); });
+    CHECK_FALSE(v.valid);
+    REQUIRE_FALSE(v.reasons.empty());
+    CHECK_THAT(v.reasons.front(), Catch::Matchers::ContainsSubstring("patches malformed"));
+}
+
+TEST_CASE("the enclosed room's refused proof is mended by a patch at its free facet, and stays invalid on the twin",
+          "[proof][patches][certified]")
+{
+    // The saved proof's one failure is a chord that cuts a corner of the room (M > 0 there): a
+    // patch there raises M, the surface moves out into the wall at that corner only, and the
+    // retrace is certified. The rest of the surface is where it was.
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_CHORD_PROOF);
+    const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(s);
+    const auto valid = [&checker](const double *q) { return !checker.collides(q); };
+    const proof::CertificationModel model = proof::certificationModel(*s);
+    const proof::FacetCertification refused = proof::certifyFacets(saved, model);
+    REQUIRE(refused.freeFacets > 0);
+    REQUIRE_FALSE(refused.complete());
+    const proof::PatchSites sites = proof::patchSites(saved, refused);
+    REQUIRE(sites.points.size() == refused.freeExamples.size() + refused.uncertifiedExamples.size());
+    for (const double v : sites.values)
+        CHECK(v > 0.0);  // inside: the chord cuts into the room
+
+    proof::PatchOptions options;
+    options.halfWidth = 3.0 * saved.lambda;
+    const manifold::RbfFunction patched = proof::addPatches(saved.function(), sites, options);
+    REQUIRE(patched.patchCount() >= 1);
+    proof::InfeasibilityProof mended = proof::traceFunction(saved, patched);
+    CHECK(mended.patchCentres.rows() == patched.patchCount());
+    const proof::FacetCertification c = proof::certifyFacets(mended, model);
+    CHECK(c.complete());
+    mended.level = "certified";
+    const proof::ProofVerdict v = proof::verifyProof(mended, valid, model, {});
+    CHECK(v.valid);
+    CHECK(v.level == "certified");
+    // Far from the patch the surface has not moved: most intersection points are the old ones.
+    std::size_t same = 0;
+    for (std::size_t e = 0; e < mended.edges.size(); ++e)
+    {
+        const auto at = std::lower_bound(saved.edges.begin(), saved.edges.end(), mended.edges[e]);
+        if (at != saved.edges.end() && *at == mended.edges[e])
+            ++same;
+    }
+    CHECK(same >= mended.edges.size() * 3 / 4);
+
+    // Soundness: on the open twin the mended proof is invalid at every level.
+    const auto open = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_open_goal.yaml"));
+    const scene::SceneChecker openChecker(open);
+    const proof::ProofVerdict twin = proof::verifyProof(
+        mended, [&openChecker](const double *q) { return !openChecker.collides(q); }, proof::certificationModel(*open),
+        {});
+    CHECK_FALSE(twin.valid);
+}
+
+TEST_CASE("the planner patches a refused proof of the enclosed room instead of shifting its level, and certifies it",
+          "[planner][patches][certified]")
+{
+    // With no shifted levels, a refusal for the room's corner chords is mended by patches of the
+    // same training (the shifted-level test above does it with a level instead). As there, PRM's
+    // time slices make a run differ under load, and some runs are proven with no refusal at
+    // all: one of six runs that patches is asked for.
+    ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
+    const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const scene::SceneChecker checker(s);
+    const proof::CertificationModel model = proof::certificationModel(*s);
+    int patchedProofs = 0;
+    for (int seed = 1; seed <= 6 && patchedProofs == 0; ++seed)
+    {
+        ompl::RNG::setSeed(seed);
+        auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
+        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+        REQUIRE(planner->params().setParam("proof_level", "certified"));
+        REQUIRE(planner->params().setParam("level_retraces", "0"));
+        REQUIRE(planner->params().setParam("patch_rounds", "3"));
+        std::vector<std::string> outcomes;
+        planner->setCycleCallback([&outcomes](const CycleReport &r) { outcomes.push_back(r.outcome); });
+        setup->setPlanner(planner);
+        REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
+        const auto p = planner->getProof();
+        REQUIRE(p);
+        REQUIRE(!outcomes.empty());
+        if (outcomes.back().rfind("patch round ", 0) != 0)
+        {
+            CHECK(p->patchCentres.rows() == 0);
+            continue;
+        }
+        ++patchedProofs;
+        INFO(outcomes.back());
+        REQUIRE(outcomes.size() >= 2);
+        CHECK(outcomes[outcomes.size() - 2].find("proof not certified") != std::string::npos);
+        CHECK(p->patchCentres.rows() > 0);
+        const proof::ProofVerdict v = proof::verifyProof(*p, [&checker](const double *q) { return !checker.collides(q); },
+                                                         model, {});
+        CHECK(v.valid);
+        CHECK(v.level == "certified");
+        // The proof holds the patched function: its start and goal values are that function's.
+        const manifold::RbfFunction f = p->function();
+        CHECK(f.patchCount() == p->patchCentres.rows());
+        CHECK(f.value(p->toUnit(p->start)) == p->valueAtStart);
+        CHECK(f.value(p->toUnit(p->goal)) == p->valueAtGoal);
+    }
+    CHECK(patchedProofs == 1);
+}
+
+TEST_CASE("patch_rounds and patch_width are settable by name and refuse bad values", "[planner][patches]")
+{
+    auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    CHECK(planner->params().setParam("patch_rounds", "5"));
+    CHECK(planner->getPatchRounds() == 5);
+    CHECK(planner->params().setParam("patch_width", "2.5"));
+    CHECK(planner->getPatchWidth() == 2.5);
+    CHECK_THROWS_AS(planner->setPatchRounds(-1), ompl::Exception);
+    CHECK_THROWS_AS(planner->setPatchWidth(0.0), ompl::Exception);
+    CHECK_THROWS_AS(planner->setPatchWidth(std::nan("")), ompl::Exception);
+}
