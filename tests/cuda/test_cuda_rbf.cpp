@@ -70,6 +70,41 @@ TEST_CASE("the GPU's values of an RBF manifold equal the CPU's bit for bit", "[c
     }
 }
 
+TEST_CASE("with local patches the GPU's values still equal the CPU's bit for bit", "[cuda][rbf][subdivide][patches]")
+{
+    // Patches ride in the same arrays after the support vectors (proof/level_patches.h): the
+    // device copies must take every row, and the patches' own width.
+    if (!cuda::available())
+        SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    for (const int n : {2, 5, 6})
+    {
+        std::mt19937 rng(31u + n);
+        std::uniform_real_distribution<double> u(0.0, 1.0), c(-0.3, 0.3);
+        Eigen::MatrixXd centres(40, n);
+        Eigen::VectorXd coefficients(40);
+        for (Eigen::Index r = 0; r < centres.rows(); ++r)
+        {
+            for (int i = 0; i < n; ++i)
+                centres(r, i) = u(rng);
+            coefficients(r) = c(rng);
+        }
+        const manifold::RbfFunction f = randomRbf(n, 300, 17u + n).withPatches(centres, coefficients, 250.0);
+        cuda::DeviceRbfEvaluator gpu(f.view());
+        const std::size_t count = 100003;
+        std::vector<double> points(count * n);
+        for (double &x : points)
+            x = u(rng);
+        std::vector<double> expected(count), got(count, std::nan(""));
+        f.values(points.data(), count, expected.data());
+        gpu.values(points.data(), count, got.data());
+        std::size_t mismatches = 0;
+        for (std::size_t k = 0; k < count; ++k)
+            mismatches += bitwiseEqual(expected[k], got[k]) ? 0 : 1;
+        INFO("n = " << n << ": " << mismatches << " values differ");
+        CHECK(mismatches == 0);
+    }
+}
+
 TEST_CASE("batch triangulation with the GPU's values traces the CPU's surface", "[cuda][rbf]")
 {
     if (!cuda::available())
