@@ -21,10 +21,11 @@ namespace ompl_infeas::cli
     namespace
     {
         const char *const kCertifyUsage =
-            "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W]\n"
+            "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
             "certifies PROOF's facets; where certification fails on one side of its surface only, traces its\n"
             "function again at up to N shifted levels (default 3); then, from the level with the fewest failures,\n"
-            "up to R rounds of local patches at the failures (default 0), each W fine simplices wide (default 3);\n"
+            "up to R rounds of local patches at the failures (default 0), each W fine simplices wide (default 3),\n"
+            "changing the function by S times its value at each failure (default 1.5);\n"
             "writes the first proof certified to OUT\n"
             "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
@@ -52,10 +53,11 @@ namespace ompl_infeas::cli
     {
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
-        double patchWidth = 3.0;
+        double patchWidth = 3.0, patchStep = 1.5;
         for (std::size_t a = 0; a < args.size(); ++a)
         {
-            if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width")
+            if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
+                args[a] == "--patch-step")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -69,6 +71,10 @@ namespace ompl_infeas::cli
                 if (option == "--patch-width" &&
                     (!parseWhole(value, patchWidth) || !(patchWidth >= 0.5) || !(patchWidth <= 100.0)))
                     return badInput("certify", "--patch-width must be a number 0.5-100, got '" + value + "'",
+                                    kCertifyUsage);
+                if (option == "--patch-step" &&
+                    (!parseWhole(value, patchStep) || !(patchStep >= 0.1) || !(patchStep <= 10.0)))
+                    return badInput("certify", "--patch-step must be a number 0.1-10, got '" + value + "'",
                                     kCertifyUsage);
             }
             else if (!args[a].empty() && args[a][0] == '-')
@@ -123,8 +129,10 @@ namespace ompl_infeas::cli
                     std::printf("; not valid at level vertices\n");
                     return std::nullopt;
                 }
+                std::fflush(stdout);  // a 6-D certification takes minutes: say where it is
                 proof::FacetCertification c = proof::certifyFacets(p, model, options);
                 std::printf("; %s\n", proof::describe(c).c_str());
+                std::fflush(stdout);
                 if (!c.complete() && (!best || fewerFailures(c, best->certification)))
                     best = Examined{p, c};
                 return c;
@@ -154,6 +162,7 @@ namespace ompl_infeas::cli
             }
             proof::PatchOptions patching;
             patching.halfWidth = patchWidth * original.lambda;
+            patching.step = patchStep;
             // A patch mends only the failures it is placed at: each round wants all of them.
             options.maxFailures = 2000;
             options.examples = options.maxFailures;
