@@ -599,12 +599,14 @@ namespace ompl_infeas
                 break;
             report();
         }
-        // Where no one level is certified, the last refused one is patched at its failures
+        // Where no one level is certified, the last refused one (the level search ends short of
+        // it, or one step past it into free space) is patched at its failures
         // (proof/level_patches.h), round after round from the latest refusal, while refusals come.
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
         level.retracesLeft = false;
-        for (int round = 1; round <= patchRounds_ && outcome == LevelOutcome::Refused && last && !ptc(); ++round)
+        level.chooseLambda = false;  // the patched surface keeps the scale its patches were sized for
+        for (int round = 1; round <= patchRounds_ && last && !ptc(); ++round)
         {
             manifold::RbfFunction patched = proof::addPatches(*last, level.failures, patching);
             if (patched.patchCount() == last->patchCount())
@@ -614,6 +616,8 @@ namespace ompl_infeas
             outcome = traceLevel(ptc, cycle, patched, level);
             if (outcome == LevelOutcome::Proof)
                 return true;
+            if (outcome != LevelOutcome::Refused)
+                break;
             last.emplace(std::move(patched));
         }
         return false;
