@@ -38,6 +38,32 @@ namespace
     {
         return std::memcmp(&a, &b, sizeof a) == 0;
     }
+
+    struct ValueComparison
+    {
+        std::size_t mismatches{0}, signs{0};  // values not bit for bit the CPU's; of those, in sign
+    };
+
+    /// \brief \e f on the CPU and on \e gpu at \e count random points of [lo, hi]^n.
+    ValueComparison compareValues(const manifold::RbfFunction &f, cuda::DeviceRbfEvaluator &gpu, std::size_t count,
+                                  double lo, double hi, std::mt19937 &rng)
+    {
+        const auto n = static_cast<std::size_t>(f.dimension());
+        std::uniform_real_distribution<double> u(lo, hi);
+        std::vector<double> points(count * n);
+        for (double &x : points)
+            x = u(rng);
+        std::vector<double> expected(count), got(count, std::nan(""));
+        f.values(points.data(), count, expected.data());
+        gpu.values(points.data(), count, got.data());
+        ValueComparison c;
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            c.mismatches += bitwiseEqual(expected[k], got[k]) ? 0 : 1;
+            c.signs += (expected[k] > 0.0) != (got[k] > 0.0) ? 1 : 0;
+        }
+        return c;
+    }
 }  // namespace
 
 TEST_CASE("the GPU's values of an RBF manifold equal the CPU's bit for bit", "[cuda][rbf]")
@@ -49,23 +75,10 @@ TEST_CASE("the GPU's values of an RBF manifold equal the CPU's bit for bit", "[c
         const manifold::RbfFunction f = randomRbf(n, 700, 11u + n);
         cuda::DeviceRbfEvaluator gpu(f.view());
         CHECK(gpu.dimension() == n);
-        const std::size_t count = 200003;
         std::mt19937 rng(std::random_device{}());
-        std::uniform_real_distribution<double> u(-0.1, 1.1);
-        std::vector<double> points(count * n);
-        for (double &x : points)
-            x = u(rng);
-        std::vector<double> expected(count), got(count, std::nan(""));
-        f.values(points.data(), count, expected.data());
-        gpu.values(points.data(), count, got.data());
-        std::size_t mismatches = 0, signs = 0;
-        for (std::size_t k = 0; k < count; ++k)
-        {
-            mismatches += bitwiseEqual(expected[k], got[k]) ? 0 : 1;
-            signs += (expected[k] > 0.0) != (got[k] > 0.0) ? 1 : 0;
-        }
-        INFO("n = " << n << ": " << mismatches << " values differ, " << signs << " in sign");
-        CHECK(mismatches == 0);
+        const ValueComparison c = compareValues(f, gpu, 200003, -0.1, 1.1, rng);
+        INFO("n = " << n << ": " << c.mismatches << " values differ, " << c.signs << " in sign");
+        CHECK(c.mismatches == 0);
         CHECK(gpu.lastKernelMilliseconds() > 0.0);
     }
 }
@@ -79,29 +92,20 @@ TEST_CASE("with local patches the GPU's values still equal the CPU's bit for bit
     for (const int n : {2, 5, 6})
     {
         std::mt19937 rng(31u + n);
-        std::uniform_real_distribution<double> u(0.0, 1.0), c(-0.3, 0.3);
+        std::uniform_real_distribution<double> u(0.0, 1.0), weight(-0.3, 0.3);
         Eigen::MatrixXd centres(40, n);
         Eigen::VectorXd coefficients(40);
         for (Eigen::Index r = 0; r < centres.rows(); ++r)
         {
             for (int i = 0; i < n; ++i)
                 centres(r, i) = u(rng);
-            coefficients(r) = c(rng);
+            coefficients(r) = weight(rng);
         }
         const manifold::RbfFunction f = randomRbf(n, 300, 17u + n).withPatches(centres, coefficients, 250.0);
         cuda::DeviceRbfEvaluator gpu(f.view());
-        const std::size_t count = 100003;
-        std::vector<double> points(count * n);
-        for (double &x : points)
-            x = u(rng);
-        std::vector<double> expected(count), got(count, std::nan(""));
-        f.values(points.data(), count, expected.data());
-        gpu.values(points.data(), count, got.data());
-        std::size_t mismatches = 0;
-        for (std::size_t k = 0; k < count; ++k)
-            mismatches += bitwiseEqual(expected[k], got[k]) ? 0 : 1;
-        INFO("n = " << n << ": " << mismatches << " values differ");
-        CHECK(mismatches == 0);
+        const ValueComparison c = compareValues(f, gpu, 100003, 0.0, 1.0, rng);
+        INFO("n = " << n << ": " << c.mismatches << " values differ");
+        CHECK(c.mismatches == 0);
     }
 }
 

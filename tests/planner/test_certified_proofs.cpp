@@ -24,6 +24,7 @@
 #include "ompl_infeas/scene/sphere_jacobian.h"
 #include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
+#include "certified_room_run.h"
 #include "temporary_file.h"
 #include "test_time.h"
 
@@ -631,17 +632,10 @@ TEST_CASE("a proof refused for chords into the enclosed room is traced again at 
     int shiftedProofs = 0;
     for (int seed = 1; seed <= 6 && shiftedProofs == 0; ++seed)
     {
-        ompl::RNG::setSeed(seed);
-        auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
-        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-        REQUIRE(planner->params().setParam("proof_level", "certified"));
-        std::vector<std::string> outcomes;
-        planner->setCycleCallback([&outcomes](const CycleReport &r) { outcomes.push_back(r.outcome); });
-        setup->setPlanner(planner);
-        REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
-        const auto p = planner->getProof();
-        REQUIRE(p);
-        REQUIRE(!outcomes.empty());
+        const test_support::CertifiedRoomRun run =
+            test_support::certifiedRun(kScenes + "/point2d_enclosed_goal.yaml", seed, {});
+        const auto &p = run.proof;
+        const std::vector<std::string> &outcomes = run.outcomes;
         if (outcomes.back().rfind("level M = -", 0) != 0)
             continue;
         ++shiftedProofs;

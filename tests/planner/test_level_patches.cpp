@@ -12,20 +12,17 @@
 #include <catch2/matchers/catch_matchers_string.hpp>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
-#include <ompl/util/RandomNumbers.h>
 
 #include "ompl_infeas/planner/infeasibility_prm.h"
 
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
 #include "ompl_infeas/proof/proof_file.h"
-#include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/scene/scene_checker.h"
+#include "certified_room_run.h"
 #include "temporary_file.h"
-#include "test_time.h"
 
 using namespace ompl_infeas;
-namespace ob = ompl::base;
 
 namespace
 {
@@ -190,19 +187,10 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     int patchedProofs = 0;
     for (int seed = 1; seed <= 6 && patchedProofs == 0; ++seed)
     {
-        ompl::RNG::setSeed(seed);
-        auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
-        auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
-        REQUIRE(planner->params().setParam("proof_level", "certified"));
-        REQUIRE(planner->params().setParam("level_retraces", "0"));
-        REQUIRE(planner->params().setParam("patch_rounds", "3"));
-        std::vector<std::string> outcomes;
-        planner->setCycleCallback([&outcomes](const CycleReport &r) { outcomes.push_back(r.outcome); });
-        setup->setPlanner(planner);
-        REQUIRE(setup->solve(test_support::proofSeconds(120.0)) == ob::PlannerStatus::INFEASIBLE);
-        const auto p = planner->getProof();
-        REQUIRE(p);
-        REQUIRE(!outcomes.empty());
+        const test_support::CertifiedRoomRun run = test_support::certifiedRun(
+            kScenes + "/point2d_enclosed_goal.yaml", seed, {{"level_retraces", "0"}, {"patch_rounds", "3"}});
+        const auto &p = run.proof;
+        const std::vector<std::string> &outcomes = run.outcomes;
         if (outcomes.back().rfind("patch round ", 0) != 0)
         {
             CHECK(p->patchCentres.rows() == 0);

@@ -1,0 +1,49 @@
+// One run of the point robot's enclosed room at proof_level certified, with the planner's other
+// parameters set by name: the planner tests of shifted and patched levels make several, since
+// PRM's time slices make a seed's run differ under load.
+#ifndef OMPL_INFEAS_TESTS_SUPPORT_CERTIFIED_ROOM_RUN_H
+#define OMPL_INFEAS_TESTS_SUPPORT_CERTIFIED_ROOM_RUN_H
+
+#include <memory>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <catch2/catch_test_macros.hpp>
+#include <ompl/util/RandomNumbers.h>
+
+#include "ompl_infeas/planner/infeasibility_prm.h"
+#include "ompl_infeas/scene/ompl_setup.h"
+#include "test_time.h"
+
+namespace test_support
+{
+    struct CertifiedRoomRun
+    {
+        std::shared_ptr<const ompl_infeas::proof::InfeasibilityProof> proof;
+        std::vector<std::string> outcomes;  // each cycle's, in order
+    };
+
+    /// \brief Solves \e sceneFile (an infeasible scene) with OMPL's seed \e seed; requires a proof.
+    inline CertifiedRoomRun certifiedRun(const std::string &sceneFile, int seed,
+                                         const std::vector<std::pair<std::string, std::string>> &params)
+    {
+        ompl::RNG::setSeed(seed);
+        auto setup = ompl_infeas::scene::makeSimpleSetup(sceneFile);
+        auto planner = std::make_shared<ompl_infeas::InfeasibilityPRM>(setup->getSpaceInformation());
+        REQUIRE(planner->params().setParam("proof_level", "certified"));
+        for (const auto &[name, value] : params)
+            REQUIRE(planner->params().setParam(name, value));
+        CertifiedRoomRun run;
+        planner->setCycleCallback(
+            [&run](const ompl_infeas::CycleReport &r) { run.outcomes.push_back(r.outcome); });
+        setup->setPlanner(planner);
+        REQUIRE(setup->solve(proofSeconds(120.0)) == ompl::base::PlannerStatus::INFEASIBLE);
+        run.proof = planner->getProof();
+        REQUIRE(run.proof);
+        REQUIRE(!run.outcomes.empty());
+        return run;
+    }
+}  // namespace test_support
+
+#endif
