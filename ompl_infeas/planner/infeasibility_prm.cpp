@@ -572,7 +572,6 @@ namespace ompl_infeas
         // A proof refused by certification for chords through free space on one side is traced
         // again at a level shifted away from them, with the same training (planner/level_search.h).
         detail::LevelSearch levels;
-        LevelOutcome outcome = LevelOutcome::Other;
         std::optional<manifold::RbfFunction> last;  // the surface of the last refusal
         for (int retrace = 0;; ++retrace)
         {
@@ -584,7 +583,7 @@ namespace ompl_infeas
             level.shift = levels.shift();
             level.chooseLambda = retrace == 0;
             level.retracesLeft = proofLevel_ == "certified" && retrace < levelRetraces_;
-            outcome = traceLevel(ptc, cycle, surface, level);
+            const LevelOutcome outcome = traceLevel(ptc, cycle, surface, level);
             if (outcome == LevelOutcome::Proof)
                 return true;
             if (ptc())
@@ -613,7 +612,7 @@ namespace ompl_infeas
                 break;
             report();
             level.patchRound = round;
-            outcome = traceLevel(ptc, cycle, patched, level);
+            const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
             if (outcome == LevelOutcome::Proof)
                 return true;
             if (outcome != LevelOutcome::Refused)
