@@ -179,8 +179,9 @@ namespace ompl_infeas::cli
                 const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
                 if (c && c->complete())
                     return save(p);
-                // Patches that moved the surface into free space elsewhere went too far there:
-                // the rounds stop, rather than guess which way those vertices should go.
+                // Patches that moved the surface into free space went too far there: the rounds
+                // stop, rather than guess which way those vertices should go. So does a round no
+                // better than the best so far (examine kept the old best, with fewer patches).
                 if (!c || best->proof.patchCentres.rows() != p.patchCentres.rows())
                     break;
             }

@@ -55,13 +55,6 @@ namespace ompl_infeas::proof
     /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options);
-
-    /// \brief \e proof's function replaced by \e function (its bias and patches; the support
-    /// vectors must be the proof's), traced again by batch triangulation on the proof's lattice
-    /// from the proof's points moved onto the new zero set, with the start and goal values and
-    /// the crossing count recomputed. Level vertices; its points are not checked: verifyProof does.
-    InfeasibilityProof traceFunction(const InfeasibilityProof &proof, const manifold::RbfFunction &function,
-                                     unsigned threads = 0);
 }  // namespace ompl_infeas::proof
 
 #endif

@@ -4,6 +4,8 @@
 #include <cmath>
 
 #include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/tracing/batch_triangulation.h"
+#include "ompl_infeas/tracing/separation.h"
 
 namespace ompl_infeas::proof
 {
@@ -22,6 +24,40 @@ namespace ompl_infeas::proof
         return u;
     }
 
+    InfeasibilityProof traceFunction(const InfeasibilityProof &original, const manifold::RbfFunction &function,
+                                     unsigned threads)
+    {
+        InfeasibilityProof p = original;
+        p.level = "vertices";
+        p.bias = function.bias();
+        p.patchCentres = function.patchCentres();
+        p.patchCoefficients = function.patchCoefficients();
+        p.patchGamma = function.patchGamma();
+        const int n = p.dimension;
+        // A few thousand seeds spread over the old surface reach every component of the new one
+        // that lies near it; batch triangulation's closure finds the rest of each.
+        const std::size_t stride = std::max<std::size_t>(1, original.edges.size() / 4000);
+        Eigen::MatrixXd seeds((original.edges.size() + stride - 1) / stride, n);
+        Eigen::Index row = 0;
+        for (std::size_t e = 0; e < original.edges.size(); e += stride)
+            seeds.row(row++) =
+                ontoZeroSet(function, Eigen::Map<const Eigen::VectorXd>(&original.points[e * n], n)).transpose();
+        tracing::TracingOptions tracing;
+        tracing.threads = threads;
+        tracing::BatchOptions batch;
+        batch.k = p.k;
+        batch.threads = threads;
+        const tracing::BoundsBox unit{Eigen::VectorXd::Zero(n), Eigen::VectorXd::Ones(n)};
+        const coxeter::CoxeterTriangulation fine = p.triangulation();
+        const tracing::BatchTriangulation traced = tracing::batchTriangulate(function, fine, seeds, unit, tracing, batch);
+        p.edges = traced.fine.edges;
+        p.points = traced.fine.points;
+        const Eigen::VectorXd startUnit = p.toUnit(p.start), goalUnit = p.toUnit(p.goal);
+        p.valueAtStart = function.value(startUnit);
+        p.valueAtGoal = function.value(goalUnit);
+        p.crossings = tracing::countCrossings(function, fine, p.edges, startUnit, goalUnit).crossings;
+        return p;
+    }
     InfeasibilityProof traceShiftedLevel(const InfeasibilityProof &original, double shift, unsigned threads)
     {
         const manifold::RbfFunction function = original.function();

@@ -19,10 +19,15 @@ namespace ompl_infeas::proof
     /// gradient onto its zero set (at most 30 steps; where the gradient vanishes, where it is).
     Eigen::VectorXd ontoZeroSet(const manifold::ImplicitFunction &function, Eigen::VectorXd u);
 
-    /// \brief \e proof's function with \e shift added to its bias (so its zero set is the old
-    /// function's level M = -shift), traced by batch triangulation on the proof's lattice from
-    /// the proof's points moved onto the new level, with the start and goal values and the
-    /// crossing count recomputed. Level vertices; its points are not checked: verifyProof does.
+    /// \brief \e proof's function replaced by \e function (its bias and patches; the support
+    /// vectors must be the proof's), traced again by batch triangulation on the proof's lattice
+    /// from the proof's points moved onto the new zero set, with the start and goal values and
+    /// the crossing count recomputed. Level vertices; its points are not checked: verifyProof does.
+    InfeasibilityProof traceFunction(const InfeasibilityProof &proof, const manifold::RbfFunction &function,
+                                     unsigned threads = 0);
+
+    /// \brief traceFunction with \e proof's function, \e shift added to its bias (so its zero set
+    /// is the old function's level M = -shift).
     InfeasibilityProof traceShiftedLevel(const InfeasibilityProof &proof, double shift, unsigned threads = 0);
 
     /// \brief The proof's function at each of \e certification's failures (its free facet points,

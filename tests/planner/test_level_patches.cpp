@@ -17,6 +17,7 @@
 
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "certified_room_run.h"
