@@ -22,7 +22,9 @@ namespace ompl_infeas::cli
     {
         const char *const kCertifyUsage =
             "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
-            "certifies PROOF's facets; where certification fails on one side of its surface only, traces its\n"
+            "                              [--finer F]\n"
+            "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
+            "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
             "function again at up to N shifted levels (default 3); then, from the level with the fewest failures,\n"
             "up to R rounds of local patches at the failures (default 0), each W fine simplices wide (default 3),\n"
             "changing the function by S times its value at each failure (default 1.5);\n"
@@ -53,11 +55,11 @@ namespace ompl_infeas::cli
     {
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
-        double patchWidth = 3.0, patchStep = 1.5;
+        double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
         for (std::size_t a = 0; a < args.size(); ++a)
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
-                args[a] == "--patch-step")
+                args[a] == "--patch-step" || args[a] == "--finer")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -76,6 +78,8 @@ namespace ompl_infeas::cli
                     (!parseWhole(value, patchStep) || !(patchStep >= 0.1) || !(patchStep <= 10.0)))
                     return badInput("certify", "--patch-step must be a number 0.1-10, got '" + value + "'",
                                     kCertifyUsage);
+                if (option == "--finer" && (!parseWhole(value, finer) || !(finer >= 1.0) || !(finer <= 4.0)))
+                    return badInput("certify", "--finer must be a number 1-4, got '" + value + "'", kCertifyUsage);
             }
             else if (!args[a].empty() && args[a][0] == '-')
                 return badInput("certify", "unknown option '" + args[a] + "'", kCertifyUsage);
@@ -87,7 +91,6 @@ namespace ompl_infeas::cli
         try
         {
             const proof::ProofInput in = proof::loadProofInput(files[0], files[1]);
-            const proof::InfeasibilityProof &original = in.proof;
             if (!in.sameProblem)
             {
                 std::printf("%s: its start or goal is not the scene's\nnot certified\n", files[1].c_str());
@@ -100,6 +103,14 @@ namespace ompl_infeas::cli
                 std::printf("not certified\n");
                 return 1;
             }
+            // Every level and patch below is traced on the lattice certified: the finer one if asked.
+            std::optional<proof::InfeasibilityProof> refined;
+            if (finer != 1.0)
+            {
+                refined = proof::traceOnFinerLattice(in.proof, finer);
+                std::printf("traced on a lattice %.4g times finer: lambda %.6g\n", finer, refined->lambda);
+            }
+            const proof::InfeasibilityProof &original = refined ? *refined : in.proof;
             const scene::SceneChecker checker(in.held.scene);
             const auto validity = [&checker](const double *q) { return !checker.collides(q); };
             proof::CertificationOptions options;

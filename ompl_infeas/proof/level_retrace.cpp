@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "ompl_infeas/proof/level_patches.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
@@ -62,6 +64,19 @@ namespace ompl_infeas::proof
     {
         const manifold::RbfFunction function = original.function();
         return traceFunction(original, function.withBias(function.bias() + shift), threads);
+    }
+
+    InfeasibilityProof traceOnFinerLattice(const InfeasibilityProof &original, double divisor, unsigned threads)
+    {
+        if (!std::isfinite(divisor) || divisor < 1.0)
+            throw std::invalid_argument("a finer lattice's divisor must be finite and at least 1, got " +
+                                        std::to_string(divisor));
+        // The old points stay only as seeds: traceFunction replaces them with the new lattice's.
+        InfeasibilityProof seeded = original;
+        seeded.lambda /= divisor;
+        seeded.matrix /= divisor;
+        seeded.offset /= divisor;
+        return traceFunction(seeded, original.function(), threads);
     }
 
     std::vector<double> failureValues(const InfeasibilityProof &proof, const FacetCertification &certification)

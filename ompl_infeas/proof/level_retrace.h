@@ -30,6 +30,12 @@ namespace ompl_infeas::proof
     /// is the old function's level M = -shift).
     InfeasibilityProof traceShiftedLevel(const InfeasibilityProof &proof, double shift, unsigned threads = 0);
 
+    /// \brief traceFunction with \e proof's own function on a lattice \e divisor times finer (its
+    /// lambda, matrix and offset divided by \e divisor, which must be finite and at least 1). The
+    /// piecewise-linear surface's chords are then about divisor^2 times shallower, at about
+    /// divisor^(N-1) times the edges (docs/planner.md, "Finer lattices").
+    InfeasibilityProof traceOnFinerLattice(const InfeasibilityProof &proof, double divisor, unsigned threads = 0);
+
     /// \brief The proof's function at each of \e certification's failures (its free facet points,
     /// then the centres of its pieces without a witness): what planner/level_search.h decides on.
     std::vector<double> failureValues(const InfeasibilityProof &proof, const FacetCertification &certification);

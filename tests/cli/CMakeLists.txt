@@ -70,6 +70,19 @@ set_tests_properties("cli: verify-patched" "cli: verify-patched-open-twin" PROPE
 ompl_infeas_add_cli_test(certify-bad-patches
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-width|0"
   EXIT 2 OUTPUT "--patch-width must be a number 0.5-100, got '0'")
+# On a lattice three times finer the chord is shallow enough to stay in the wall: the proof's own
+# function, at level 0, is certified there (docs/planner.md, "Finer lattices").
+ompl_infeas_add_cli_test(certify-finer
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/finer.proof|--levels|0|--finer|3"
+  EXIT 0 OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices; 354 of 354 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(verify-finer ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/finer.proof"
+  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
+ompl_infeas_add_cli_test(verify-finer-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/finer.proof"
+  EXIT 1 OUTPUT "verdict: INVALID")
+set_tests_properties("cli: verify-finer" "cli: verify-finer-open-twin" PROPERTIES DEPENDS "cli: certify-finer")
+ompl_infeas_add_cli_test(certify-bad-finer
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--finer|0.5"
+  EXIT 2 OUTPUT "--finer must be a number 1-4, got '0.5'")
 ompl_infeas_add_cli_test(certify-bad-levels
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
   EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")
