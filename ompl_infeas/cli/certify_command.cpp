@@ -40,15 +40,6 @@ namespace ompl_infeas::cli
             out = static_cast<int>(n);
             return true;
         }
-
-        /// Whether certification \e a left less to mend than \e b: one that examined every facet
-        /// before one that stopped, then the fewer failed facets.
-        bool fewerFailures(const proof::FacetCertification &a, const proof::FacetCertification &b)
-        {
-            if (a.stopped != b.stopped)
-                return !a.stopped;
-            return a.freeFacets + a.uncertified < b.freeFacets + b.uncertified;
-        }
     }  // namespace
 
     int certify(const std::vector<std::string> &args)
@@ -144,7 +135,7 @@ namespace ompl_infeas::cli
                 proof::FacetCertification c = proof::certifyFacets(p, model, options);
                 std::printf("; %s\n", proof::describe(c).c_str());
                 std::fflush(stdout);
-                if (!c.complete() && (!best || fewerFailures(c, best->certification)))
+                if (!c.complete() && (!best || proof::fewerFailures(c, best->certification)))
                     best = Examined{p, c};
                 return c;
             };

@@ -27,9 +27,11 @@ namespace ompl_infeas::cli
         const char *kUsage =
             "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
             "                            [--lambda L] [--subdivision K] [--set PARAMETER=VALUE]...\n"
-            "                            [--render FILE.svg|.png|.html] [--keep-inert-joints] [--quiet]\n"
+            "                            [--render FILE.svg|.png|.html] [--refused FILE] [--keep-inert-joints] [--quiet]\n"
             "--set: any planner parameter by name, as MoveIt sets them (e.g. svm_gamma=2000,\n"
             "       colliding_labels=nearest); docs/planner.md lists them\n"
+            "--refused: with proof_level=certified and no proof certified, write the refused proof that left\n"
+            "       the least to mend (level vertices), for `ompl_infeas certify`\n"
             "--keep-inert-joints: plan in every active joint, also those that move no collision geometry\n"
             "       (by default they are held at their start values: docs/soundness.md, \"Held joints\")\n"
             "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
@@ -91,7 +93,7 @@ namespace ompl_infeas::cli
 
     int prove(const std::vector<std::string> &args)
     {
-        std::string sceneFile, proofFile, renderFile, backend = "auto";
+        std::string sceneFile, proofFile, refusedFile, renderFile, backend = "auto";
         double seconds = 60.0, seed = -1, lambda = -1, subdivision = -1;
         bool quiet = false, keepInert = false;
         std::vector<std::pair<std::string, std::string>> settings;
@@ -132,6 +134,12 @@ namespace ompl_infeas::cli
                 if (i + 1 >= args.size())
                     return bad("--proof expects a file name");
                 proofFile = args[++i];
+            }
+            else if (a == "--refused")
+            {
+                if (i + 1 >= args.size())
+                    return bad("--refused expects a file name");
+                refusedFile = args[++i];
             }
             else if (a == "--render")
             {
@@ -255,6 +263,14 @@ namespace ompl_infeas::cli
                            std::string(status == ompl::base::PlannerStatus::INVALID_START ? "start" : "goal") +
                            " configuration is in collision");
             std::printf("time limit reached after %.2f s: no path and no proof\n", elapsed);
+            if (const auto refused = planner->getRefusedProof(); refused && !refusedFile.empty())
+            {
+                proof::InfeasibilityProof out = *refused;
+                out.heldJoints = held;
+                proof::saveProof(out, refusedFile);
+                std::printf("refused proof (level vertices, %zu intersection points, cycle %d) written to %s\n",
+                            out.edges.size(), out.cycles, refusedFile.c_str());
+            }
             return kTimeLimit;
         }
         catch (const scene::SceneError &e)

@@ -320,6 +320,7 @@ namespace ompl_infeas
         sampledCollisions_->clear();
         previousManifold_.reset();
         proof_.reset();
+        refusedProof_.reset();
         cycles_ = 0;
         gammaBoost_ = 1.0;
         supportVectors_ = tracedEdges_ = freePoints_ = innerMilestones_ = 0;
@@ -334,6 +335,11 @@ namespace ompl_infeas
     std::shared_ptr<const proof::InfeasibilityProof> InfeasibilityPRM::getProof() const
     {
         return proof_;
+    }
+
+    std::shared_ptr<const proof::InfeasibilityProof> InfeasibilityPRM::getRefusedProof() const
+    {
+        return refusedProof_;
     }
 
     ob::PlannerStatus InfeasibilityPRM::solve(const ob::PlannerTerminationCondition &ptc)
@@ -977,6 +983,11 @@ namespace ompl_infeas
             return true;
         }
         outcome_ = "proof not certified: " + proof::describe(c);
+        if (!refusedProof_ || proof::fewerFailures(c, refusal_))
+        {
+            refusedProof_ = std::make_shared<const proof::InfeasibilityProof>(p);
+            refusal_ = c;
+        }
         level.failures = proof::patchSites(p, c);
         std::vector<std::vector<double>> colliding;
         std::vector<std::vector<double>> free =

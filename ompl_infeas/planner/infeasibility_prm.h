@@ -16,6 +16,7 @@
 #include "ompl_infeas/cuda/device_list.h"
 #include "ompl_infeas/learning/inner_side.h"
 #include "ompl_infeas/planner/milestone_placement.h"
+#include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
 
 namespace ompl_infeas
@@ -90,6 +91,12 @@ namespace ompl_infeas
 
         /// \brief The proof of the last INFEASIBLE answer, or nullptr.
         std::shared_ptr<const proof::InfeasibilityProof> getProof() const;
+
+        /// \brief With proof_level=certified: of the proofs valid at level vertices that
+        /// certification refused since the last clear(), the one that left the least to mend
+        /// (proof::fewerFailures), or nullptr. `ompl_infeas certify` can try more levels, patches
+        /// or a finer lattice on it (docs/planner.md, "Finer lattices").
+        std::shared_ptr<const proof::InfeasibilityProof> getRefusedProof() const;
 
         /// \brief Fine simplex size, in the unit cube of the joint limits; 0 picks it per cycle
         /// from the gap between the classes and the kernel width (docs/planner.md).
@@ -314,6 +321,9 @@ namespace ompl_infeas
         std::unique_ptr<detail::CollisionMemory> traceCollisions_, sampledCollisions_;
         std::optional<manifold::RbfFunction> previousManifold_;  // the last trained, for warm starts
         std::shared_ptr<const proof::InfeasibilityProof> proof_;
+        // The refusal that left the least to mend, and what certification said of it.
+        std::shared_ptr<const proof::InfeasibilityProof> refusedProof_;
+        proof::FacetCertification refusal_;
         std::function<void(const CycleReport &)> cycleCallback_;
         std::string outcome_;
         std::shared_ptr<const scene::SceneChecker> sceneChecker_;

@@ -596,6 +596,18 @@ namespace ompl_infeas::proof
                                           [&](auto n) { return certify<decltype(n)::value>(proof, model, covering); });
     }
 
+    bool fewerFailures(const FacetCertification &a, const FacetCertification &b)
+    {
+        if (a.stopped != b.stopped)
+            return !a.stopped;
+        const double failedA = static_cast<double>(a.freeFacets + a.uncertified);
+        const double failedB = static_cast<double>(b.freeFacets + b.uncertified);
+        if (!a.stopped)
+            return failedA < failedB;
+        // Cross-multiplied shares: one that examined no facet is neither more nor less than another.
+        return failedA * static_cast<double>(b.facets) < failedB * static_cast<double>(a.facets);
+    }
+
     std::string describe(const FacetCertification &c)
     {
         std::ostringstream s;

@@ -135,6 +135,12 @@ namespace ompl_infeas::proof
 
     /// \brief One line that says what certifyFacets found.
     std::string describe(const FacetCertification &certification);
+
+    /// \brief Whether certification \e a left less to mend than \e b: one that examined every
+    /// facet before one that stopped; of two that examined every facet, the fewer failed facets;
+    /// of two that stopped (at the same number of failures, as a level search's do), the smaller
+    /// share of the facets examined.
+    bool fewerFailures(const FacetCertification &a, const FacetCertification &b);
 }  // namespace ompl_infeas::proof
 
 #endif

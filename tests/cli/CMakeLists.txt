@@ -119,6 +119,8 @@ ompl_infeas_add_cli_test(prove-keep-inert ARGS "prove|${data}/point2d_roll_open.
   OUTPUT "path found" REJECT "held|moves no collision geometry")
 ompl_infeas_add_cli_test(prove-bad-scene ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/bad/unknown_joint.yaml" EXIT 2
   OUTPUT "robot.active_joints\\[1\\]")
+ompl_infeas_add_cli_test(prove-refused-no-file ARGS "prove|${scenes}/point2d_open_goal.yaml|--refused" EXIT 2
+  OUTPUT "--refused expects a file name")
 ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goal.yaml|--time|soon" EXIT 2
   OUTPUT "--time expects a positive number")
 ompl_infeas_add_cli_test(verify-bad-file ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${scenes}/point2d_open_goal.yaml"

@@ -555,6 +555,36 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
     }
 }
 
+TEST_CASE("which certification left less to mend: complete before stopped, then counts, or shares when stopped",
+          "[proof][certified]")
+{
+    auto certification = [](std::size_t facets, std::size_t free, std::size_t uncertified, bool stopped) {
+        proof::FacetCertification c;
+        c.facets = facets;
+        c.freeFacets = free;
+        c.uncertified = uncertified;
+        c.certified = facets - free - uncertified;
+        c.stopped = stopped;
+        return c;
+    };
+    const proof::FacetCertification whole54 = certification(37'900'000, 46, 8, false);
+    const proof::FacetCertification whole100 = certification(47'000'000, 72, 28, false);
+    // Two stopped at 256 failures: the one that got further before the 256th failed less of its surface.
+    const proof::FacetCertification stoppedLate = certification(289'706'497, 97, 163, true);
+    const proof::FacetCertification stoppedEarly = certification(55'113'807, 121, 136, true);
+    CHECK(proof::fewerFailures(whole54, whole100));
+    CHECK_FALSE(proof::fewerFailures(whole100, whole54));
+    CHECK(proof::fewerFailures(whole100, stoppedLate));
+    CHECK_FALSE(proof::fewerFailures(stoppedLate, whole100));
+    CHECK(proof::fewerFailures(stoppedLate, stoppedEarly));
+    CHECK_FALSE(proof::fewerFailures(stoppedEarly, stoppedLate));
+    CHECK_FALSE(proof::fewerFailures(stoppedEarly, stoppedEarly));
+    // One stopped before any facet (by the termination condition) says nothing either way.
+    const proof::FacetCertification none = certification(0, 0, 0, true);
+    CHECK_FALSE(proof::fewerFailures(none, stoppedEarly));
+    CHECK_FALSE(proof::fewerFailures(stoppedEarly, none));
+}
+
 TEST_CASE("free configurations next to uncertified pieces: found where free space is a hair away, not elsewhere",
           "[planner][certified]")
 {

@@ -202,6 +202,12 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
         REQUIRE(outcomes.size() >= 2);
         CHECK(outcomes[outcomes.size() - 2].find("proof not certified") != std::string::npos);
         CHECK(p->patchCentres.rows() > 0);
+        // The refusal the patches mended is kept: its vertices hold, its facets do not all.
+        REQUIRE(run.refused);
+        const proof::ProofVerdict atVertices =
+            proof::verifyProof(*run.refused, [&checker](const double *q) { return !checker.collides(q); });
+        CHECK(atVertices.valid);
+        CHECK_FALSE(proof::certifyFacets(*run.refused, model).complete());
         const proof::ProofVerdict v = proof::verifyProof(*p, [&checker](const double *q) { return !checker.collides(q); },
                                                          model, {});
         CHECK(v.valid);

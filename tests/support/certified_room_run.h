@@ -22,6 +22,8 @@ namespace test_support
     {
         std::shared_ptr<const ompl_infeas::proof::InfeasibilityProof> proof;
         std::vector<std::string> outcomes;  // each cycle's, in order
+        /// getRefusedProof() after the run: set when certification refused a proof on the way.
+        std::shared_ptr<const ompl_infeas::proof::InfeasibilityProof> refused;
     };
 
     /// \brief Solves \e sceneFile (an infeasible scene) with OMPL's seed \e seed; requires a proof.
@@ -42,6 +44,13 @@ namespace test_support
         run.proof = planner->getProof();
         REQUIRE(run.proof);
         REQUIRE(!run.outcomes.empty());
+        // A refusal on the way leaves its proof, at level vertices, for `ompl_infeas certify`.
+        run.refused = planner->getRefusedProof();
+        for (const std::string &outcome : run.outcomes)
+            if (outcome.find("proof not certified") != std::string::npos)
+                REQUIRE(run.refused);
+        if (run.refused)
+            REQUIRE(run.refused->level == "vertices");
         return run;
     }
 }  // namespace test_support
