@@ -127,6 +127,7 @@ namespace ompl_infeas
         bool retracesLeft{false};    // another level may follow this one's refusal
         int patchRound{0};           // 0: no patches; else the round of proof/level_patches.h
         proof::PatchSites failures;  // certification's failures, and the traced function there
+        proof::FacetCertification certification;  // of the last refusal
     };
 
     InfeasibilityPRM::InfeasibilityPRM(const ob::SpaceInformationPtr &si)
@@ -578,7 +579,22 @@ namespace ompl_infeas
         // A proof refused by certification for chords through free space on one side is traced
         // again at a level shifted away from them, with the same training (planner/level_search.h).
         detail::LevelSearch levels;
-        std::optional<manifold::RbfFunction> last;  // the surface of the last refusal
+        // The refused surface that left the least to mend (proof::fewerFailures): where the
+        // patches start, and what each round must beat.
+        struct Refusal
+        {
+            manifold::RbfFunction surface;
+            double shift;  // the level it was traced at (patches keep it)
+            proof::PatchSites failures;
+            proof::FacetCertification certification;
+        };
+        std::optional<Refusal> best;
+        auto keepIfBest = [&best, &level](const manifold::RbfFunction &surface) {
+            if (best && !proof::fewerFailures(level.certification, best->certification))
+                return false;
+            best = Refusal{surface, level.shift, level.failures, level.certification};
+            return true;
+        };
         for (int retrace = 0;; ++retrace)
         {
             // The learned function itself at M = 0; a copy with its bias moved at a shifted level.
@@ -595,7 +611,7 @@ namespace ompl_infeas
             if (ptc())
                 return false;
             if (outcome == LevelOutcome::Refused)
-                last.emplace(surface);
+                keepIfBest(surface);
             const bool again = !level.retracesLeft                  ? false
                                : outcome == LevelOutcome::Refused   ? levels.refused(level.failures.values)
                                : outcome == LevelOutcome::FreePoints ? retrace > 0 && levels.tooFar()
@@ -604,26 +620,28 @@ namespace ompl_infeas
                 break;
             report();
         }
-        // Where no one level is certified, the last refused one (the level search ends short of
-        // it, or one step past it into free space) is patched at its failures
-        // (proof/level_patches.h), round after round from the latest refusal, while refusals come.
+        // Where no one level is certified, the refused one that left the least to mend is patched
+        // at its failures (proof/level_patches.h), round after round, each from the best so far,
+        // while each round leaves less than the one before (as `ompl_infeas certify` does). A
+        // round whose patches reach free space at its vertices, or leave more failures, ends
+        // them: the Schunk ball's did at once, the shelf's got fewer each round (RESULTS.md).
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
         level.retracesLeft = false;
         level.chooseLambda = false;  // the patched surface keeps the scale its patches were sized for
-        for (int round = 1; round <= patchRounds_ && last && !ptc(); ++round)
+        for (int round = 1; round <= patchRounds_ && best && !ptc(); ++round)
         {
-            manifold::RbfFunction patched = proof::addPatches(*last, level.failures, patching);
-            if (patched.patchCount() == last->patchCount())
+            const manifold::RbfFunction patched = proof::addPatches(best->surface, best->failures, patching);
+            if (patched.patchCount() == best->surface.patchCount())
                 break;
             report();
             level.patchRound = round;
+            level.shift = best->shift;
             const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
             if (outcome == LevelOutcome::Proof)
                 return true;
-            if (outcome != LevelOutcome::Refused)
+            if (outcome != LevelOutcome::Refused || !keepIfBest(patched))
                 break;
-            last.emplace(std::move(patched));
         }
         return false;
     }
@@ -989,6 +1007,7 @@ namespace ompl_infeas
             refusal_ = c;
         }
         level.failures = proof::patchSites(p, c);
+        level.certification = c;
         std::vector<std::vector<double>> colliding;
         std::vector<std::vector<double>> free =
             detail::freeNear(c.uncertifiedExamples, cycle.width,

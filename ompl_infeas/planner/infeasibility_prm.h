@@ -194,8 +194,9 @@ namespace ompl_infeas
         int getLevelRetraces() const;
         /// \brief proof_level certified: after the shifted levels, how many rounds of local
         /// patches one training's surface may get (proof/level_patches.h): narrow bumps at the
-        /// failures of the last refusal that move the surface there only, each round traced and
-        /// certified again (0: none). See docs/planner.md, "Local patches".
+        /// failures of the refusal that left the least to mend, which move the surface there
+        /// only, each round traced and certified again while it leaves fewer failures (0: none).
+        /// See docs/planner.md, "Local patches".
         void setPatchRounds(int rounds);
         int getPatchRounds() const;
         /// \brief The half-value width of a patch, in fine simplices (lambda): > 0.
