@@ -1,10 +1,13 @@
 // ompl_infeas certify: a saved proof brought to level certified where it can be, by tracing its
 // own function at shifted levels (docs/planner.md, "Shifted levels"), then with local patches at
-// the best level's failures (proof/level_patches.h), as the planner does after a refusal.
+// the refused levels' failures (proof/level_patches.h), as the planner does after a refusal.
+#include <algorithm>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "commands.h"
 #include "ompl_infeas/core/parse_number.h"
@@ -25,9 +28,10 @@ namespace ompl_infeas::cli
             "                              [--finer F]\n"
             "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
             "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
-            "function again at up to N shifted levels (default 3); then, from the level with the fewest failures,\n"
-            "up to R rounds of local patches at the failures (default 0), each W fine simplices wide (default 3),\n"
-            "changing the function by S times its value at each failure (default 1.5);\n"
+            "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
+            "fewest failures first), up to R rounds of local patches at the failures (default 0), while each round\n"
+            "leaves fewer, each W fine simplices wide (default 3), changing the function by S times its value at\n"
+            "each failure (default 1.5);\n"
             "writes the first proof certified to OUT\n"
             "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
@@ -109,14 +113,15 @@ namespace ompl_infeas::cli
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;
             options.examples = options.maxFailures;
-            // One level's proof and what certification said of it: the one with the fewest
-            // failures is where the patches start.
-            struct Examined
+            // A refused surface: its function, certification's failures (the function's value at
+            // each) and the certification. Patches start from these.
+            struct Refusal
             {
-                proof::InfeasibilityProof proof;
+                std::string what;
+                manifold::RbfFunction function;
+                proof::PatchSites sites;
                 proof::FacetCertification certification;
             };
-            std::optional<Examined> best;
             // The vertices first (and closure, parity, the start and goal): a level that meets
             // free space went too far, and an invalid proof is not certified at any level.
             // Returns the certification when the vertices hold.
@@ -135,8 +140,6 @@ namespace ompl_infeas::cli
                 proof::FacetCertification c = proof::certifyFacets(p, model, options);
                 std::printf("; %s\n", proof::describe(c).c_str());
                 std::fflush(stdout);
-                if (!c.complete() && (!best || proof::fewerFailures(c, best->certification)))
-                    best = Examined{p, c};
                 return c;
             };
             auto save = [&](proof::InfeasibilityProof p) {
@@ -147,6 +150,7 @@ namespace ompl_infeas::cli
             };
             char what[64];
             detail::LevelSearch search;
+            std::vector<Refusal> refused;
             proof::InfeasibilityProof p = original;
             for (int level = 0;; ++level)
             {
@@ -157,6 +161,8 @@ namespace ompl_infeas::cli
                     return save(p);
                 if (!c && level == 0)
                     return 1;
+                if (c)
+                    refused.push_back(Refusal{what, p.function(), proof::patchSites(p, *c), *c});
                 const bool another = c ? search.refused(proof::failureValues(p, *c)) : freeVertices && search.tooFar();
                 if (!another || level >= levels)
                     break;
@@ -168,24 +174,34 @@ namespace ompl_infeas::cli
             // A patch mends only the failures it is placed at: each round wants all of them.
             options.maxFailures = 2000;
             options.examples = options.maxFailures;
-            for (int round = 1; round <= patchRounds && best; ++round)
+            // Each refused level in turn, the one that left the least to mend first: a patch wants
+            // room beyond its failures, and the level with the fewest failures can be the one
+            // closest to the free space on the other side (the Schunk ball's, RESULTS.md).
+            std::stable_sort(refused.begin(), refused.end(), [](const Refusal &a, const Refusal &b) {
+                return proof::fewerFailures(a.certification, b.certification);
+            });
+            for (std::size_t start = 0; patchRounds > 0 && start < refused.size(); ++start)
             {
-                const manifold::RbfFunction from = best->proof.function();
-                const manifold::RbfFunction patched =
-                    proof::addPatches(from, proof::patchSites(best->proof, best->certification), patching);
-                if (patched.patchCount() == from.patchCount())
-                    break;
-                p = proof::traceFunction(best->proof, patched);
-                std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
-                bool freeVertices = false;
-                const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
-                if (c && c->complete())
-                    return save(p);
-                // Patches that moved the surface into free space went too far there: the rounds
-                // stop, rather than guess which way those vertices should go. So does a round no
-                // better than the best so far (examine kept the old best, with fewer patches).
-                if (!c || best->proof.patchCentres.rows() != p.patchCentres.rows())
-                    break;
+                Refusal best = refused[start];
+                std::printf("patching from %s\n", best.what.c_str());
+                for (int round = 1; round <= patchRounds; ++round)
+                {
+                    const manifold::RbfFunction patched = proof::addPatches(best.function, best.sites, patching);
+                    if (patched.patchCount() == best.function.patchCount())
+                        break;
+                    p = proof::traceFunction(original, patched);
+                    std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
+                    bool freeVertices = false;
+                    const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
+                    if (c && c->complete())
+                        return save(p);
+                    // Patches that moved the surface into free space went too far there: the
+                    // rounds from this level stop, rather than guess which way those vertices
+                    // should go. So do they at a round that leaves no fewer failures.
+                    if (!c || !proof::fewerFailures(*c, best.certification))
+                        break;
+                    best = Refusal{what, patched, proof::patchSites(p, *c), *c};
+                }
             }
             std::printf("not certified\n");
             return 1;

@@ -61,7 +61,7 @@ ompl_infeas_add_cli_test(certify-open-twin
 # patches"); the result is a version 3 file that verifies, and on the open twin it is invalid.
 ompl_infeas_add_cli_test(certify-patched
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/patched.proof|--levels|0|--patches|3"
-  EXIT 0 OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 116 of 116 facets certified.*certified: written to")
+  EXIT 0 OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 116 of 116 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(verify-patched ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/patched.proof"
   EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
 ompl_infeas_add_cli_test(verify-patched-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/patched.proof"
