@@ -163,7 +163,8 @@ namespace ompl_infeas::cli
                     return 1;
                 if (c)
                     refused.push_back(Refusal{what, p.function(), proof::patchSites(p, *c), *c});
-                const bool another = c ? search.refused(proof::failureValues(p, *c)) : freeVertices && search.tooFar();
+                // The level search decides on the function's values at the failures just kept.
+                const bool another = c ? search.refused(refused.back().sites.values) : freeVertices && search.tooFar();
                 if (!another || level >= levels)
                     break;
                 p = proof::traceShiftedLevel(original, search.shift());

@@ -928,6 +928,12 @@ namespace ompl_infeas
         }
         if (proofLevel_ == "certified" && !certify(*p, cycle, level, ptc))
         {
+            // Kept by pointer: a 6-D proof is hundreds of megabytes.
+            if (!refusedProof_ || proof::fewerFailures(level.certification, refusal_))
+            {
+                refusedProof_ = p;
+                refusal_ = level.certification;
+            }
             outcome_ = where + outcome_;
             return LevelOutcome::Refused;
         }
@@ -1001,11 +1007,6 @@ namespace ompl_infeas
             return true;
         }
         outcome_ = "proof not certified: " + proof::describe(c);
-        if (!refusedProof_ || proof::fewerFailures(c, refusal_))
-        {
-            refusedProof_ = std::make_shared<const proof::InfeasibilityProof>(p);
-            refusal_ = c;
-        }
         level.failures = proof::patchSites(p, c);
         level.certification = c;
         std::vector<std::vector<double>> colliding;
