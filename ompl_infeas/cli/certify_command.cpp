@@ -14,6 +14,7 @@
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/proof/patch_rounds.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/proof/proof_input.h"
@@ -118,9 +119,7 @@ namespace ompl_infeas::cli
             struct Refusal
             {
                 std::string what;
-                manifold::RbfFunction function;
-                proof::PatchSites sites;
-                proof::FacetCertification certification;
+                proof::PatchStart start;
             };
             // The vertices first (and closure, parity, the start and goal): a level that meets
             // free space went too far, and an invalid proof is not certified at any level.
@@ -162,9 +161,10 @@ namespace ompl_infeas::cli
                 if (!c && level == 0)
                     return 1;
                 if (c)
-                    refused.push_back(Refusal{what, p.function(), proof::patchSites(p, *c), *c});
+                    refused.push_back(Refusal{what, {p.function(), proof::patchSites(p, *c), *c}});
                 // The level search decides on the function's values at the failures just kept.
-                const bool another = c ? search.refused(refused.back().sites.values) : freeVertices && search.tooFar();
+                const bool another =
+                    c ? search.refused(refused.back().start.sites.values) : freeVertices && search.tooFar();
                 if (!another || level >= levels)
                     break;
                 p = proof::traceShiftedLevel(original, search.shift());
@@ -179,30 +179,28 @@ namespace ompl_infeas::cli
             // room beyond its failures, and the level with the fewest failures can be the one
             // closest to the free space on the other side (the Schunk ball's, RESULTS.md).
             std::stable_sort(refused.begin(), refused.end(), [](const Refusal &a, const Refusal &b) {
-                return proof::fewerFailures(a.certification, b.certification);
+                return proof::fewerFailures(a.start.certification, b.start.certification);
             });
+            // Patches that move the surface into free space went too far there: the rounds from
+            // that level stop (proof/patch_rounds.h), rather than guess which way those vertices
+            // should go.
+            const auto traceRound = [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
+                p = proof::traceFunction(original, patched);
+                std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
+                bool freeVertices = false;
+                std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
+                if (!c)
+                    return {};
+                if (c->complete())
+                    return {true, std::nullopt};
+                proof::PatchSites sites = proof::patchSites(p, *c);
+                return {false, proof::PatchStart{patched, std::move(sites), std::move(*c)}};
+            };
             for (std::size_t start = 0; patchRounds > 0 && start < refused.size(); ++start)
             {
-                Refusal best = refused[start];
-                std::printf("patching from %s\n", best.what.c_str());
-                for (int round = 1; round <= patchRounds; ++round)
-                {
-                    const manifold::RbfFunction patched = proof::addPatches(best.function, best.sites, patching);
-                    if (patched.patchCount() == best.function.patchCount())
-                        break;
-                    p = proof::traceFunction(original, patched);
-                    std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
-                    bool freeVertices = false;
-                    const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
-                    if (c && c->complete())
-                        return save(p);
-                    // Patches that moved the surface into free space went too far there: the
-                    // rounds from this level stop, rather than guess which way those vertices
-                    // should go. So do they at a round that leaves no fewer failures.
-                    if (!c || !proof::fewerFailures(*c, best.certification))
-                        break;
-                    best = Refusal{what, patched, proof::patchSites(p, *c), *c};
-                }
+                std::printf("patching from %s\n", refused[start].what.c_str());
+                if (proof::runPatchRounds(refused[start].start, patchRounds, patching, traceRound))
+                    return save(p);
             }
             std::printf("not certified\n");
             return 1;

@@ -34,6 +34,7 @@
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/proof/patch_rounds.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/scene/ompl_setup.h"
 #include "ompl_infeas/tracing/batch_triangulation.h"
@@ -583,17 +584,13 @@ namespace ompl_infeas
         // patches start, and what each round must beat.
         struct Refusal
         {
-            manifold::RbfFunction surface;
+            proof::PatchStart start;
             double shift;  // the level it was traced at (patches keep it)
-            proof::PatchSites failures;
-            proof::FacetCertification certification;
         };
         std::optional<Refusal> best;
         auto keepIfBest = [&best, &level](const manifold::RbfFunction &surface) {
-            if (best && !proof::fewerFailures(level.certification, best->certification))
-                return false;
-            best = Refusal{surface, level.shift, level.failures, level.certification};
-            return true;
+            if (!best || proof::fewerFailures(level.certification, best->start.certification))
+                best = Refusal{{surface, level.failures, level.certification}, level.shift};
         };
         for (int retrace = 0;; ++retrace)
         {
@@ -621,29 +618,28 @@ namespace ompl_infeas
             report();
         }
         // Where no one level is certified, the refused one that left the least to mend is patched
-        // at its failures (proof/level_patches.h), round after round, each from the best so far,
-        // while each round leaves less than the one before (as `ompl_infeas certify` does). A
-        // round whose patches reach free space at its vertices, or leave more failures, ends
-        // them: the Schunk ball's did at once, the shelf's got fewer each round (RESULTS.md).
+        // at its failures, round after round, as `ompl_infeas certify` does (proof/patch_rounds.h).
+        if (!best || patchRounds_ == 0 || ptc())
+            return false;
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
         level.retracesLeft = false;
         level.chooseLambda = false;  // the patched surface keeps the scale its patches were sized for
-        for (int round = 1; round <= patchRounds_ && best && !ptc(); ++round)
-        {
-            const manifold::RbfFunction patched = proof::addPatches(best->surface, best->failures, patching);
-            if (patched.patchCount() == best->surface.patchCount())
-                break;
-            report();
-            level.patchRound = round;
-            level.shift = best->shift;
-            const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
-            if (outcome == LevelOutcome::Proof)
-                return true;
-            if (outcome != LevelOutcome::Refused || !keepIfBest(patched))
-                break;
-        }
-        return false;
+        level.shift = best->shift;
+        return proof::runPatchRounds(
+            std::move(best->start), patchRounds_, patching,
+            [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
+                if (ptc())
+                    return {};
+                report();
+                level.patchRound = round;
+                const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
+                if (outcome == LevelOutcome::Proof)
+                    return {true, std::nullopt};
+                if (outcome != LevelOutcome::Refused)
+                    return {};
+                return {false, proof::PatchStart{patched, level.failures, level.certification}};
+            });
     }
 
     InfeasibilityPRM::LevelOutcome InfeasibilityPRM::traceLevel(const ob::PlannerTerminationCondition &ptc,

@@ -18,6 +18,7 @@
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
 #include "ompl_infeas/proof/level_retrace.h"
+#include "ompl_infeas/proof/patch_rounds.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
 #include "certified_room_run.h"
@@ -74,6 +75,69 @@ TEST_CASE("a patch changes the function at its site by step times the value ther
     flat.points = {Eigen::Vector2d(0.3, 0.3)};
     flat.values = {0.0};
     CHECK(proof::addPatches(f, flat, options).patchCount() == 0);
+}
+
+namespace
+{
+    // A refusal with `failed` failed facets of 1,000, all examined, and one failure site that
+    // gives addPatches a direction.
+    proof::PatchStart refusalWith(const manifold::RbfFunction &function, std::size_t failed, double site)
+    {
+        proof::PatchStart start{function, {}, {}};
+        start.sites.points = {Eigen::Vector2d(site, 0.5)};
+        start.sites.values = {0.01};
+        start.certification.facets = 1000;
+        start.certification.certified = 1000 - failed;
+        start.certification.freeFacets = failed;
+        return start;
+    }
+}  // namespace
+
+TEST_CASE("patch rounds go on from the best refusal while each leaves fewer failures, and stop otherwise",
+          "[proof][patches]")
+{
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    const proof::PatchStart from = refusalWith(plainBowl(), 50, 0.2);
+    std::vector<int> patchCounts;
+    // Each round is handed the best surface so far plus one patch: the rounds' counts say so.
+    const auto falling = [&](std::vector<std::size_t> failures, bool certifiedAtEnd) {
+        return [&patchCounts, failures, certifiedAtEnd](const manifold::RbfFunction &patched,
+                                                        int round) -> proof::PatchRoundResult {
+            patchCounts.push_back(patched.patchCount());
+            const auto k = static_cast<std::size_t>(round - 1);
+            if (k == failures.size())
+                return {certifiedAtEnd, std::nullopt};
+            return {false, refusalWith(patched, failures[k], 0.2 + 0.1 * round)};
+        };
+    };
+    SECTION("certified after two refusals that each left fewer")
+    {
+        CHECK(proof::runPatchRounds(from, 8, options, falling({20, 5}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2, 3});
+    }
+    SECTION("a round that leaves no fewer ends the rounds")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, falling({20, 20, 1}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2});
+    }
+    SECTION("a round that is not refused (free vertices, or stopped) ends the rounds")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, falling({}, false)));
+        CHECK(patchCounts == std::vector<int>{1});
+    }
+    SECTION("the round limit ends them")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 2, options, falling({40, 30, 20}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2});
+    }
+    SECTION("failures that give no direction add no patch, and no round is traced")
+    {
+        proof::PatchStart flat = from;
+        flat.sites.values = {0.0};
+        CHECK_FALSE(proof::runPatchRounds(flat, 8, options, falling({}, true)));
+        CHECK(patchCounts.empty());
+    }
 }
 
 TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",

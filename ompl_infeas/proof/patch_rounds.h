@@ -1,0 +1,66 @@
+#ifndef OMPL_INFEAS_PROOF_PATCH_ROUNDS_H
+#define OMPL_INFEAS_PROOF_PATCH_ROUNDS_H
+
+/// \file
+/// \brief The rule by which rounds of local patches go on, shared by the planner and
+/// `ompl_infeas certify`: each round patches the refused surface that left the least to mend so
+/// far, and the rounds end at the first one that is certified, that is not refused (its vertices
+/// met free space, or the caller stopped), or that leaves no fewer failures than the best before.
+///
+/// Why one rule: the Schunk shelf's failures fell round after round from the best surface, and
+/// the ball's patches from its level with the fewest failures made things worse at once
+/// (benchmarks/RESULTS.md). The planner and the command used to hold two copies of this loop.
+
+#include <optional>
+#include <utility>
+
+#include "ompl_infeas/manifold/implicit_function.h"
+#include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_patches.h"
+
+namespace ompl_infeas::proof
+{
+    /// \brief A refused surface to patch from: its function, certification's failures on it
+    /// (patchSites) and that certification, which the next round must beat (fewerFailures).
+    struct PatchStart
+    {
+        manifold::RbfFunction function;
+        PatchSites sites;
+        FacetCertification certification;
+    };
+
+    /// \brief What tracing and certifying one patched function gave.
+    struct PatchRoundResult
+    {
+        /// The patched surface is certified: the rounds end in success.
+        bool certified{false};
+        /// Certification refused it: its failures, from which the next round may go on. Empty and
+        /// not certified: the rounds end (free vertices, another outcome, or the caller stopped).
+        std::optional<PatchStart> refused;
+    };
+
+    /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
+    /// best surface's failures (addPatches with \e options) and calls
+    /// traceRound(const manifold::RbfFunction &patched, int round) -> PatchRoundResult.
+    /// Returns true when a round is certified; false when the rounds end otherwise, including a
+    /// round whose failures give no patch to add.
+    template <class TraceRound>
+    bool runPatchRounds(PatchStart from, int rounds, const PatchOptions &options, TraceRound &&traceRound)
+    {
+        for (int round = 1; round <= rounds; ++round)
+        {
+            manifold::RbfFunction patched = addPatches(from.function, from.sites, options);
+            if (patched.patchCount() == from.function.patchCount())
+                return false;
+            PatchRoundResult result = traceRound(static_cast<const manifold::RbfFunction &>(patched), round);
+            if (result.certified)
+                return true;
+            if (!result.refused || !fewerFailures(result.refused->certification, from.certification))
+                return false;
+            from = std::move(*result.refused);
+        }
+        return false;
+    }
+}  // namespace ompl_infeas::proof
+
+#endif
