@@ -48,6 +48,7 @@ add_library(ompl_infeas
   proof/proof_file.cpp
   proof/facet_certification.cpp
   proof/level_patches.cpp
+  proof/patch_probe.cpp
   proof/level_retrace.cpp
   proof/proof_scene.cpp
   proof/proof_input.cpp

@@ -14,6 +14,7 @@
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/proof/patch_probe.h"
 #include "ompl_infeas/proof/patch_rounds.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -26,13 +27,14 @@ namespace ompl_infeas::cli
     {
         const char *const kCertifyUsage =
             "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
-            "                              [--finer F]\n"
+            "                              [--patch-target value|probe] [--finer F]\n"
             "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
             "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
             "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
             "fewest failures first), up to R rounds of local patches at the failures (default 0), while each round\n"
             "leaves fewer, each W fine simplices wide (default 3), changing the function by S times its value at\n"
-            "each failure (default 1.5);\n"
+            "each failure (default 1.5), or with --patch-target probe by what moves the surface to the middle of the\n"
+            "band of collision found along the gradient there;\n"
             "writes the first proof certified to OUT\n"
             "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
@@ -52,10 +54,11 @@ namespace ompl_infeas::cli
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
         double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
+        std::string patchTarget = "value";
         for (std::size_t a = 0; a < args.size(); ++a)
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
-                args[a] == "--patch-step" || args[a] == "--finer")
+                args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--finer")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -74,6 +77,13 @@ namespace ompl_infeas::cli
                     (!parseWhole(value, patchStep) || !(patchStep >= 0.1) || !(patchStep <= 10.0)))
                     return badInput("certify", "--patch-step must be a number 0.1-10, got '" + value + "'",
                                     kCertifyUsage);
+                if (option == "--patch-target")
+                {
+                    if (value != "value" && value != "probe")
+                        return badInput("certify", "--patch-target must be 'value' or 'probe', got '" + value + "'",
+                                        kCertifyUsage);
+                    patchTarget = value;
+                }
                 if (option == "--finer" && (!parseWhole(value, finer) || !(finer >= 1.0) || !(finer <= 4.0)))
                     return badInput("certify", "--finer must be a number 1-4, got '" + value + "'", kCertifyUsage);
             }
@@ -147,6 +157,22 @@ namespace ompl_infeas::cli
                 std::printf("certified: written to %s\n", files[2].c_str());
                 return 0;
             };
+            // The failures a patch round goes to, with the probed targets when asked for: a band
+            // a few fine simplices either side, probed at a quarter of one, each move at most a
+            // patch's width.
+            proof::ProbeOptions probing;
+            probing.reach = 8.0 * original.lambda;
+            probing.spacing = 0.25 * original.lambda;
+            probing.maxMove = patchWidth * original.lambda;
+            const auto sitesOf = [&](const proof::InfeasibilityProof &traced, const proof::FacetCertification &c) {
+                proof::PatchSites sites = proof::patchSites(traced, c);
+                if (patchTarget == "probe")
+                    proof::probePatchTargets(
+                        sites, traced.function(),
+                        [&](const Eigen::VectorXd &u) { return checker.collides(traced.toConfiguration(u.data()).data()); },
+                        probing);
+                return sites;
+            };
             char what[64];
             detail::LevelSearch search;
             std::vector<Refusal> refused;
@@ -161,7 +187,7 @@ namespace ompl_infeas::cli
                 if (!c && level == 0)
                     return 1;
                 if (c)
-                    refused.push_back(Refusal{what, {p.function(), proof::patchSites(p, *c), *c}});
+                    refused.push_back(Refusal{what, {p.function(), sitesOf(p, *c), *c}});
                 // The level search decides on the function's values at the failures just kept.
                 const bool another =
                     c ? search.refused(refused.back().start.sites.values) : freeVertices && search.tooFar();
@@ -193,7 +219,7 @@ namespace ompl_infeas::cli
                     return {};
                 if (c->complete())
                     return {true, std::nullopt};
-                proof::PatchSites sites = proof::patchSites(p, *c);
+                proof::PatchSites sites = sitesOf(p, *c);
                 return {false, proof::PatchStart{patched, std::move(sites), std::move(*c)}};
             };
             for (std::size_t start = 0; patchRounds > 0 && start < refused.size(); ++start)

@@ -34,6 +34,7 @@
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
+#include "ompl_infeas/proof/patch_probe.h"
 #include "ompl_infeas/proof/patch_rounds.h"
 #include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -174,6 +175,8 @@ namespace ompl_infeas
                           "0:1:64");
         declareParam<double>("patch_width", this, &InfeasibilityPRM::setPatchWidth, &InfeasibilityPRM::getPatchWidth,
                              "0.5:0.5:100.");
+        declareParam<std::string>("patch_target", this, &InfeasibilityPRM::setPatchTarget,
+                                  &InfeasibilityPRM::getPatchTarget, "value,probe");
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
@@ -1004,6 +1007,23 @@ namespace ompl_infeas
         }
         outcome_ = "proof not certified: " + proof::describe(c);
         level.failures = proof::patchSites(p, c);
+        if (patchTarget_ == "probe")
+        {
+            // A band a few fine simplices either side of each failure, probed at a quarter of one,
+            // each move at most a patch's width (as `ompl_infeas certify --patch-target probe`).
+            proof::ProbeOptions probing;
+            probing.reach = 8.0 * p.lambda;
+            probing.spacing = 0.25 * p.lambda;
+            probing.maxMove = patchWidth_ * p.lambda;
+            Eigen::VectorXd q;
+            proof::probePatchTargets(
+                level.failures, p.function(),
+                [&](const Eigen::VectorXd &u) {
+                    q = cycle.lower + u.cwiseProduct(cycle.width);
+                    return !validConfiguration(q.data());
+                },
+                probing);
+        }
         level.certification = c;
         std::vector<std::vector<double>> colliding;
         std::vector<std::vector<double>> free =
@@ -1228,6 +1248,18 @@ namespace ompl_infeas
     double InfeasibilityPRM::getPatchWidth() const
     {
         return patchWidth_;
+    }
+
+    void InfeasibilityPRM::setPatchTarget(const std::string &target)
+    {
+        if (target != "value" && target != "probe")
+            throw ompl::Exception(getName(), "patch_target must be 'value' or 'probe', got '" + target + "'");
+        patchTarget_ = target;
+    }
+
+    const std::string &InfeasibilityPRM::getPatchTarget() const
+    {
+        return patchTarget_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

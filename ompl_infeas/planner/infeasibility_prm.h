@@ -202,6 +202,12 @@ namespace ompl_infeas
         /// \brief The half-value width of a patch, in fine simplices (lambda): > 0.
         void setPatchWidth(double width);
         double getPatchWidth() const;
+        /// \brief How far each patch moves the surface: "value" (default: step times the traced
+        /// function's value at the failure, which mends chords) or "probe" (to the middle of the
+        /// band of collision the validity checker finds along the gradient there, for failures
+        /// in the function's own zero set; proof/patch_probe.h).
+        void setPatchTarget(const std::string &target);
+        const std::string &getPatchTarget() const;
         /// \brief Which colliding manifold points the next trainings keep (outer rows): "first"
         /// (default: the first 20,000, sampled configurations' included, and no later ones) or
         /// "recent" (a uniform sample of 5,000 of each trace's, the last four traces' worth, and
@@ -306,6 +312,7 @@ namespace ompl_infeas
         int levelRetraces_{3};
         int patchRounds_{0};
         double patchWidth_{3.0};
+        std::string patchTarget_{"value"};
         std::string proofLevel_{"vertices"};
         bool svmWarmStart_{true};
         int threads_{0};

@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include <Eigen/Cholesky>
 
@@ -23,14 +25,20 @@ namespace ompl_infeas::proof
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options)
     {
+        const bool probed = !sites.changes.empty();
+        if (probed && sites.changes.size() != sites.points.size())
+            throw std::invalid_argument("addPatches: sites.changes has " + std::to_string(sites.changes.size()) +
+                                        " entries for " + std::to_string(sites.points.size()) + " sites");
+        std::vector<double> wanted(sites.points.size());
+        for (std::size_t s = 0; s < wanted.size(); ++s)
+            wanted[s] = probed ? sites.changes[s] : options.step * sites.values[s];
         std::vector<std::size_t> order;
-        for (std::size_t s = 0; s < sites.values.size(); ++s)
-            if (sites.values[s] != 0.0 && std::isfinite(sites.values[s]))
+        for (std::size_t s = 0; s < wanted.size(); ++s)
+            if (wanted[s] != 0.0 && std::isfinite(wanted[s]))
                 order.push_back(s);
         // The deepest failures first: each places a patch unless one lies within the spacing.
-        std::stable_sort(order.begin(), order.end(), [&sites](std::size_t a, std::size_t b) {
-            return std::abs(sites.values[a]) > std::abs(sites.values[b]);
-        });
+        std::stable_sort(order.begin(), order.end(),
+                         [&wanted](std::size_t a, std::size_t b) { return std::abs(wanted[a]) > std::abs(wanted[b]); });
         const double apart = options.spacing * options.halfWidth;
         std::vector<std::size_t> centres;
         for (const std::size_t s : order)
@@ -51,7 +59,7 @@ namespace ompl_infeas::proof
         for (Eigen::Index i = 0; i < m; ++i)
         {
             at.row(i) = sites.points[centres[static_cast<std::size_t>(i)]].transpose();
-            change(i) = options.step * sites.values[centres[static_cast<std::size_t>(i)]];
+            change(i) = wanted[centres[static_cast<std::size_t>(i)]];
         }
         for (Eigen::Index i = 0; i < m; ++i)
             for (Eigen::Index j = 0; j < m; ++j)

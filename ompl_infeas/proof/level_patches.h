@@ -43,14 +43,17 @@ namespace ompl_infeas::proof
     {
         std::vector<Eigen::VectorXd> points;
         std::vector<double> values;
+        /// Empty: each patch changes the function at its site by step times its value there.
+        /// Otherwise the change each site asks for, whatever the step (proof/patch_probe.h).
+        std::vector<double> changes;
     };
 
     /// \brief The failures of \e certification (free facet points, then centres of pieces
     /// without a witness) in \e proof's unit coordinates, with the proof's function there.
     PatchSites patchSites(const InfeasibilityProof &proof, const FacetCertification &certification);
 
-    /// \brief \e function plus one round of patches at \e sites (sites whose value is exactly 0
-    /// give no direction and are skipped). Centres are the deepest sites at least
+    /// \brief \e function plus one round of patches at \e sites (sites whose change, step
+    /// times the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are the deepest sites at least
     /// spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
     /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,

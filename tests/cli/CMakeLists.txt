@@ -70,6 +70,19 @@ set_tests_properties("cli: verify-patched" "cli: verify-patched-open-twin" PROPE
 ompl_infeas_add_cli_test(certify-bad-patches
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-width|0"
   EXIT 2 OUTPUT "--patch-width must be a number 0.5-100, got '0'")
+# The probed target (proof/patch_probe.h) mends the same chord from the room's walls, not from
+# the function's value there.
+ompl_infeas_add_cli_test(certify-probed
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/probed.proof|--levels|0|--patches|3|--patch-target|probe"
+  EXIT 0 OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 122 of 122 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(verify-probed ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/probed.proof"
+  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
+ompl_infeas_add_cli_test(verify-probed-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/probed.proof"
+  EXIT 1 OUTPUT "verdict: INVALID")
+set_tests_properties("cli: verify-probed" "cli: verify-probed-open-twin" PROPERTIES DEPENDS "cli: certify-probed")
+ompl_infeas_add_cli_test(certify-bad-patch-target
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-target|far"
+  EXIT 2 OUTPUT "--patch-target must be 'value' or 'probe', got 'far'")
 # On a lattice three times finer the chord is shallow enough to stay in the wall: the proof's own
 # function, at level 0, is certified there (docs/planner.md, "Finer lattices").
 ompl_infeas_add_cli_test(certify-finer
@@ -169,3 +182,31 @@ add_test(NAME "cli: soak: held-joint twins are never proven infeasible"
     exit $bad"
   WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
 set_tests_properties("cli: soak: held-joint twins are never proven infeasible" PROPERTIES LABELS soak TIMEOUT 1800)
+
+# Soak: the hand-in-cup scenes at level certified, with the settings that certified them
+# (benchmarks/RESULTS.md, "The hand-in-cup scenes certified"). Each scene must be certified by one
+# of seeds 1-3; every proof written must be VALID at level certified under `verify` and refused
+# on the open twin.
+add_test(NAME "cli: soak: the hand-in-cup scenes are proven at level certified; their twins refuse the proofs"
+  COMMAND bash -c "set -u; bad=0
+    for scene in ur5_5dof_cup ur5_6dof_cup; do
+      proven=0
+      for seed in 1 2 3; do
+        rm -f cup.proof
+        $<TARGET_FILE:ompl_infeas_cli> prove ${scenes}/$scene.yaml --seed $seed --time 900 --set inner_samples=500 --set threads=1 --set free_point_samples=20 --set proof_level=certified --set patch_rounds=16 --set patch_width=2 --proof cup.proof > out.txt 2>&1; rc=$?
+        echo \"$scene seed $seed: exit $rc: $(tail -n 2 out.txt | head -n 1)\"
+        [ $rc -eq 10 ] || continue
+        $<TARGET_FILE:ompl_infeas_cli> verify ${scenes}/$scene.yaml cup.proof > verify.txt 2>&1 || bad=1
+        grep -q 'verdict: VALID (level certified)' verify.txt || { echo \"$scene seed $seed: $(tail -n 1 verify.txt)\"; bad=1; }
+        $<TARGET_FILE:ompl_infeas_cli> verify ${scenes}/$scene'_open'.yaml cup.proof > twin.txt 2>&1
+        [ $? -eq 1 ] || { echo \"$scene seed $seed: the open twin did not refuse the proof\"; bad=1; }
+        proven=1
+        break
+      done
+      [ $proven -eq 1 ] || { echo \"$scene: no seed of 1-3 certified\"; bad=1; }
+    done
+    rm -f cup.proof
+    exit $bad"
+  WORKING_DIRECTORY "${CMAKE_CURRENT_BINARY_DIR}")
+set_tests_properties("cli: soak: the hand-in-cup scenes are proven at level certified; their twins refuse the proofs"
+  PROPERTIES LABELS soak TIMEOUT 6000)

@@ -5,10 +5,12 @@
 #include <fstream>
 #include <iterator>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 #include <ompl/util/Console.h>
 #include <ompl/util/Exception.h>
@@ -18,6 +20,7 @@
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
 #include "ompl_infeas/proof/level_retrace.h"
+#include "ompl_infeas/proof/patch_probe.h"
 #include "ompl_infeas/proof/patch_rounds.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/scene/scene_checker.h"
@@ -140,6 +143,64 @@ TEST_CASE("patch rounds go on from the best refusal while each leaves fewer fail
     }
 }
 
+TEST_CASE("a probed patch moves the surface toward the band of collision along the gradient, not by the value",
+          "[proof][patches]")
+{
+    // A circle of radius r about (0.5, 0.5): M = exp(-20 |q - c|^2) - 0.5, inner (M > 0) inside.
+    Eigen::MatrixXd x(1, 2);
+    x << 0.5, 0.5;
+    const manifold::RbfFunction f(x, Eigen::VectorXd::Constant(1, 1.0), 20.0, -0.5);
+    const double r = std::sqrt(std::log(2.0) / 20.0);
+    // Collision: the strip 0.72 <= q0 <= 0.76, outside the circle on its right; free elsewhere.
+    const double bandLow = 0.72, bandHigh = 0.76;
+    const proof::UnitCollision collides = [&](const Eigen::VectorXd &q) { return q(0) >= bandLow && q(0) <= bandHigh; };
+    proof::PatchSites sites;
+    // On the surface: the right-hand point, 0.034 short of the band, whose value (about 0) says
+    // nothing; and the top one, whose line (vertical) meets no collision.
+    sites.points = {Eigen::Vector2d(0.5 + r, 0.5), Eigen::Vector2d(0.5, 0.5 + r)};
+    sites.values = {f.value(sites.points[0]), f.value(sites.points[1])};
+    REQUIRE(std::abs(sites.values[0]) < 1e-12);
+    proof::ProbeOptions probing;
+    probing.reach = 0.1;
+    probing.spacing = 0.0025;
+    probing.maxMove = 0.1;
+    proof::probePatchTargets(sites, f, collides, probing);
+    REQUIRE(sites.changes.size() == 2);
+    // The band's middle is 0.054 outward: to first order the value there must rise by the
+    // slope (2 gamma r exp(-gamma r^2) = 20 r) times that, within half a probe step.
+    const double slope = 20.0 * r;
+    const double middle = 0.5 * (bandLow + bandHigh) - (0.5 + r);
+    CHECK(std::abs(sites.changes[0] - slope * middle) <= slope * probing.spacing);
+    CHECK(sites.changes[1] == 0.0);
+    // A patch as wide as the move puts the new zero on the line inside the band.
+    proof::PatchOptions options;
+    options.halfWidth = 0.06;
+    const manifold::RbfFunction patched = proof::addPatches(f, sites, options);
+    REQUIRE(patched.patchCount() == 1);
+    CHECK(patched.value(Eigen::Vector2d(bandLow, 0.5)) > 0.0);
+    CHECK(patched.value(Eigen::Vector2d(bandHigh, 0.5)) < 0.0);
+    // The value-sized patch (step times about 0) leaves the surface where it was.
+    proof::PatchSites byValue = sites;
+    byValue.changes.clear();
+    CHECK(proof::addPatches(f, byValue, options).value(Eigen::Vector2d(bandLow, 0.5)) < 0.0);
+    // A site inside the band probes its own run: its middle is 0.74 - 0.73 = 0.01 outward.
+    proof::PatchSites inside;
+    inside.points = {Eigen::Vector2d(0.73, 0.5)};
+    inside.values = {f.value(inside.points[0])};
+    proof::probePatchTargets(inside, f, collides, probing);
+    const double slopeThere = 40.0 * 0.23 * std::exp(-20.0 * 0.23 * 0.23);
+    CHECK(std::abs(inside.changes[0] - (-inside.values[0] + slopeThere * 0.01)) <= slopeThere * probing.spacing);
+    // A move beyond maxMove is cut to it.
+    proof::PatchSites capped = sites;
+    probing.maxMove = 0.02;
+    proof::probePatchTargets(capped, f, collides, probing);
+    CHECK(std::abs(capped.changes[0] - slope * 0.02) < 1e-9);
+    // A mismatched changes vector is refused.
+    proof::PatchSites bad = sites;
+    bad.changes.pop_back();
+    CHECK_THROWS_AS(proof::addPatches(f, bad, options), std::invalid_argument);
+}
+
 TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",
           "[proof][patches]")
 {
@@ -249,11 +310,15 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
     const scene::SceneChecker checker(s);
     const proof::CertificationModel model = proof::certificationModel(*s);
+    // Both targets: step times the value (the default), and the band probed in the room's walls.
+    const std::string target = GENERATE(as<std::string>{}, "value", "probe");
+    INFO("patch_target " << target);
     int patchedProofs = 0;
     for (int seed = 1; seed <= 6 && patchedProofs == 0; ++seed)
     {
-        const test_support::CertifiedRoomRun run = test_support::certifiedRun(
-            kScenes + "/point2d_enclosed_goal.yaml", seed, {{"level_retraces", "0"}, {"patch_rounds", "3"}});
+        const test_support::CertifiedRoomRun run =
+            test_support::certifiedRun(kScenes + "/point2d_enclosed_goal.yaml", seed,
+                                       {{"level_retraces", "0"}, {"patch_rounds", "3"}, {"patch_target", target}});
         const auto &p = run.proof;
         const std::vector<std::string> &outcomes = run.outcomes;
         if (outcomes.back().rfind("patch round ", 0) != 0)
@@ -285,7 +350,7 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     CHECK(patchedProofs == 1);
 }
 
-TEST_CASE("patch_rounds and patch_width are settable by name and refuse bad values", "[planner][patches]")
+TEST_CASE("patch_rounds, patch_width and patch_target are settable by name and refuse bad values", "[planner][patches]")
 {
     auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
     auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
@@ -296,4 +361,9 @@ TEST_CASE("patch_rounds and patch_width are settable by name and refuse bad valu
     CHECK_THROWS_AS(planner->setPatchRounds(-1), ompl::Exception);
     CHECK_THROWS_AS(planner->setPatchWidth(0.0), ompl::Exception);
     CHECK_THROWS_AS(planner->setPatchWidth(std::nan("")), ompl::Exception);
+    CHECK(planner->getPatchTarget() == "value");
+    CHECK(planner->params().setParam("patch_target", "probe"));
+    CHECK(planner->getPatchTarget() == "probe");
+    CHECK_THROWS_AS(planner->setPatchTarget("gradient"), ompl::Exception);
+    CHECK(planner->getPatchTarget() == "probe");
 }

@@ -1,8 +1,9 @@
 // Soak against false proofs (ctest label "soak", outside the default run): the hardening
 // issue's 1,000 runs or more on feasible problems, never INFEASIBLE (50 runs of each of the 13
-// feasible twins, 21 minute-long runs of the held-object twins, 400 random narrow passages from
-// 2-D to 6-D with plain OMPL checkers), and 200 or more on infeasible ones, every proof verified
-// (the point robot's room at both levels, and random 2-D shells with plain OMPL checkers).
+// feasible twins, 21 minute-long runs of the held-object twins, 9 of the cup and shelf twins,
+// 400 random narrow passages from 2-D to 6-D with plain OMPL checkers), and 200 or more on
+// infeasible ones, every proof verified (the point robot's room at both levels, and random 2-D
+// shells with plain OMPL checkers).
 // Each test case is its own ctest test, so `ctest -L soak -j2` spreads them.
 #include <algorithm>
 #include <cmath>
@@ -163,6 +164,21 @@ TEST_CASE("soak: minute-long runs of the held-object scenes' twins with the benc
           "[soak]")
 {
     soakTwins(heldTwins, 3, 60.0, {{"inner_samples", "500"}}, "held-object twins, 60 s runs");
+}
+
+// The settings that certified the hand-in-cup scenes and the Schunk shelf (benchmarks/RESULTS.md,
+// "The hand-in-cup scenes certified"): samples around every free point, patches two simplices
+// wide. Their twins must never be proven with them.
+TEST_CASE("soak: minute-long runs of the cup and shelf twins with the settings that certified them, never INFEASIBLE",
+          "[soak]")
+{
+    soakTwins({"ur5_5dof_cup_open.yaml", "ur5_6dof_cup_open.yaml", "lwa4d_6dof_shelf_open.yaml"}, 3, 60.0,
+              {{"inner_samples", "500"},
+               {"free_point_samples", "20"},
+               {"proof_level", "certified"},
+               {"patch_rounds", "16"},
+               {"patch_width", "2"}},
+              "cup and shelf twins, 60 s runs, certified settings");
 }
 
 TEST_CASE("soak: 200 random narrow passages in 2-D to 4-D, never INFEASIBLE", "[soak]")
