@@ -583,18 +583,13 @@ namespace ompl_infeas
         // A proof refused by certification for chords through free space on one side is traced
         // again at a level shifted away from them, with the same training (planner/level_search.h).
         detail::LevelSearch levels;
-        // The refused surface that left the least to mend (proof::fewerFailures): where the
-        // patches start, and what each round must beat.
+        // The refused surfaces of this training, where patches may start.
         struct Refusal
         {
             proof::PatchStart start;
             double shift;  // the level it was traced at (patches keep it)
         };
-        std::optional<Refusal> best;
-        auto keepIfBest = [&best, &level](const manifold::RbfFunction &surface) {
-            if (!best || proof::fewerFailures(level.certification, best->start.certification))
-                best = Refusal{{surface, level.failures, level.certification}, level.shift};
-        };
+        std::vector<Refusal> refusals;
         for (int retrace = 0;; ++retrace)
         {
             // The learned function itself at M = 0; a copy with its bias moved at a shifted level.
@@ -611,7 +606,7 @@ namespace ompl_infeas
             if (ptc())
                 return false;
             if (outcome == LevelOutcome::Refused)
-                keepIfBest(surface);
+                refusals.push_back(Refusal{{surface, level.failures, level.certification}, level.shift});
             const bool again = !level.retracesLeft                  ? false
                                : outcome == LevelOutcome::Refused   ? levels.refused(level.failures.values)
                                : outcome == LevelOutcome::FreePoints ? retrace > 0 && levels.tooFar()
@@ -620,29 +615,40 @@ namespace ompl_infeas
                 break;
             report();
         }
-        // Where no one level is certified, the refused one that left the least to mend is patched
-        // at its failures, round after round, as `ompl_infeas certify` does (proof/patch_rounds.h).
-        if (!best || patchRounds_ == 0 || ptc())
+        // Where no one level is certified, each refused level in turn, the one that left the least
+        // to mend first, is patched at its failures round after round, as `ompl_infeas certify`
+        // does (proof/patch_rounds.h): the level with the fewest failures can be the one with
+        // the least room beyond them (the Schunk ball's and the 5-D cup's, RESULTS.md).
+        if (refusals.empty() || patchRounds_ == 0 || ptc())
             return false;
+        std::stable_sort(refusals.begin(), refusals.end(), [](const Refusal &a, const Refusal &b) {
+            return proof::fewerFailures(a.start.certification, b.start.certification);
+        });
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
         level.retracesLeft = false;
         level.chooseLambda = false;  // the patched surface keeps the scale its patches were sized for
-        level.shift = best->shift;
-        return proof::runPatchRounds(
-            std::move(best->start), patchRounds_, patching,
-            [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
-                if (ptc())
-                    return {};
-                report();
-                level.patchRound = round;
-                const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
-                if (outcome == LevelOutcome::Proof)
-                    return {true, std::nullopt};
-                if (outcome != LevelOutcome::Refused)
-                    return {};
-                return {false, proof::PatchStart{patched, level.failures, level.certification}};
-            });
+        const auto traceRound = [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
+            if (ptc())
+                return {};
+            report();
+            level.patchRound = round;
+            const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
+            if (outcome == LevelOutcome::Proof)
+                return {true, std::nullopt};
+            if (outcome != LevelOutcome::Refused)
+                return {};
+            return {false, proof::PatchStart{patched, level.failures, level.certification}};
+        };
+        for (Refusal &refusal : refusals)
+        {
+            level.shift = refusal.shift;
+            if (proof::runPatchRounds(std::move(refusal.start), patchRounds_, patching, traceRound))
+                return true;
+            if (ptc())
+                return false;
+        }
+        return false;
     }
 
     InfeasibilityPRM::LevelOutcome InfeasibilityPRM::traceLevel(const ob::PlannerTerminationCondition &ptc,

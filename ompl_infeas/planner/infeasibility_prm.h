@@ -194,8 +194,9 @@ namespace ompl_infeas
         int getLevelRetraces() const;
         /// \brief proof_level certified: after the shifted levels, how many rounds of local
         /// patches one training's surface may get (proof/level_patches.h): narrow bumps at the
-        /// failures of the refusal that left the least to mend, which move the surface there
-        /// only, each round traced and certified again while it leaves fewer failures (0: none).
+        /// failures of a refused level, which move the surface there only, each round traced and
+        /// certified again while it leaves fewer failures; from each refused level in turn, the
+        /// one that left the least to mend first (0: none).
         /// See docs/planner.md, "Local patches".
         void setPatchRounds(int rounds);
         int getPatchRounds() const;
