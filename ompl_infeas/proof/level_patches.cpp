@@ -26,9 +26,11 @@ namespace ompl_infeas::proof
                                      const PatchOptions &options)
     {
         const bool probed = !sites.changes.empty();
-        if (probed && sites.changes.size() != sites.points.size())
-            throw std::invalid_argument("addPatches: sites.changes has " + std::to_string(sites.changes.size()) +
-                                        " entries for " + std::to_string(sites.points.size()) + " sites");
+        const std::vector<double> &given = probed ? sites.changes : sites.values;
+        if (given.size() != sites.points.size())
+            throw std::invalid_argument(std::string("addPatches: sites.") + (probed ? "changes" : "values") + " has " +
+                                        std::to_string(given.size()) + " entries for " +
+                                        std::to_string(sites.points.size()) + " sites");
         std::vector<double> wanted(sites.points.size());
         for (std::size_t s = 0; s < wanted.size(); ++s)
             wanted[s] = probed ? sites.changes[s] : options.step * sites.values[s];

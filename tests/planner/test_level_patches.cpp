@@ -199,6 +199,9 @@ TEST_CASE("a probed patch moves the surface toward the band of collision along t
     proof::PatchSites bad = sites;
     bad.changes.pop_back();
     CHECK_THROWS_AS(proof::addPatches(f, bad, options), std::invalid_argument);
+    proof::PatchSites fewerValues = byValue;
+    fewerValues.values.pop_back();
+    CHECK_THROWS_AS(proof::addPatches(f, fewerValues, options), std::invalid_argument);
 }
 
 TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",
