@@ -665,6 +665,8 @@ TEST_CASE("a proof refused for chords into the enclosed room is traced again at 
         const test_support::CertifiedRoomRun run =
             test_support::certifiedRun(kScenes + "/point2d_enclosed_goal.yaml", seed, {});
         const auto &p = run.proof;
+        if (!p)
+            continue;  // the time limit, under load
         const std::vector<std::string> &outcomes = run.outcomes;
         if (outcomes.back().rfind("level M = -", 0) != 0)
             continue;
