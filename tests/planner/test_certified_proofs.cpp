@@ -652,7 +652,7 @@ TEST_CASE("a proof refused for chords into the enclosed room is traced again at 
     // the shifted function in the proof (planner/level_search.h). Seeds 1-3 each did so at the
     // first refusal on 2026-12-18. PRM grows its roadmap in time slices, so under load a seed's
     // run differs: in a fresh-clone CI run of 2026-12-21 all three runs proved without a shift.
-    // One of six runs is asked for; the loop stops at the first. (OMPL warns at each later
+    // One of twelve runs is asked for; the loop stops at the first. (OMPL warns at each later
     // seed that random generators made before it keep their streams; the planner's, made after,
     // take the new seed.)
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
@@ -660,7 +660,7 @@ TEST_CASE("a proof refused for chords into the enclosed room is traced again at 
     const scene::SceneChecker checker(s);
     const proof::CertificationModel model = proof::certificationModel(*s);
     int shiftedProofs = 0;
-    for (int seed = 1; seed <= 6 && shiftedProofs == 0; ++seed)
+    for (int seed = 1; seed <= 12 && shiftedProofs == 0; ++seed)
     {
         const test_support::CertifiedRoomRun run =
             test_support::certifiedRun(kScenes + "/point2d_enclosed_goal.yaml", seed, {});

@@ -308,7 +308,8 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     // With no shifted levels, a refusal for the room's corner chords is mended by patches of the
     // same training (the shifted-level test above does it with a level instead). As there, PRM's
     // time slices make a run differ under load, and some runs are proven with no refusal at
-    // all: one of six runs that patches is asked for.
+    // all (in a fresh-clone CI run of 2026-12-21, six seeds in a row): one of twelve runs that
+    // patches is asked for, with either target.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
     const scene::SceneChecker checker(s);
@@ -317,7 +318,7 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     const std::string target = GENERATE(as<std::string>{}, "value", "probe");
     INFO("patch_target " << target);
     int patchedProofs = 0;
-    for (int seed = 1; seed <= 6 && patchedProofs == 0; ++seed)
+    for (int seed = 1; seed <= 12 && patchedProofs == 0; ++seed)
     {
         const test_support::CertifiedRoomRun run =
             test_support::certifiedRun(kScenes + "/point2d_enclosed_goal.yaml", seed,
