@@ -157,16 +157,12 @@ namespace ompl_infeas::cli
                 std::printf("certified: written to %s\n", files[2].c_str());
                 return 0;
             };
-            // The failures a patch round goes to, with the probed targets when asked for: a band
-            // a few fine simplices either side, probed at a quarter of one, each move at most a
-            // patch's width.
-            proof::ProbeOptions probing;
-            probing.reach = 8.0 * original.lambda;
-            probing.spacing = 0.25 * original.lambda;
-            probing.maxMove = patchWidth * original.lambda;
+            // The failures a patch round goes to, with the probed targets when asked for (read
+            // only by patches, so not probed without patch rounds).
+            const proof::ProbeOptions probing = proof::probeOptionsFor(original.lambda, patchWidth);
             const auto sitesOf = [&](const proof::InfeasibilityProof &traced, const proof::FacetCertification &c) {
                 proof::PatchSites sites = proof::patchSites(traced, c);
-                if (patchTarget == "probe")
+                if (patchTarget == "probe" && patchRounds > 0)
                     proof::probePatchTargets(
                         sites, traced.function(),
                         [&](const Eigen::VectorXd &u) { return checker.collides(traced.toConfiguration(u.data()).data()); },

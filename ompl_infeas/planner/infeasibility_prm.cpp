@@ -1013,14 +1013,9 @@ namespace ompl_infeas
         }
         outcome_ = "proof not certified: " + proof::describe(c);
         level.failures = proof::patchSites(p, c);
-        if (patchTarget_ == "probe")
+        // The probed targets are read only by patches (none without patch rounds).
+        if (patchTarget_ == "probe" && patchRounds_ > 0)
         {
-            // A band a few fine simplices either side of each failure, probed at a quarter of one,
-            // each move at most a patch's width (as `ompl_infeas certify --patch-target probe`).
-            proof::ProbeOptions probing;
-            probing.reach = 8.0 * p.lambda;
-            probing.spacing = 0.25 * p.lambda;
-            probing.maxMove = patchWidth_ * p.lambda;
             Eigen::VectorXd q;
             proof::probePatchTargets(
                 level.failures, p.function(),
@@ -1028,7 +1023,7 @@ namespace ompl_infeas
                     q = cycle.lower + u.cwiseProduct(cycle.width);
                     return !validConfiguration(q.data());
                 },
-                probing);
+                proof::probeOptionsFor(p.lambda, patchWidth_));
         }
         level.certification = c;
         std::vector<std::vector<double>> colliding;

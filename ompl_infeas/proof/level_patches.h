@@ -52,9 +52,9 @@ namespace ompl_infeas::proof
     /// without a witness) in \e proof's unit coordinates, with the proof's function there.
     PatchSites patchSites(const InfeasibilityProof &proof, const FacetCertification &certification);
 
-    /// \brief \e function plus one round of patches at \e sites (sites whose change, step
-    /// times the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are the deepest sites at least
-    /// spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
+    /// \brief \e function plus one round of patches at \e sites (sites whose change, step times
+    /// the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are
+    /// the deepest sites at least spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
     /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options);

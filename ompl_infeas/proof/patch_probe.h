@@ -31,6 +31,18 @@ namespace ompl_infeas::proof
         double maxMove{0.05};
     };
 
+    /// \brief The probe of the planner and `ompl_infeas certify` on a lattice of step \e lambda
+    /// with patches \e patchWidth fine simplices wide: 8 simplices either way, at a quarter of
+    /// one, each move at most a patch's width.
+    inline ProbeOptions probeOptionsFor(double lambda, double patchWidth)
+    {
+        ProbeOptions options;
+        options.reach = 8.0 * lambda;
+        options.spacing = 0.25 * lambda;
+        options.maxMove = patchWidth * lambda;
+        return options;
+    }
+
     /// \brief True where a configuration, in the unit cube's coordinates, is in collision. Points
     /// outside the cube are beyond the joint limits and count as in collision without a call.
     using UnitCollision = std::function<bool(const Eigen::VectorXd &unitPoint)>;
@@ -39,8 +51,9 @@ namespace ompl_infeas::proof
     /// the points p + t u for t in [-reach, reach] at \e spacing are checked; the run of colliding
     /// ones that holds p, or else the nearest (the thicker on a tie), gives the band, and the
     /// change is the one that moves the zero set, to first order, to the band's middle t*:
-    /// -(M(p) + |grad M(p)| t*), with t* clamped to [-maxMove, maxMove]. A run cut off by the reach is taken as far as it was probed. A
-    /// site with no collision on its line, or no gradient, gets 0 (no patch).
+    /// -(M(p) + |grad M(p)| t*), with t* clamped to [-maxMove, maxMove]. A run cut off by the
+    /// reach is taken as far as it was probed. A site with no collision on its line, or no
+    /// gradient, gets 0 (no patch).
     void probePatchTargets(PatchSites &sites, const manifold::RbfFunction &function, const UnitCollision &collides,
                            const ProbeOptions &options);
 }  // namespace ompl_infeas::proof

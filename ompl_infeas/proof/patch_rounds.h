@@ -49,10 +49,10 @@ namespace ompl_infeas::proof
     {
         for (int round = 1; round <= rounds; ++round)
         {
-            manifold::RbfFunction patched = addPatches(from.function, from.sites, options);
+            const manifold::RbfFunction patched = addPatches(from.function, from.sites, options);
             if (patched.patchCount() == from.function.patchCount())
                 return false;
-            PatchRoundResult result = traceRound(static_cast<const manifold::RbfFunction &>(patched), round);
+            PatchRoundResult result = traceRound(patched, round);
             if (result.certified)
                 return true;
             if (!result.refused || !fewerFailures(result.refused->certification, from.certification))
