@@ -42,15 +42,28 @@ ompl_infeas_add_cli_test(prove-certified
 ompl_infeas_add_cli_test(verify-certified ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/certified.proof"
   EXIT 0 OUTPUT "facets: [0-9]+ of [0-9]+ facets certified \\([0-9]+ pieces.*verdict: VALID \\(level certified\\)")
 set_tests_properties("cli: verify-certified" PROPERTIES DEPENDS "cli: prove-certified")
+# certify-NAME certifies the room's saved chord proof with OPTIONS (a |-list), its output matching
+# OUTPUT; verify-NAME then checks the written proof at level certified, and
+# verify-NAME-open-twin rejects it on the open twin, whose room has a door.
+function(ompl_infeas_add_certify_chain name)
+  cmake_parse_arguments(arg "" "OPTIONS;OUTPUT" "" ${ARGN})
+  set(written "${CMAKE_CURRENT_BINARY_DIR}/${name}.proof")
+  set(args "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${written}")
+  if(arg_OPTIONS)
+    string(APPEND args "|${arg_OPTIONS}")
+  endif()
+  ompl_infeas_add_cli_test(certify-${name} ARGS "${args}" EXIT 0 OUTPUT "${arg_OUTPUT}")
+  ompl_infeas_add_cli_test(verify-${name} ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${written}"
+    EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
+  ompl_infeas_add_cli_test(verify-${name}-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${written}"
+    EXIT 1 OUTPUT "verdict: INVALID")
+  set_tests_properties("cli: verify-${name}" "cli: verify-${name}-open-twin" PROPERTIES DEPENDS "cli: certify-${name}")
+endfunction()
 # certify: a proof refused for one chord is certified at its first shifted level, and the
 # result verifies; the saved paper-level proof (its corners' free points) is not, and nothing is
 # written; on the open twin nothing is certified.
-ompl_infeas_add_cli_test(certify-shifted
-  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/shifted.proof"
-  EXIT 0 OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
-ompl_infeas_add_cli_test(verify-shifted ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/shifted.proof"
-  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
-set_tests_properties("cli: verify-shifted" PROPERTIES DEPENDS "cli: certify-shifted")
+ompl_infeas_add_certify_chain(shifted
+  OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-not
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
   EXIT 1 OUTPUT "2 with a collision-free point.*free vertices; not valid at level vertices.*not certified")
@@ -59,40 +72,22 @@ ompl_infeas_add_cli_test(certify-open-twin
   EXIT 1 OUTPUT "not valid at level vertices")
 # With no shifted level, patches at the chord's failure mend it instead (docs/planner.md, "Local
 # patches"); the result is a version 3 file that verifies, and on the open twin it is invalid.
-ompl_infeas_add_cli_test(certify-patched
-  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/patched.proof|--levels|0|--patches|3"
-  EXIT 0 OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 116 of 116 facets certified.*certified: written to")
-ompl_infeas_add_cli_test(verify-patched ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/patched.proof"
-  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
-ompl_infeas_add_cli_test(verify-patched-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/patched.proof"
-  EXIT 1 OUTPUT "verdict: INVALID")
-set_tests_properties("cli: verify-patched" "cli: verify-patched-open-twin" PROPERTIES DEPENDS "cli: certify-patched")
+ompl_infeas_add_certify_chain(patched OPTIONS "--levels|0|--patches|3"
+  OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 116 of 116 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-bad-patches
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-width|0"
   EXIT 2 OUTPUT "--patch-width must be a number 0.5-100, got '0'")
 # The probed target (proof/patch_probe.h) mends the same chord from the room's walls, not from
 # the function's value there.
-ompl_infeas_add_cli_test(certify-probed
-  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/probed.proof|--levels|0|--patches|3|--patch-target|probe"
-  EXIT 0 OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 122 of 122 facets certified.*certified: written to")
-ompl_infeas_add_cli_test(verify-probed ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/probed.proof"
-  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
-ompl_infeas_add_cli_test(verify-probed-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/probed.proof"
-  EXIT 1 OUTPUT "verdict: INVALID")
-set_tests_properties("cli: verify-probed" "cli: verify-probed-open-twin" PROPERTIES DEPENDS "cli: certify-probed")
+ompl_infeas_add_certify_chain(probed OPTIONS "--levels|0|--patches|3|--patch-target|probe"
+  OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 122 of 122 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-bad-patch-target
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-target|far"
   EXIT 2 OUTPUT "--patch-target must be 'value' or 'probe', got 'far'")
 # On a lattice three times finer the chord is shallow enough to stay in the wall: the proof's own
 # function, at level 0, is certified there (docs/planner.md, "Finer lattices").
-ompl_infeas_add_cli_test(certify-finer
-  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/finer.proof|--levels|0|--finer|3"
-  EXIT 0 OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices; 354 of 354 facets certified.*certified: written to")
-ompl_infeas_add_cli_test(verify-finer ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/finer.proof"
-  EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
-ompl_infeas_add_cli_test(verify-finer-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/finer.proof"
-  EXIT 1 OUTPUT "verdict: INVALID")
-set_tests_properties("cli: verify-finer" "cli: verify-finer-open-twin" PROPERTIES DEPENDS "cli: certify-finer")
+ompl_infeas_add_certify_chain(finer OPTIONS "--levels|0|--finer|3"
+  OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices; 354 of 354 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-bad-finer
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--finer|0.5"
   EXIT 2 OUTPUT "--finer must be a number 1-4, got '0.5'")
