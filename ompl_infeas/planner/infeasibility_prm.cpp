@@ -31,6 +31,7 @@
 #include "ompl_infeas/planner/device_subdivision.h"
 #include "ompl_infeas/planner/free_near.h"
 #include "ompl_infeas/planner/level_search.h"
+#include "ompl_infeas/planner/parameter_checks.h"
 #include "ompl_infeas/planner/roadmap_access.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
@@ -1058,9 +1059,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setKeptCollisions(const std::string &policy)
     {
-        if (policy != "first" && policy != "recent")
-            throw ompl::Exception(getName(), "kept_collisions must be 'first' or 'recent', got '" + policy + "'");
-        keptCollisions_ = policy;
+        keptCollisions_ = detail::checkedChoice(getName(), "kept_collisions", policy, {"first", "recent"});
         const auto p = policy == "first" ? detail::CollisionMemory::Policy::first : detail::CollisionMemory::Policy::recent;
         traceCollisions_->setPolicy(p);
         sampledCollisions_->setPolicy(p);
@@ -1123,9 +1122,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setSvmGammaRule(const std::string &rule)
     {
-        if (rule != "scale" && rule != "gap")
-            throw ompl::Exception(getName(), "svm_gamma_rule must be 'scale' or 'gap', got '" + rule + "'");
-        svmGammaRule_ = rule;
+        svmGammaRule_ = detail::checkedChoice(getName(), "svm_gamma_rule", rule, {"scale", "gap"});
     }
 
     std::string InfeasibilityPRM::getSvmGammaRule() const
@@ -1145,9 +1142,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setInnerSamples(int count)
     {
-        if (count < 0)
-            throw ompl::Exception(getName(), "inner_samples must be >= 0, got " + std::to_string(count));
-        innerSamples_ = count;
+        innerSamples_ = detail::checkedAtLeast(getName(), "inner_samples", count, 0);
     }
 
     int InfeasibilityPRM::getInnerSamples() const
@@ -1157,9 +1152,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setFreePointSamples(int count)
     {
-        if (count < 0)
-            throw ompl::Exception(getName(), "free_point_samples must be >= 0, got " + std::to_string(count));
-        freePointSamples_ = count;
+        freePointSamples_ = detail::checkedAtLeast(getName(), "free_point_samples", count, 0);
     }
 
     int InfeasibilityPRM::getFreePointSamples() const
@@ -1169,9 +1162,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setInnerThinning(const std::string &rule)
     {
-        if (rule != "even" && rule != "boundary")
-            throw ompl::Exception(getName(), "inner_thinning must be 'even' or 'boundary', got '" + rule + "'");
-        innerThinning_ = rule;
+        innerThinning_ = detail::checkedChoice(getName(), "inner_thinning", rule, {"even", "boundary"});
     }
 
     const std::string &InfeasibilityPRM::getInnerThinning() const
@@ -1181,9 +1172,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setSvmInnerRows(int rows)
     {
-        if (rows < 1)
-            throw ompl::Exception(getName(), "svm_inner_rows must be >= 1, got " + std::to_string(rows));
-        svmInnerRows_ = rows;
+        svmInnerRows_ = detail::checkedAtLeast(getName(), "svm_inner_rows", rows, 1);
     }
 
     int InfeasibilityPRM::getSvmInnerRows() const
@@ -1193,9 +1182,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setSvmOuterRows(int rows)
     {
-        if (rows < 1)
-            throw ompl::Exception(getName(), "svm_outer_rows must be >= 1, got " + std::to_string(rows));
-        svmOuterRows_ = rows;
+        svmOuterRows_ = detail::checkedAtLeast(getName(), "svm_outer_rows", rows, 1);
     }
 
     int InfeasibilityPRM::getSvmOuterRows() const
@@ -1217,9 +1204,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setLevelRetraces(int retraces)
     {
-        if (retraces < 0)
-            throw ompl::Exception(getName(), "level_retraces must be >= 0, got " + std::to_string(retraces));
-        levelRetraces_ = retraces;
+        levelRetraces_ = detail::checkedAtLeast(getName(), "level_retraces", retraces, 0);
     }
 
     int InfeasibilityPRM::getLevelRetraces() const
@@ -1229,9 +1214,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setPatchRounds(int rounds)
     {
-        if (rounds < 0)
-            throw ompl::Exception(getName(), "patch_rounds must be >= 0, got " + std::to_string(rounds));
-        patchRounds_ = rounds;
+        patchRounds_ = detail::checkedAtLeast(getName(), "patch_rounds", rounds, 0);
     }
 
     int InfeasibilityPRM::getPatchRounds() const
@@ -1241,9 +1224,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setPatchWidth(double width)
     {
-        if (!(width > 0.0) || !std::isfinite(width))
-            throw ompl::Exception(getName(), "patch_width must be a finite number > 0, got " + std::to_string(width));
-        patchWidth_ = width;
+        patchWidth_ = detail::checkedFinite(getName(), "patch_width", width, 0.0, true);
     }
 
     double InfeasibilityPRM::getPatchWidth() const
@@ -1253,9 +1234,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setPatchTarget(const std::string &target)
     {
-        if (target != "value" && target != "probe")
-            throw ompl::Exception(getName(), "patch_target must be 'value' or 'probe', got '" + target + "'");
-        patchTarget_ = target;
+        patchTarget_ = detail::checkedChoice(getName(), "patch_target", target, {"value", "probe"});
     }
 
     const std::string &InfeasibilityPRM::getPatchTarget() const
@@ -1318,7 +1297,8 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setLambda(double lambda)
     {
-        lambda_ = lambda;
+        // 0 asks for the automatic scale; a negative value was read as 0 before, in silence.
+        lambda_ = detail::checkedFinite(getName(), "lambda", lambda, 0.0);
     }
     double InfeasibilityPRM::getLambda() const
     {
@@ -1326,7 +1306,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setSubdivision(int k)
     {
-        subdivision_ = std::max(1, k);
+        subdivision_ = detail::checkedAtLeast(getName(), "subdivision", k, 1);
     }
     int InfeasibilityPRM::getSubdivision() const
     {
@@ -1334,7 +1314,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setSvmGamma(double gamma)
     {
-        svmGamma_ = gamma;
+        svmGamma_ = detail::checkedFinite(getName(), "svm_gamma", gamma, 0.0);
     }
     double InfeasibilityPRM::getSvmGamma() const
     {
@@ -1342,7 +1322,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setSvmC(double c)
     {
-        svmC_ = c;
+        svmC_ = detail::checkedFinite(getName(), "svm_c", c, 0.0, true);
     }
     double InfeasibilityPRM::getSvmC() const
     {
@@ -1350,7 +1330,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setSeedsPerCycle(int seeds)
     {
-        seedsPerCycle_ = std::max(1, seeds);
+        seedsPerCycle_ = detail::checkedAtLeast(getName(), "seeds_per_cycle", seeds, 1);
     }
     int InfeasibilityPRM::getSeedsPerCycle() const
     {
@@ -1358,7 +1338,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setRoadmapSlice(double seconds)
     {
-        roadmapSlice_ = seconds;
+        roadmapSlice_ = detail::checkedFinite(getName(), "roadmap_slice", seconds, 0.0);
     }
     double InfeasibilityPRM::getRoadmapSlice() const
     {
@@ -1366,9 +1346,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setBackend(const std::string &backend)
     {
-        if (backend != "auto" && backend != "cpu" && backend != "cuda")
-            throw ompl::Exception(getName(), "backend '" + backend + "': expected auto, cpu or cuda");
-        backend_ = backend;
+        backend_ = detail::checkedChoice(getName(), "backend", backend, {"auto", "cpu", "cuda"});
     }
     std::string InfeasibilityPRM::getBackend() const
     {
@@ -1391,9 +1369,8 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setInnerClass(const std::string &rule)
     {
-        const std::optional<learning::InnerClassRule> parsed = learning::innerClassRule(rule);
-        if (!parsed)
-            throw ompl::Exception(getName(), "inner_class '" + rule + "': expected fewer, spread, start or goal");
+        const std::optional<learning::InnerClassRule> parsed =
+            learning::innerClassRule(detail::checkedChoice(getName(), "inner_class", rule, {"fewer", "spread", "start", "goal"}));
         innerClass_ = *parsed;
     }
     std::string InfeasibilityPRM::getInnerClass() const
@@ -1402,9 +1379,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setCollidingLabels(const std::string &labels)
     {
-        if (labels != "outer" && labels != "nearest")
-            throw ompl::Exception(getName(), "colliding_labels '" + labels + "': expected outer or nearest");
-        collidingLabels_ = labels;
+        collidingLabels_ = detail::checkedChoice(getName(), "colliding_labels", labels, {"outer", "nearest"});
     }
     std::string InfeasibilityPRM::getCollidingLabels() const
     {
@@ -1412,9 +1387,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setEdgeBudget(double edges)
     {
-        if (!(edges >= 0.0) || !std::isfinite(edges))
-            throw ompl::Exception(getName(), "edge_budget must be a finite number >= 0 (0: no budget)");
-        edgeBudget_ = edges;
+        edgeBudget_ = detail::checkedFinite(getName(), "edge_budget", edges, 0.0);
     }
 
     double InfeasibilityPRM::getEdgeBudget() const
@@ -1424,7 +1397,7 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setMemoryCap(double megabytes)
     {
-        memoryCapMb_ = megabytes;
+        memoryCapMb_ = detail::checkedFinite(getName(), "memory_cap_mb", megabytes, 0.0);
     }
     double InfeasibilityPRM::getMemoryCap() const
     {
@@ -1432,7 +1405,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setRefineTolerance(double tolerance)
     {
-        refineTolerance_ = tolerance;
+        refineTolerance_ = detail::checkedFinite(getName(), "refine_tolerance", tolerance, 0.0);
     }
     double InfeasibilityPRM::getRefineTolerance() const
     {
@@ -1440,7 +1413,7 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setThreads(int threads)
     {
-        threads_ = std::max(0, threads);
+        threads_ = detail::checkedAtLeast(getName(), "threads", threads, 0);
     }
     int InfeasibilityPRM::getThreads() const
     {

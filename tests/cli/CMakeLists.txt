@@ -156,7 +156,7 @@ ompl_infeas_add_cli_test(render-proof-other-scene
 ompl_infeas_add_cli_test(prove-set-unknown ARGS "prove|${scenes}/point2d_open_goal.yaml|--set|no_such=1" EXIT 2
   OUTPUT "no parameter 'no_such'")
 ompl_infeas_add_cli_test(prove-set-rejected ARGS "prove|${scenes}/point2d_open_goal.yaml|--set|colliding_labels=both" EXIT 2
-  OUTPUT "rejected the value 'both'.*expected outer or nearest")
+  OUTPUT "rejected the value 'both'.*colliding_labels must be 'outer' or 'nearest', got 'both'")
 ompl_infeas_add_cli_test(prove-set-outer
   ARGS "prove|${scenes}/point2d_enclosed_goal.yaml|--time|120|--seed|3|--set|colliding_labels=outer|--set|svm_c=1e4"
   EXIT 10 OUTPUT "proven infeasible")

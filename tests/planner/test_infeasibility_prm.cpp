@@ -2,6 +2,7 @@
 #include <chrono>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <memory>
 #include <string>
 
@@ -116,7 +117,7 @@ TEST_CASE("colliding_labels is settable by name and rejects other values", "[pla
     CHECK(planner->params().setParam("colliding_labels", "nearest"));
     CHECK(planner->params().setParam("colliding_labels", "outer"));
     CHECK(planner->getCollidingLabels() == "outer");
-    CHECK_THROWS_WITH(planner->setCollidingLabels("inner"), Catch::Matchers::ContainsSubstring("expected outer or nearest"));
+    CHECK_THROWS_WITH(planner->setCollidingLabels("inner"), Catch::Matchers::ContainsSubstring("colliding_labels must be 'outer' or 'nearest', got 'inner'"));
     CHECK(planner->getCollidingLabels() == "outer");
 }
 
@@ -159,7 +160,7 @@ TEST_CASE("inner_class names the component that trains as inner, and the proof s
     auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
     CHECK(planner->getInnerClass() == "fewer");
     CHECK_THROWS_WITH(planner->setInnerClass("smaller"),
-                      Catch::Matchers::ContainsSubstring("expected fewer, spread, start or goal"));
+                      Catch::Matchers::ContainsSubstring("inner_class must be 'fewer', 'spread', 'start' or 'goal', got 'smaller'"));
     CHECK_THROWS(planner->params().setParam("inner_class", "both"));
     CHECK(planner->getInnerClass() == "fewer");
 }
@@ -205,6 +206,36 @@ TEST_CASE("the learning parameters are settable by name and reject bad values", 
     CHECK(planner->getSvmOuterRows() == 16000);
     CHECK_THROWS_WITH(planner->setSvmOuterRows(0), Catch::Matchers::ContainsSubstring("svm_outer_rows must be >= 1"));
     CHECK(planner->getSvmOuterRows() == 16000);
+}
+
+TEST_CASE("the numeric parameters refuse values the planner cannot use and keep the last good one", "[planner]")
+{
+    // Before 2026-12-21 these were clamped (subdivision, seeds_per_cycle, threads) or read as
+    // "auto" (a negative lambda) without a word; a value set by name now fails where it is set.
+    auto setup = scene::makeSimpleSetup(OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml");
+    auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
+    using Catch::Matchers::ContainsSubstring;
+    const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+    CHECK(planner->params().setParam("lambda", "0.02"));
+    CHECK_THROWS_WITH(planner->setLambda(-0.01), ContainsSubstring("lambda must be a finite number >= 0, got -0.01"));
+    CHECK_THROWS_WITH(planner->setLambda(nan), ContainsSubstring("lambda must be a finite number >= 0"));
+    CHECK(planner->getLambda() == 0.02);
+    CHECK_THROWS_WITH(planner->setSubdivision(0), ContainsSubstring("subdivision must be >= 1, got 0"));
+    CHECK(planner->getSubdivision() == 4);
+    CHECK_THROWS_WITH(planner->setSvmGamma(-1.0), ContainsSubstring("svm_gamma must be a finite number >= 0"));
+    CHECK_THROWS_WITH(planner->setSvmC(0.0), ContainsSubstring("svm_c must be a finite number > 0, got 0"));
+    CHECK_THROWS_WITH(planner->setSvmC(inf), ContainsSubstring("svm_c must be a finite number > 0, got inf"));
+    CHECK(planner->getSvmC() == 1e4);
+    CHECK_THROWS_WITH(planner->setSeedsPerCycle(0), ContainsSubstring("seeds_per_cycle must be >= 1, got 0"));
+    CHECK_THROWS_WITH(planner->setRoadmapSlice(-0.5), ContainsSubstring("roadmap_slice must be a finite number >= 0"));
+    CHECK_THROWS_WITH(planner->setMemoryCap(-64.0), ContainsSubstring("memory_cap_mb must be a finite number >= 0"));
+    CHECK_THROWS_WITH(planner->setRefineTolerance(nan), ContainsSubstring("refine_tolerance must be a finite number >= 0"));
+    CHECK_THROWS_WITH(planner->setThreads(-1), ContainsSubstring("threads must be >= 0, got -1"));
+    CHECK_THROWS_WITH(planner->setEdgeBudget(-1.0), ContainsSubstring("edge_budget must be a finite number >= 0"));
+    CHECK_THROWS_WITH(planner->setPatchWidth(0.0), ContainsSubstring("patch_width must be a finite number > 0, got 0"));
+    CHECK_THROWS(planner->params().setParam("threads", "-3"));
+    CHECK(planner->getThreads() == 0);
+    CHECK(planner->getSeedsPerCycle() == 40);
 }
 
 TEST_CASE("with inner and free-point samples, a cold SVM start and the gap kernel rule the enclosed goal is still proven",
@@ -326,7 +357,7 @@ TEST_CASE("invalid start or goal, a non-RealVector space, clear and solve again,
         setup.setStateValidityChecker([](const ob::State *) { return true; });
         auto planner = std::make_shared<InfeasibilityPRM>(setup.getSpaceInformation());
         CHECK_THROWS_WITH(planner->setup(), Catch::Matchers::ContainsSubstring("needs a RealVectorStateSpace"));
-        CHECK_THROWS_WITH(planner->setBackend("fpga"), Catch::Matchers::ContainsSubstring("expected auto, cpu or cuda"));
+        CHECK_THROWS_WITH(planner->setBackend("fpga"), Catch::Matchers::ContainsSubstring("backend must be 'auto', 'cpu' or 'cuda', got 'fpga'"));
         CHECK(planner->params().setParam("seeds_per_cycle", "12"));
         CHECK(planner->getSeedsPerCycle() == 12);
     }
