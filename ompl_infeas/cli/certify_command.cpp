@@ -197,12 +197,6 @@ namespace ompl_infeas::cli
             // A patch mends only the failures it is placed at: each round wants all of them.
             options.maxFailures = 2000;
             options.examples = options.maxFailures;
-            // Each refused level in turn, the one that left the least to mend first: a patch wants
-            // room beyond its failures, and the level with the fewest failures can be the one
-            // closest to the free space on the other side (the Schunk ball's, RESULTS.md).
-            std::stable_sort(refused.begin(), refused.end(), [](const Refusal &a, const Refusal &b) {
-                return proof::fewerFailures(a.start.certification, b.start.certification);
-            });
             // Patches that move the surface into free space went too far there: the rounds from
             // that level stop (proof/patch_rounds.h), rather than guess which way those vertices
             // should go.
@@ -218,12 +212,13 @@ namespace ompl_infeas::cli
                 proof::PatchSites sites = sitesOf(p, *c);
                 return {false, proof::PatchStart{patched, std::move(sites), std::move(*c)}};
             };
-            for (std::size_t start = 0; patchRounds > 0 && start < refused.size(); ++start)
-            {
-                std::printf("patching from %s\n", refused[start].what.c_str());
-                if (proof::runPatchRounds(refused[start].start, patchRounds, patching, traceRound))
-                    return save(p);
-            }
+            // Each refused level in turn, the one that left the least to mend first (proof::patchFromEach).
+            const auto begin = [](const Refusal &r) {
+                std::printf("patching from %s\n", r.what.c_str());
+                return true;
+            };
+            if (proof::patchFromEach(refused, patchRounds, patching, begin, traceRound) >= 0)
+                return save(p);
             std::printf("not certified\n");
             return 1;
         }

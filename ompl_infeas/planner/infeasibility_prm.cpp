@@ -616,15 +616,10 @@ namespace ompl_infeas
                 break;
             report();
         }
-        // Where no one level is certified, each refused level in turn, the one that left the least
-        // to mend first, is patched at its failures round after round, as `ompl_infeas certify`
-        // does (proof/patch_rounds.h): the level with the fewest failures can be the one with
-        // the least room beyond them (the Schunk ball's and the 5-D cup's, RESULTS.md).
+        // Where no one level is certified, each refused level in turn is patched at its failures
+        // round after round, as `ompl_infeas certify` does (proof::patchFromEach).
         if (refusals.empty() || patchRounds_ == 0 || ptc())
             return false;
-        std::stable_sort(refusals.begin(), refusals.end(), [](const Refusal &a, const Refusal &b) {
-            return proof::fewerFailures(a.start.certification, b.start.certification);
-        });
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
         level.retracesLeft = false;
@@ -641,15 +636,11 @@ namespace ompl_infeas
                 return {};
             return {false, proof::PatchStart{patched, level.failures, level.certification}};
         };
-        for (Refusal &refusal : refusals)
-        {
+        const auto begin = [&](const Refusal &refusal) {
             level.shift = refusal.shift;
-            if (proof::runPatchRounds(std::move(refusal.start), patchRounds_, patching, traceRound))
-                return true;
-            if (ptc())
-                return false;
-        }
-        return false;
+            return !ptc();
+        };
+        return proof::patchFromEach(refusals, patchRounds_, patching, begin, traceRound) >= 0;
     }
 
     InfeasibilityPRM::LevelOutcome InfeasibilityPRM::traceLevel(const ob::PlannerTerminationCondition &ptc,

@@ -11,8 +11,11 @@
 /// the ball's patches from its level with the fewest failures made things worse at once
 /// (benchmarks/RESULTS.md). The planner and the command used to hold two copies of this loop.
 
+#include <algorithm>
+#include <cstddef>
 #include <optional>
 #include <utility>
+#include <vector>
 
 #include "ompl_infeas/manifold/implicit_function.h"
 #include "ompl_infeas/proof/facet_certification.h"
@@ -60,6 +63,32 @@ namespace ompl_infeas::proof
             from = std::move(*result.refused);
         }
         return false;
+    }
+
+    /// \brief Patch rounds (runPatchRounds) from each of \e refusals in turn, the one that left the
+    /// least to mend first (fewerFailures, stable), until one is certified. \e Refusal is any type
+    /// with a PatchStart member \c start; begin(const Refusal &) is called before the rounds from
+    /// each and may return false to stop (the caller's time is up). Returns the index, in the
+    /// sorted \e refusals, of the one whose rounds were certified, or -1.
+    ///
+    /// Why each in turn: a patch wants room beyond its failures, and the level with the fewest
+    /// failures can be the one closest to the free space on the other side (the Schunk ball's and
+    /// the 5-D cup's, benchmarks/RESULTS.md).
+    template <class Refusal, class Begin, class TraceRound>
+    int patchFromEach(std::vector<Refusal> &refusals, int rounds, const PatchOptions &options, Begin &&begin,
+                      TraceRound &&traceRound)
+    {
+        std::stable_sort(refusals.begin(), refusals.end(), [](const Refusal &a, const Refusal &b) {
+            return fewerFailures(a.start.certification, b.start.certification);
+        });
+        for (std::size_t k = 0; rounds > 0 && k < refusals.size(); ++k)
+        {
+            if (!begin(static_cast<const Refusal &>(refusals[k])))
+                return -1;
+            if (runPatchRounds(refusals[k].start, rounds, options, traceRound))
+                return static_cast<int>(k);
+        }
+        return -1;
     }
 }  // namespace ompl_infeas::proof
 

@@ -143,6 +143,68 @@ TEST_CASE("patch rounds go on from the best refusal while each leaves fewer fail
     }
 }
 
+TEST_CASE("patches go from each refused level in turn, the fewest failures first, until one is certified",
+          "[proof][patches]")
+{
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    struct Level
+    {
+        double shift;
+        proof::PatchStart start;
+    };
+    // Listed as traced: M = 0 left 80 failures, M = -0.2 left 10, M = -0.1 left 30. Each start's
+    // failure site tells the rounds traced from it apart (the patch's centre).
+    std::vector<Level> levels{{0.0, refusalWith(plainBowl(), 80, 0.2)},
+                              {-0.2, refusalWith(plainBowl(), 10, 0.4)},
+                              {-0.1, refusalWith(plainBowl(), 30, 0.6)}};
+    std::vector<double> begun;
+    double current = 0.0;
+    const auto begin = [&](const Level &level) {
+        begun.push_back(level.shift);
+        current = level.shift;
+        return true;
+    };
+    // Rounds from the level in \p certifiedFrom are certified at once; from any other, the first
+    // round meets free space (not refused), which ends the rounds from that level.
+    const auto certifiedFrom = [&](double shift) {
+        return [&current, shift](const manifold::RbfFunction &, int) -> proof::PatchRoundResult {
+            return {current == shift, std::nullopt};
+        };
+    };
+    SECTION("the second in order is the one certified")
+    {
+        const int k = proof::patchFromEach(levels, 4, options, begin, certifiedFrom(-0.1));
+        CHECK(begun == std::vector<double>{-0.2, -0.1});
+        REQUIRE(k == 1);
+        CHECK(levels[static_cast<std::size_t>(k)].shift == -0.1);
+    }
+    SECTION("the last in order, after the two before it failed")
+    {
+        CHECK(proof::patchFromEach(levels, 4, options, begin, certifiedFrom(0.0)) == 2);
+        CHECK(begun == std::vector<double>{-0.2, -0.1, 0.0});
+    }
+    SECTION("none certified: every level was tried")
+    {
+        CHECK(proof::patchFromEach(levels, 4, options, begin, certifiedFrom(1.0)) == -1);
+        CHECK(begun.size() == 3);
+    }
+    SECTION("begin's false (time up) stops before the next level")
+    {
+        const auto stopAfterOne = [&](const Level &level) {
+            begin(level);
+            return begun.size() < 2;
+        };
+        CHECK(proof::patchFromEach(levels, 4, options, stopAfterOne, certifiedFrom(-0.1)) == -1);
+        CHECK(begun == std::vector<double>{-0.2, -0.1});
+    }
+    SECTION("no rounds: no level is begun")
+    {
+        CHECK(proof::patchFromEach(levels, 0, options, begin, certifiedFrom(-0.2)) == -1);
+        CHECK(begun.empty());
+    }
+}
+
 TEST_CASE("a probed patch moves the surface toward the band of collision along the gradient, not by the value",
           "[proof][patches]")
 {
