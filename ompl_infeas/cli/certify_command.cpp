@@ -34,7 +34,9 @@ namespace ompl_infeas::cli
             "fewest failures first), up to R rounds of local patches at the failures (default 0), while each round\n"
             "leaves fewer, each W fine simplices wide (default 3), changing the function by S times its value at\n"
             "each failure (default 1.5), or with --patch-target probe by what moves the surface to the middle of the\n"
-            "band of collision found along the gradient there;\n"
+            "band of collision found along the gradient there; then, from each shifted level that met free space at\n"
+            "no more than 256 vertices (the fewest first), up to R rounds of patches at those vertices that take it\n"
+            "back toward M = 0 there;\n"
             "writes the first proof certified to OUT\n"
             "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
@@ -135,9 +137,9 @@ namespace ompl_infeas::cli
             // free space went too far, and an invalid proof is not certified at any level.
             // Returns the certification when the vertices hold.
             auto examine = [&](const proof::InfeasibilityProof &p, const std::string &what,
-                               bool &freeVertices) -> std::optional<proof::FacetCertification> {
+                               std::size_t &freeVertices) -> std::optional<proof::FacetCertification> {
                 const proof::ProofVerdict vertices = proof::verifyProof(p, validity);
-                freeVertices = vertices.pointsInvalid < p.edges.size();
+                freeVertices = p.edges.size() - vertices.pointsInvalid;
                 std::printf("%s: %zu edges, %zu free vertices", what.c_str(), p.edges.size(),
                             p.edges.size() - vertices.pointsInvalid);
                 if (!vertices.valid)
@@ -172,11 +174,13 @@ namespace ompl_infeas::cli
             char what[64];
             detail::LevelSearch search;
             std::vector<Refusal> refused;
+            // Shifted levels that met free space at a few vertices (proof::runPullBackRounds).
+            std::vector<proof::Overshoot> overshot;
             proof::InfeasibilityProof p = original;
             for (int level = 0;; ++level)
             {
                 std::snprintf(what, sizeof what, "level M = %.4g", level == 0 ? 0.0 : -search.shift());
-                bool freeVertices = false;
+                std::size_t freeVertices = 0;
                 const std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
                 if (c && c->complete())
                     return save(p);
@@ -184,6 +188,11 @@ namespace ompl_infeas::cli
                     return 1;
                 if (c)
                     refused.push_back(Refusal{what, {p.function(), sitesOf(p, *c), *c}});
+                else if (patchRounds > 0 && freeVertices > 0 && freeVertices <= proof::mostPulledBackVertices)
+                    overshot.push_back(proof::Overshoot{
+                        p.function(),
+                        proof::freeVertexSites(p, validity, -search.shift(), proof::mostPulledBackVertices),
+                        search.shift()});
                 // The level search decides on the function's values at the failures just kept.
                 const bool another =
                     c ? search.refused(refused.back().start.sites.values) : freeVertices && search.tooFar();
@@ -198,13 +207,17 @@ namespace ompl_infeas::cli
             options.maxFailures = 2000;
             options.examples = options.maxFailures;
             // Patches that move the surface into free space went too far there: the rounds from
-            // that level stop (proof/patch_rounds.h), rather than guess which way those vertices
-            // should go.
+            // a refused level stop (proof/patch_rounds.h), rather than guess which way those
+            // vertices should go; while a shifted level is pulled back, the way is back to M = 0.
+            double pulledShift = 0.0;  // the shift of the level being pulled back (0: none)
             const auto traceRound = [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
                 p = proof::traceFunction(original, patched);
                 std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
-                bool freeVertices = false;
+                std::size_t freeVertices = 0;
                 std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
+                if (!c && pulledShift != 0.0 && freeVertices > 0 && freeVertices <= proof::mostPulledBackVertices)
+                    return {false, std::nullopt,
+                            proof::freeVertexSites(p, validity, -pulledShift, proof::mostPulledBackVertices)};
                 if (!c)
                     return {};
                 if (c->complete())
@@ -218,6 +231,17 @@ namespace ompl_infeas::cli
                 return true;
             };
             if (proof::patchFromEach(refused, patchRounds, patching, begin, traceRound) >= 0)
+                return save(p);
+            // Then each shifted level that met free space at a few vertices, the fewest first:
+            // patches at those vertices take it back toward M = 0 there, round after round while
+            // each round leaves fewer free vertices; a round refused for its facets goes on with
+            // patches at its failures, as above.
+            const auto beginPullBack = [&](const proof::Overshoot &o) {
+                std::printf("pulling back level M = %.4g at its %zu free vertices\n", -o.shift, o.sites.points.size());
+                pulledShift = o.shift;
+                return true;
+            };
+            if (proof::pullBackEach(overshot, patchRounds, patching, beginPullBack, traceRound) >= 0)
                 return save(p);
             std::printf("not certified\n");
             return 1;

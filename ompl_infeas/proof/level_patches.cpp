@@ -22,6 +22,24 @@ namespace ompl_infeas::proof
         return sites;
     }
 
+    PatchSites freeVertexSites(const InfeasibilityProof &proof, const ValidityFunction &isValid, double change,
+                               std::size_t most)
+    {
+        const manifold::RbfFunction function = proof.function();
+        const auto n = static_cast<std::size_t>(proof.dimension);
+        PatchSites sites;
+        for (std::size_t k = 0; k < proof.edges.size() && sites.points.size() < most; ++k)
+        {
+            const double *u = proof.points.data() + k * n;
+            if (!isValid(proof.toConfiguration(u).data()))
+                continue;
+            sites.points.emplace_back(Eigen::Map<const Eigen::VectorXd>(u, proof.dimension));
+            sites.values.push_back(function.value(sites.points.back()));
+            sites.changes.push_back(change);
+        }
+        return sites;
+    }
+
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options)
     {

@@ -52,6 +52,17 @@ namespace ompl_infeas::proof
     /// without a witness) in \e proof's unit coordinates, with the proof's function there.
     PatchSites patchSites(const InfeasibilityProof &proof, const FacetCertification &certification);
 
+    /// \brief The free vertices of \e proof (intersection points that \e isValid accepts, in
+    /// configuration coordinates), the first \e most of them, in unit coordinates, each asking
+    /// the function to change by \e change (sites.changes).
+    ///
+    /// Why: a shifted level that meets free space does so at a few vertices where the band of
+    /// collision is thin (the Schunk key's M = -0.33 at one vertex, RESULTS.md); a change of minus
+    /// the shift there takes the surface back toward the unshifted level near them only, where
+    /// the unshifted level's vertices all collided.
+    PatchSites freeVertexSites(const InfeasibilityProof &proof, const ValidityFunction &isValid, double change,
+                               std::size_t most);
+
     /// \brief \e function plus one round of patches at \e sites (sites whose change, step times
     /// the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are
     /// the deepest sites at least spacing * halfWidth apart; their coefficients solve for the chosen change at every centre

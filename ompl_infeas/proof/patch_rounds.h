@@ -2,10 +2,11 @@
 #define OMPL_INFEAS_PROOF_PATCH_ROUNDS_H
 
 /// \file
-/// \brief The rule by which rounds of local patches go on, shared by the planner and
+/// \brief The rules by which rounds of local patches go on, shared by the planner and
 /// `ompl_infeas certify`: each round patches the refused surface that left the least to mend so
 /// far, and the rounds end at the first one that is certified, that is not refused (its vertices
 /// met free space, or the caller stopped), or that leaves no fewer failures than the best before.
+/// Pull-back rounds do the same from a shifted level that met free space at a few vertices.
 ///
 /// Why one rule: the Schunk shelf's failures fell round after round from the best surface, and
 /// the ball's patches from its level with the fewest failures made things worse at once
@@ -35,11 +36,37 @@ namespace ompl_infeas::proof
     /// \brief What tracing and certifying one patched function gave.
     struct PatchRoundResult
     {
+        PatchRoundResult() = default;
+        PatchRoundResult(bool isCertified, std::optional<PatchStart> refusal,
+                         std::optional<PatchSites> freeAt = std::nullopt)
+          : certified(isCertified), refused(std::move(refusal)), freeVertices(std::move(freeAt))
+        {
+        }
+
         /// The patched surface is certified: the rounds end in success.
         bool certified{false};
         /// Certification refused it: its failures, from which the next round may go on. Empty and
         /// not certified: the rounds end (free vertices, another outcome, or the caller stopped).
         std::optional<PatchStart> refused;
+        /// Its vertices met free space, at these few (freeVertexSites, each asking for the change
+        /// that takes the surface back toward M = 0): what runPullBackRounds goes on from. Empty
+        /// when there were none, too many, or the caller does not pull back.
+        std::optional<PatchSites> freeVertices;
+    };
+
+    /// \brief A shifted level that met free space at more vertices than this is not pulled back:
+    /// it went too far in too many places for local patches.
+    constexpr std::size_t mostPulledBackVertices = 256;
+
+    /// \brief A shifted level whose vertices met free space at a few \e sites: its function, and
+    /// sites that ask for the change that takes it back toward M = 0 there (freeVertexSites).
+    struct Overshoot
+    {
+        manifold::RbfFunction function;
+        PatchSites sites;
+        /// The level's shift (its zero set is the learned M = -shift): the patches' change is
+        /// minus this.
+        double shift{0.0};
     };
 
     /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
@@ -65,6 +92,38 @@ namespace ompl_infeas::proof
         return false;
     }
 
+    /// \brief Up to \e rounds rounds of patches at the free vertices of \e from, each round at the
+    /// free vertices the last one met, while each meets fewer; traceRound is runPatchRounds's.
+    /// A round refused for its facets goes on with patch rounds at its failures (runPatchRounds,
+    /// with \e rounds of its own). Returns true when a round is certified.
+    ///
+    /// Why: where the band of collision is thin, the level search's shifts meet the free space
+    /// on the other side at a few vertices before the chords of M = 0 are out of the free pocket
+    /// (the Schunk key, RESULTS.md); the shifted level, taken back to M = 0 near those vertices
+    /// only, can hold both.
+    template <class TraceRound>
+    bool runPullBackRounds(Overshoot from, int rounds, const PatchOptions &options, TraceRound &&traceRound)
+    {
+        std::size_t best = from.sites.points.size();
+        for (int round = 1; round <= rounds; ++round)
+        {
+            const manifold::RbfFunction patched = addPatches(from.function, from.sites, options);
+            if (patched.patchCount() == from.function.patchCount())
+                return false;
+            PatchRoundResult result = traceRound(patched, round);
+            if (result.certified)
+                return true;
+            if (result.refused)
+                return runPatchRounds(std::move(*result.refused), rounds, options, traceRound);
+            if (!result.freeVertices || result.freeVertices->points.size() >= best)
+                return false;
+            best = result.freeVertices->points.size();
+            from.function = patched;
+            from.sites = std::move(*result.freeVertices);
+        }
+        return false;
+    }
+
     /// \brief Patch rounds (runPatchRounds) from each of \e refusals in turn, the one that left the
     /// least to mend first (fewerFailures, stable), until one is certified. \e Refusal is any type
     /// with a PatchStart member \c start; begin(const Refusal &) is called before the rounds from
@@ -86,6 +145,26 @@ namespace ompl_infeas::proof
             if (!begin(static_cast<const Refusal &>(refusals[k])))
                 return -1;
             if (runPatchRounds(refusals[k].start, rounds, options, traceRound))
+                return static_cast<int>(k);
+        }
+        return -1;
+    }
+
+    /// \brief Pull-back rounds (runPullBackRounds) from each of \e overshoots in turn, the one
+    /// with the fewest free vertices first (stable), until one is certified; begin as patchFromEach's.
+    /// Returns the index, in the sorted \e overshoots, of the one certified, or -1.
+    template <class Begin, class TraceRound>
+    int pullBackEach(std::vector<Overshoot> &overshoots, int rounds, const PatchOptions &options, Begin &&begin,
+                     TraceRound &&traceRound)
+    {
+        std::stable_sort(overshoots.begin(), overshoots.end(), [](const Overshoot &a, const Overshoot &b) {
+            return a.sites.points.size() < b.sites.points.size();
+        });
+        for (std::size_t k = 0; rounds > 0 && k < overshoots.size(); ++k)
+        {
+            if (!begin(static_cast<const Overshoot &>(overshoots[k])))
+                return -1;
+            if (runPullBackRounds(overshoots[k], rounds, options, traceRound))
                 return static_cast<int>(k);
         }
         return -1;

@@ -205,6 +205,87 @@ TEST_CASE("patches go from each refused level in turn, the fewest failures first
     }
 }
 
+namespace
+{
+    // A shifted level (shift 0.1) that met free space at `count` vertices near x = site.
+    proof::Overshoot overshootWith(std::size_t count, double site)
+    {
+        proof::Overshoot o{plainBowl(), {}, 0.1};
+        for (std::size_t k = 0; k < count; ++k)
+        {
+            o.sites.points.emplace_back(Eigen::Vector2d(site + 0.001 * static_cast<double>(k), 0.5));
+            o.sites.values.push_back(0.0);
+            o.sites.changes.push_back(-0.1);
+        }
+        return o;
+    }
+}  // namespace
+
+TEST_CASE("pull-back rounds go on while each meets fewer free vertices, and hand a refusal to patch rounds",
+          "[proof][patches]")
+{
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    std::vector<std::string> rounds;
+    // Scripted outcomes, one a round: "free N" (met free space at N vertices), "refused N" (N
+    // failed facets), "certified", or "other".
+    const auto scripted = [&](std::vector<std::string> script) {
+        return [&rounds, script](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
+            const std::string step = rounds.size() < script.size() ? script[rounds.size()] : "other";
+            rounds.push_back(std::to_string(round) + ":" + std::to_string(patched.patchCount()) + ":" + step);
+            const auto number = [&step] { return static_cast<std::size_t>(std::stoul(step.substr(step.find(' ') + 1))); };
+            if (step == "certified")
+                return {true, std::nullopt};
+            if (step.rfind("free", 0) == 0)
+                return {false, std::nullopt, overshootWith(number(), 0.7).sites};
+            if (step.rfind("refused", 0) == 0)
+                return {false, refusalWith(patched, number(), 0.3)};
+            return {};
+        };
+    };
+    SECTION("fewer free vertices each round, then certified")
+    {
+        CHECK(proof::runPullBackRounds(overshootWith(5, 0.2), 8, options, scripted({"free 3", "free 1", "certified"})));
+        CHECK(rounds == std::vector<std::string>{"1:1:free 3", "2:2:free 1", "3:3:certified"});
+    }
+    SECTION("as many free vertices as before ends the rounds")
+    {
+        CHECK_FALSE(proof::runPullBackRounds(overshootWith(2, 0.2), 8, options, scripted({"free 2", "certified"})));
+        CHECK(rounds.size() == 1);
+    }
+    SECTION("a refusal goes on as patch rounds from its failures, which may certify it")
+    {
+        CHECK(proof::runPullBackRounds(overshootWith(1, 0.2), 8, options,
+                                       scripted({"refused 40", "refused 10", "certified"})));
+        // Patch round 1 from the refusal carries the pull-back's patch and one at its failure.
+        CHECK(rounds == std::vector<std::string>{"1:1:refused 40", "1:2:refused 10", "2:3:certified"});
+    }
+    SECTION("free vertices with no way back (too many, or not collected) end the rounds")
+    {
+        CHECK_FALSE(proof::runPullBackRounds(overshootWith(1, 0.2), 8, options, scripted({"other"})));
+        CHECK(rounds.size() == 1);
+    }
+    SECTION("each overshoot in turn, the fewest free vertices first")
+    {
+        std::vector<proof::Overshoot> overshoots{overshootWith(9, 0.2), overshootWith(1, 0.4), overshootWith(4, 0.6)};
+        overshoots[0].shift = 0.3;
+        overshoots[1].shift = 0.1;
+        overshoots[2].shift = 0.2;
+        std::vector<double> begun;
+        const auto begin = [&](const proof::Overshoot &o) {
+            begun.push_back(o.shift);
+            return true;
+        };
+        // The first two are not certified (the script's "other"), the third is.
+        const auto thirdCertified = [&](const manifold::RbfFunction &, int) -> proof::PatchRoundResult {
+            return {begun.size() == 3, std::nullopt};
+        };
+        CHECK(proof::pullBackEach(overshoots, 4, options, begin, thirdCertified) == 2);
+        CHECK(begun == std::vector<double>{0.1, 0.2, 0.3});
+        CHECK(overshoots[2].sites.points.size() == 9);
+    }
+}
+
 TEST_CASE("a probed patch moves the surface toward the band of collision along the gradient, not by the value",
           "[proof][patches]")
 {
@@ -264,6 +345,37 @@ TEST_CASE("a probed patch moves the surface toward the band of collision along t
     proof::PatchSites fewerValues = byValue;
     fewerValues.values.pop_back();
     CHECK_THROWS_AS(proof::addPatches(f, fewerValues, options), std::invalid_argument);
+}
+
+TEST_CASE("a level's free vertices become sites that ask for one change each, up to a cap", "[proof][patches]")
+{
+    const proof::InfeasibilityProof p = proof::loadProof(OMPL_INFEAS_CHORD_PROOF);
+    const auto n = static_cast<std::size_t>(p.dimension);
+    // Call the points right of the room's centre (their median x) free: which they are is known
+    // from the file.
+    std::vector<double> xs;
+    for (std::size_t k = 0; k < p.edges.size(); ++k)
+        xs.push_back(p.toConfiguration(p.points.data() + k * n)(0));
+    std::nth_element(xs.begin(), xs.begin() + static_cast<std::ptrdiff_t>(xs.size() / 2), xs.end());
+    const double middle = xs[xs.size() / 2];
+    const auto freeRight = [middle](const double *q) { return q[0] > middle; };
+    std::vector<Eigen::VectorXd> right;
+    for (std::size_t k = 0; k < p.edges.size(); ++k)
+        if (p.toConfiguration(p.points.data() + k * n)(0) > middle)
+            right.emplace_back(Eigen::Map<const Eigen::VectorXd>(p.points.data() + k * n, p.dimension));
+    REQUIRE(right.size() > 3);
+    REQUIRE(right.size() < p.edges.size());
+    const proof::PatchSites all = proof::freeVertexSites(p, freeRight, -0.25, p.edges.size());
+    REQUIRE(all.points.size() == right.size());
+    CHECK(all.points == right);
+    CHECK(all.changes == std::vector<double>(right.size(), -0.25));
+    REQUIRE(all.values.size() == right.size());
+    CHECK(all.values[0] == p.function().value(right[0]));
+    // The cap keeps the first ones in the proof's order.
+    const proof::PatchSites three = proof::freeVertexSites(p, freeRight, -0.25, 3);
+    CHECK(three.points == std::vector<Eigen::VectorXd>(right.begin(), right.begin() + 3));
+    // Nothing free: no site.
+    CHECK(proof::freeVertexSites(p, [](const double *) { return false; }, -0.25, 10).points.empty());
 }
 
 TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",
