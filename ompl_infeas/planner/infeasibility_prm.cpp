@@ -1360,8 +1360,8 @@ namespace ompl_infeas
     }
     void InfeasibilityPRM::setInnerClass(const std::string &rule)
     {
-        const std::optional<learning::InnerClassRule> parsed =
-            learning::innerClassRule(detail::checkedChoice(getName(), "inner_class", rule, {"fewer", "spread", "start", "goal"}));
+        const std::optional<learning::InnerClassRule> parsed = learning::innerClassRule(
+            detail::checkedChoice(getName(), "inner_class", rule, {"fewer", "spread", "start", "goal"}));
         innerClass_ = *parsed;
     }
     std::string InfeasibilityPRM::getInnerClass() const

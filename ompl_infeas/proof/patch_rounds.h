@@ -69,6 +69,29 @@ namespace ompl_infeas::proof
         double shift{0.0};
     };
 
+    namespace detail
+    {
+        /// \brief One round's patched function and what tracing it gave.
+        struct TracedRound
+        {
+            manifold::RbfFunction patched;
+            PatchRoundResult result;
+        };
+
+        /// \brief \e function plus patches at \e sites, traced by traceRound as round \e round; empty
+        /// when the sites add no patch (no direction at any of them), and nothing is traced.
+        template <class TraceRound>
+        std::optional<TracedRound> traceRoundAt(const manifold::RbfFunction &function, const PatchSites &sites,
+                                                const PatchOptions &options, int round, TraceRound &traceRound)
+        {
+            manifold::RbfFunction patched = addPatches(function, sites, options);
+            if (patched.patchCount() == function.patchCount())
+                return std::nullopt;
+            PatchRoundResult result = traceRound(static_cast<const manifold::RbfFunction &>(patched), round);
+            return TracedRound{std::move(patched), std::move(result)};
+        }
+    }  // namespace detail
+
     /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
     /// best surface's failures (addPatches with \e options) and calls
     /// traceRound(const manifold::RbfFunction &patched, int round) -> PatchRoundResult.
@@ -79,15 +102,14 @@ namespace ompl_infeas::proof
     {
         for (int round = 1; round <= rounds; ++round)
         {
-            const manifold::RbfFunction patched = addPatches(from.function, from.sites, options);
-            if (patched.patchCount() == from.function.patchCount())
+            std::optional<detail::TracedRound> traced =
+                detail::traceRoundAt(from.function, from.sites, options, round, traceRound);
+            if (!traced || traced->result.certified)
+                return traced.has_value();
+            std::optional<PatchStart> &refused = traced->result.refused;
+            if (!refused || !fewerFailures(refused->certification, from.certification))
                 return false;
-            PatchRoundResult result = traceRound(patched, round);
-            if (result.certified)
-                return true;
-            if (!result.refused || !fewerFailures(result.refused->certification, from.certification))
-                return false;
-            from = std::move(*result.refused);
+            from = std::move(*refused);
         }
         return false;
     }
@@ -107,18 +129,17 @@ namespace ompl_infeas::proof
         std::size_t best = from.sites.points.size();
         for (int round = 1; round <= rounds; ++round)
         {
-            const manifold::RbfFunction patched = addPatches(from.function, from.sites, options);
-            if (patched.patchCount() == from.function.patchCount())
-                return false;
-            PatchRoundResult result = traceRound(patched, round);
-            if (result.certified)
-                return true;
+            std::optional<detail::TracedRound> traced =
+                detail::traceRoundAt(from.function, from.sites, options, round, traceRound);
+            if (!traced || traced->result.certified)
+                return traced.has_value();
+            PatchRoundResult &result = traced->result;
             if (result.refused)
                 return runPatchRounds(std::move(*result.refused), rounds, options, traceRound);
             if (!result.freeVertices || result.freeVertices->points.size() >= best)
                 return false;
             best = result.freeVertices->points.size();
-            from.function = patched;
+            from.function = std::move(traced->patched);
             from.sites = std::move(*result.freeVertices);
         }
         return false;
