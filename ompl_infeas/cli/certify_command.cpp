@@ -140,8 +140,7 @@ namespace ompl_infeas::cli
                                std::size_t &freeVertices) -> std::optional<proof::FacetCertification> {
                 const proof::ProofVerdict vertices = proof::verifyProof(p, validity);
                 freeVertices = p.edges.size() - vertices.pointsInvalid;
-                std::printf("%s: %zu edges, %zu free vertices", what.c_str(), p.edges.size(),
-                            p.edges.size() - vertices.pointsInvalid);
+                std::printf("%s: %zu edges, %zu free vertices", what.c_str(), p.edges.size(), freeVertices);
                 if (!vertices.valid)
                 {
                     std::printf("; not valid at level vertices\n");

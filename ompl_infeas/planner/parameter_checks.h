@@ -1,4 +1,6 @@
-#pragma once
+#ifndef OMPL_INFEAS_PLANNER_PARAMETER_CHECKS_H
+#define OMPL_INFEAS_PLANNER_PARAMETER_CHECKS_H
+
 // The checks every planner parameter's setter makes, so that a value set by name (MoveIt's
 // ompl_planning.yaml, `prove --set`, OMPL's benchmark harness) that the planner cannot use is
 // refused at once with the same wording, instead of being clamped or read as "auto" in silence.
@@ -52,3 +54,5 @@ namespace ompl_infeas::detail
         throw ompl::Exception(planner, std::string(name) + " must be " + listed + ", got '" + value + "'");
     }
 }  // namespace ompl_infeas::detail
+
+#endif

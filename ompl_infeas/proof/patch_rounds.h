@@ -90,6 +90,22 @@ namespace ompl_infeas::proof
             PatchRoundResult result = traceRound(static_cast<const manifold::RbfFunction &>(patched), round);
             return TracedRound{std::move(patched), std::move(result)};
         }
+
+        /// \brief Sorts \e items by \e less (stable), then calls begin(item) and run(item) for each
+        /// in turn until run says certified (returns its index) or begin says stop (returns -1).
+        template <class Item, class Less, class Begin, class Run>
+        int firstCertified(std::vector<Item> &items, int rounds, Less less, Begin &begin, Run run)
+        {
+            std::stable_sort(items.begin(), items.end(), less);
+            for (std::size_t k = 0; rounds > 0 && k < items.size(); ++k)
+            {
+                if (!begin(static_cast<const Item &>(items[k])))
+                    return -1;
+                if (run(items[k]))
+                    return static_cast<int>(k);
+            }
+            return -1;
+        }
     }  // namespace detail
 
     /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
@@ -158,17 +174,12 @@ namespace ompl_infeas::proof
     int patchFromEach(std::vector<Refusal> &refusals, int rounds, const PatchOptions &options, Begin &&begin,
                       TraceRound &&traceRound)
     {
-        std::stable_sort(refusals.begin(), refusals.end(), [](const Refusal &a, const Refusal &b) {
+        const auto fewer = [](const Refusal &a, const Refusal &b) {
             return fewerFailures(a.start.certification, b.start.certification);
+        };
+        return detail::firstCertified(refusals, rounds, fewer, begin, [&](const Refusal &r) {
+            return runPatchRounds(r.start, rounds, options, traceRound);
         });
-        for (std::size_t k = 0; rounds > 0 && k < refusals.size(); ++k)
-        {
-            if (!begin(static_cast<const Refusal &>(refusals[k])))
-                return -1;
-            if (runPatchRounds(refusals[k].start, rounds, options, traceRound))
-                return static_cast<int>(k);
-        }
-        return -1;
     }
 
     /// \brief Pull-back rounds (runPullBackRounds) from each of \e overshoots in turn, the one
@@ -178,17 +189,12 @@ namespace ompl_infeas::proof
     int pullBackEach(std::vector<Overshoot> &overshoots, int rounds, const PatchOptions &options, Begin &&begin,
                      TraceRound &&traceRound)
     {
-        std::stable_sort(overshoots.begin(), overshoots.end(), [](const Overshoot &a, const Overshoot &b) {
+        const auto fewerFree = [](const Overshoot &a, const Overshoot &b) {
             return a.sites.points.size() < b.sites.points.size();
+        };
+        return detail::firstCertified(overshoots, rounds, fewerFree, begin, [&](const Overshoot &o) {
+            return runPullBackRounds(o, rounds, options, traceRound);
         });
-        for (std::size_t k = 0; rounds > 0 && k < overshoots.size(); ++k)
-        {
-            if (!begin(static_cast<const Overshoot &>(overshoots[k])))
-                return -1;
-            if (runPullBackRounds(overshoots[k], rounds, options, traceRound))
-                return static_cast<int>(k);
-        }
-        return -1;
     }
 }  // namespace ompl_infeas::proof
 
