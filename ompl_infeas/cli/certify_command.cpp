@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "commands.h"
+#include "usage.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
@@ -25,21 +26,6 @@ namespace ompl_infeas::cli
 {
     namespace
     {
-        const char *const kCertifyUsage =
-            "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
-            "                              [--patch-target value|probe] [--finer F]\n"
-            "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
-            "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
-            "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
-            "fewest failures first), up to R rounds of local patches at the failures (default 0), while each round\n"
-            "leaves fewer, each W fine simplices wide (default 3), changing the function by S times its value at\n"
-            "each failure (default 1.5), or with --patch-target probe by what moves the surface to the middle of the\n"
-            "band of collision found along the gradient there; then, from each shifted level that met free space at\n"
-            "no more than 256 vertices (the fewest first), up to R rounds of patches at those vertices that take it\n"
-            "back toward M = 0 there;\n"
-            "writes the first proof certified to OUT\n"
-            "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
-
         /// A count option's value: an integer in [0, most], or false.
         bool countOption(const std::string &text, long most, int &out)
         {

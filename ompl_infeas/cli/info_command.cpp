@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "usage.h"
 #include "ompl_infeas/scene/inert_joints.h"
 #include "ompl_infeas/scene/motion_resolution.h"
 #include "ompl_infeas/scene/scene.h"
@@ -12,7 +13,7 @@ namespace ompl_infeas::cli
     {
         if (args.size() != 1)
         {
-            std::cerr << "usage: ompl_infeas info SCENE\n";
+            std::cerr << kInfoUsage;
             return kBadInput;
         }
         try

@@ -7,23 +7,14 @@
 #include <vector>
 
 #include "commands.h"
+#include "usage.h"
 #include "ompl_infeas/core/version.h"
 
 namespace
 {
-    void printUsage(std::ostream &out)
+    bool asksForHelp(const std::vector<std::string> &args)
     {
-        out << "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
-               "                         [--render FILE.svg|.png|.html] [--quiet]\n"
-               "       ompl_infeas verify SCENE PROOF\n"
-               "       ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W]\n"
-               "                                                    a proof at level certified, shifting or patching its level\n"
-               "       ompl_infeas info SCENE\n"
-               "       ompl_infeas render SCENE [--proof FILE] [--out FILE.svg|.png|.html] [--view auto|cspace|workspace]\n"
-               "       ompl_infeas --version   this build, its libraries and the CUDA devices it sees\n"
-               "       ompl_infeas --help      this text\n"
-               "prove exits 0 (path found), 10 (proven infeasible), 20 (time limit), 2 (bad input);\n"
-               "verify exits 0 (valid), 1 (invalid), 2 (bad input); certify 0 (certified, OUT written), 1 (not), 2.\n";
+        return args.size() == 1 && (args[0] == "--help" || args[0] == "-h");
     }
 }  // namespace
 
@@ -38,7 +29,13 @@ int main(int argc, char **argv)
     }
     if (command == "--help" || command == "-h")
     {
-        printUsage(std::cout);
+        std::cout << ompl_infeas::cli::kToolUsage;
+        return 0;
+    }
+    // Each command's full options, on stdout: what a user asks for is not an error.
+    if (const char *usage = ompl_infeas::cli::commandUsage(command); usage != nullptr && asksForHelp(rest))
+    {
+        std::cout << usage;
         return 0;
     }
     if (command == "prove")
@@ -53,6 +50,6 @@ int main(int argc, char **argv)
         return ompl_infeas::cli::render(rest);
     if (!command.empty())
         std::cerr << "ompl_infeas: unknown command '" << command << "'\n";
-    printUsage(std::cerr);
+    std::cerr << ompl_infeas::cli::kToolUsage;
     return 2;
 }

@@ -13,6 +13,7 @@
 #include <ompl/base/spaces/RealVectorStateSpace.h>
 
 #include "commands.h"
+#include "usage.h"
 #include "render_output.h"
 #include "ompl_infeas/core/parse_number.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
@@ -24,21 +25,9 @@ namespace ompl_infeas::cli
 {
     namespace
     {
-        const char *kUsage =
-            "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
-            "                            [--lambda L] [--subdivision K] [--set PARAMETER=VALUE]...\n"
-            "                            [--render FILE.svg|.png|.html] [--refused FILE] [--keep-inert-joints] [--quiet]\n"
-            "--set: any planner parameter by name, as MoveIt sets them (e.g. svm_gamma=2000,\n"
-            "       colliding_labels=nearest); docs/planner.md lists them\n"
-            "--refused: with proof_level=certified and no proof certified, write the refused proof that left\n"
-            "       the least to mend (level vertices), for `ompl_infeas certify`\n"
-            "--keep-inert-joints: plan in every active joint, also those that move no collision geometry\n"
-            "       (by default they are held at their start values: docs/soundness.md, \"Held joints\")\n"
-            "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
-
         int bad(const std::string &message)
         {
-            return badInput("prove", message, kUsage);
+            return badInput("prove", message, kProveUsage);
         }
 
         // The roadmap as PlannerData sees it (milestones and edges, in configuration coordinates).

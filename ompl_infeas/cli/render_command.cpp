@@ -3,6 +3,7 @@
 #include <iostream>
 
 #include "commands.h"
+#include "usage.h"
 #include "ompl_infeas/proof/proof_scene.h"
 #include "render_output.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -12,15 +13,9 @@ namespace ompl_infeas::cli
 {
     namespace
     {
-        const char *kUsage =
-            "usage: ompl_infeas render SCENE [--proof FILE] [--out FILE.svg|.png|.html] [--view auto|cspace|workspace]\n"
-            "  .svg/.png: 2-3 DoF the configuration space, more the workspace from three sides;\n"
-            "  .html: a 3-D viewer of the robot scene (works opened from disk)\n"
-            "exit: 0 written, 2 bad input\n";
-
         int bad(const std::string &message)
         {
-            return badInput("render", message, kUsage);
+            return badInput("render", message, kRenderUsage);
         }
     }  // namespace
 

@@ -3,6 +3,7 @@
 #include <memory>
 
 #include "commands.h"
+#include "usage.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/proof/proof_input.h"
@@ -14,7 +15,7 @@ namespace ompl_infeas::cli
     {
         if (args.size() != 2)
         {
-            std::cerr << "usage: ompl_infeas verify SCENE PROOF\nprints the level reached: certified (every point of the surface in collision) or vertices (every intersection point)\nexit: 0 valid, 1 invalid, 2 bad input\n";
+            std::cerr << kVerifyUsage;
             return kBadInput;
         }
         try

@@ -14,7 +14,16 @@ endfunction()
 
 ompl_infeas_add_cli_test(version ARGS --version EXIT 0
   OUTPUT "ompl_infeas ${PROJECT_VERSION}\nOMPL 1\\.([6-9]|[1-9][0-9])\\.[0-9]+ .*CUDA backend: ")
-ompl_infeas_add_cli_test(help ARGS --help EXIT 0 OUTPUT "usage: ompl_infeas")
+ompl_infeas_add_cli_test(help ARGS --help EXIT 0
+  OUTPUT "usage: ompl_infeas prove.*ompl_infeas certify SCENE PROOF OUT.*ompl_infeas COMMAND --help")
+# Each command's --help is its full usage on stdout, exit 0: every option the command parses.
+ompl_infeas_add_cli_test(prove-help ARGS "prove|--help" EXIT 0
+  OUTPUT "usage: ompl_infeas prove SCENE.*--set PARAMETER=VALUE.*--refused FILE.*--keep-inert-joints.*exit: 0 path found, 10 proven infeasible")
+ompl_infeas_add_cli_test(certify-help ARGS "certify|-h" EXIT 0
+  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--finer F.*exit: 0 certified")
+ompl_infeas_add_cli_test(verify-help ARGS "verify|--help" EXIT 0 OUTPUT "usage: ompl_infeas verify SCENE PROOF.*exit: 0 valid, 1 invalid")
+ompl_infeas_add_cli_test(info-help ARGS "info|--help" EXIT 0 OUTPUT "usage: ompl_infeas info SCENE")
+ompl_infeas_add_cli_test(render-help ARGS "render|--help" EXIT 0 OUTPUT "usage: ompl_infeas render SCENE.*--view auto")
 ompl_infeas_add_cli_test(unknown-command ARGS frobnicate EXIT 2
   OUTPUT "unknown command 'frobnicate'.*usage: ompl_infeas")
 

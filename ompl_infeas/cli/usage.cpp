@@ -1,0 +1,74 @@
+#include "usage.h"
+
+namespace ompl_infeas::cli
+{
+    const char *const kProveUsage =
+        "usage: ompl_infeas prove SCENE [--time S] [--backend auto|cpu|cuda] [--proof FILE] [--seed N]\n"
+        "                            [--lambda L] [--subdivision K] [--set PARAMETER=VALUE]...\n"
+        "                            [--render FILE.svg|.png|.html] [--refused FILE] [--keep-inert-joints] [--quiet]\n"
+        "finds a path or proves that none exists (default --time 60)\n"
+        "--set: any planner parameter by name, as MoveIt sets them (e.g. svm_gamma=2000,\n"
+        "       colliding_labels=nearest); docs/planner.md lists them\n"
+        "--refused: with proof_level=certified and no proof certified, write the refused proof that left\n"
+        "       the least to mend (level vertices), for `ompl_infeas certify`\n"
+        "--keep-inert-joints: plan in every active joint, also those that move no collision geometry\n"
+        "       (by default they are held at their start values: docs/soundness.md, \"Held joints\")\n"
+        "exit: 0 path found, 10 proven infeasible, 20 time limit reached, 2 bad input\n";
+
+    const char *const kVerifyUsage =
+        "usage: ompl_infeas verify SCENE PROOF\n"
+        "checks PROOF against SCENE on its own and prints the level reached: certified (every point of the\n"
+        "surface in collision) or vertices (every intersection point)\n"
+        "exit: 0 valid, 1 invalid, 2 bad input\n";
+
+    const char *const kCertifyUsage =
+        "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
+        "                              [--patch-target value|probe] [--finer F]\n"
+        "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
+        "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
+        "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
+        "fewest failures first), up to R rounds of local patches at the failures (default 0), while each round\n"
+        "leaves fewer, each W fine simplices wide (default 3), changing the function by S times its value at\n"
+        "each failure (default 1.5), or with --patch-target probe by what moves the surface to the middle of the\n"
+        "band of collision found along the gradient there; then, from each shifted level that met free space at\n"
+        "no more than 256 vertices (the fewest first), up to R rounds of patches at those vertices that take it\n"
+        "back toward M = 0 there;\n"
+        "writes the first proof certified to OUT\n"
+        "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
+
+    const char *const kInfoUsage =
+        "usage: ompl_infeas info SCENE\n"
+        "describes SCENE: its robot, joints, obstacles, start and goal, and what it expects\n"
+        "exit: 0, 2 bad input\n";
+
+    const char *const kRenderUsage =
+        "usage: ompl_infeas render SCENE [--proof FILE] [--out FILE.svg|.png|.html] [--view auto|cspace|workspace]\n"
+        "  .svg/.png: 2-3 DoF the configuration space, more the workspace from three sides;\n"
+        "  .html: a 3-D viewer of the robot scene (works opened from disk)\n"
+        "exit: 0 written, 2 bad input\n";
+
+    const char *const kToolUsage =
+        "usage: ompl_infeas prove SCENE [OPTIONS]              a path, or a proof that none exists\n"
+        "       ompl_infeas verify SCENE PROOF                 checks a saved proof, and says its level\n"
+        "       ompl_infeas certify SCENE PROOF OUT [OPTIONS]  brings a proof to level certified where it can\n"
+        "       ompl_infeas info SCENE                         describes a scene\n"
+        "       ompl_infeas render SCENE [OPTIONS]             draws a scene, and a proof\n"
+        "       ompl_infeas --version                          this build, its libraries and the CUDA devices it sees\n"
+        "       ompl_infeas --help                             this text\n"
+        "ompl_infeas COMMAND --help: the command's options and exit codes\n";
+
+    const char *commandUsage(const std::string &command)
+    {
+        if (command == "prove")
+            return kProveUsage;
+        if (command == "verify")
+            return kVerifyUsage;
+        if (command == "certify")
+            return kCertifyUsage;
+        if (command == "info")
+            return kInfoUsage;
+        if (command == "render")
+            return kRenderUsage;
+        return nullptr;
+    }
+}  // namespace ompl_infeas::cli
