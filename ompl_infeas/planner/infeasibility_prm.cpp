@@ -129,6 +129,10 @@ namespace ompl_infeas
         double shift{0.0};           // the traced level is M = -shift
         bool retracesLeft{false};    // another level may follow this one's refusal
         int patchRound{0};           // 0: no patches; else the round of proof/level_patches.h
+        bool pullingBack{false};     // the patches take a shifted level back toward M = 0 (patch_rounds.h)
+        // A shifted level's free vertices, when its whole trace met free space at a few
+        // (proof::mostPulledBackVertices): where a pull-back round goes.
+        std::optional<proof::PatchSites> freeVertices;
         proof::PatchSites failures;  // certification's failures, and the traced function there
         proof::FacetCertification certification;  // of the last refusal
     };
@@ -591,6 +595,8 @@ namespace ompl_infeas
             double shift;  // the level it was traced at (patches keep it)
         };
         std::vector<Refusal> refusals;
+        // The shifted levels of this training that met free space at a few vertices only.
+        std::vector<proof::Overshoot> overshoots;
         for (int retrace = 0;; ++retrace)
         {
             // The learned function itself at M = 0; a copy with its bias moved at a shifted level.
@@ -608,6 +614,8 @@ namespace ompl_infeas
                 return false;
             if (outcome == LevelOutcome::Refused)
                 refusals.push_back(Refusal{{surface, level.failures, level.certification}, level.shift});
+            if (outcome == LevelOutcome::FreePoints && level.freeVertices)
+                overshoots.push_back(proof::Overshoot{surface, std::move(*level.freeVertices), level.shift});
             const bool again = !level.retracesLeft                  ? false
                                : outcome == LevelOutcome::Refused   ? levels.refused(level.failures.values)
                                : outcome == LevelOutcome::FreePoints ? retrace > 0 && levels.tooFar()
@@ -617,8 +625,9 @@ namespace ompl_infeas
             report();
         }
         // Where no one level is certified, each refused level in turn is patched at its failures
-        // round after round, as `ompl_infeas certify` does (proof::patchFromEach).
-        if (refusals.empty() || patchRounds_ == 0 || ptc())
+        // round after round, then each shifted level that met free space at a few vertices is
+        // pulled back there, as `ompl_infeas certify` does (proof::patchFromEach, pullBackEach).
+        if ((refusals.empty() && overshoots.empty()) || patchRounds_ == 0 || ptc())
             return false;
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
@@ -632,6 +641,10 @@ namespace ompl_infeas
             const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
             if (outcome == LevelOutcome::Proof)
                 return {true, std::nullopt};
+            // Patches that move a refused level into free space went too far there: those rounds
+            // stop; while a shifted level is pulled back, its free vertices are the next sites.
+            if (outcome == LevelOutcome::FreePoints && level.pullingBack && level.freeVertices)
+                return {false, std::nullopt, std::move(*level.freeVertices)};
             if (outcome != LevelOutcome::Refused)
                 return {};
             return {false, proof::PatchStart{patched, level.failures, level.certification}};
@@ -640,7 +653,14 @@ namespace ompl_infeas
             level.shift = refusal.shift;
             return !ptc();
         };
-        return proof::patchFromEach(refusals, patchRounds_, patching, begin, traceRound) >= 0;
+        if (proof::patchFromEach(refusals, patchRounds_, patching, begin, traceRound) >= 0)
+            return true;
+        const auto beginPullBack = [&](const proof::Overshoot &overshoot) {
+            level.shift = overshoot.shift;
+            level.pullingBack = true;
+            return !ptc();
+        };
+        return proof::pullBackEach(overshoots, patchRounds_, patching, beginPullBack, traceRound) >= 0;
     }
 
     InfeasibilityPRM::LevelOutcome InfeasibilityPRM::traceLevel(const ob::PlannerTerminationCondition &ptc,
@@ -651,6 +671,7 @@ namespace ompl_infeas
         const Eigen::VectorXd &startUnit = cycle.startUnit, &goalUnit = cycle.goalUnit;
         const double mStart = surface.value(startUnit), mGoal = surface.value(goalUnit);
         const std::string where = (level.shift == 0.0 ? std::string() : "level M = " + formatLevel(-level.shift) + ": ") +
+                                  (level.pullingBack ? "pulled back: " : "") +
                                   (level.patchRound == 0 ? std::string()
                                                          : "patch round " + std::to_string(level.patchRound) + " (" +
                                                                std::to_string(surface.patchCount()) + " patches): ");
@@ -870,6 +891,18 @@ namespace ompl_infeas
             timeRoadmap_ += since(t3);
         }
         freePoints_ += freeFound.size();
+        // A shifted level whose whole trace met free space at a few vertices may be pulled back
+        // there (proof::runPullBackRounds); a trace stopped early has not shown them all.
+        level.freeVertices.reset();
+        if (level.shift != 0.0 && patchRounds_ > 0 && !freeFound.empty() && !traced.stoppedEarly &&
+            !traced.fine.truncated && freeFound.size() <= proof::mostPulledBackVertices)
+        {
+            std::vector<Eigen::VectorXd> unitPoints;
+            for (const std::vector<double> &q : freeFound)
+                unitPoints.emplace_back(
+                    (Eigen::Map<const Eigen::VectorXd>(q.data(), n) - cycle.lower).cwiseQuotient(cycle.width));
+            level.freeVertices = proof::sitesAsking(std::move(unitPoints), surface, -level.shift);
+        }
         if (!freeFound.empty())
         {
             outcome_ = where + std::to_string(freeFound.size()) + " free points returned" +

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include <Eigen/Cholesky>
 
@@ -22,22 +23,28 @@ namespace ompl_infeas::proof
         return sites;
     }
 
+    PatchSites sitesAsking(std::vector<Eigen::VectorXd> points, const manifold::RbfFunction &function, double change)
+    {
+        PatchSites sites;
+        sites.points = std::move(points);
+        for (const Eigen::VectorXd &u : sites.points)
+            sites.values.push_back(function.value(u));
+        sites.changes.assign(sites.points.size(), change);
+        return sites;
+    }
+
     PatchSites freeVertexSites(const InfeasibilityProof &proof, const ValidityFunction &isValid, double change,
                                std::size_t most)
     {
-        const manifold::RbfFunction function = proof.function();
         const auto n = static_cast<std::size_t>(proof.dimension);
-        PatchSites sites;
-        for (std::size_t k = 0; k < proof.edges.size() && sites.points.size() < most; ++k)
+        std::vector<Eigen::VectorXd> free;
+        for (std::size_t k = 0; k < proof.edges.size() && free.size() < most; ++k)
         {
             const double *u = proof.points.data() + k * n;
-            if (!isValid(proof.toConfiguration(u).data()))
-                continue;
-            sites.points.emplace_back(Eigen::Map<const Eigen::VectorXd>(u, proof.dimension));
-            sites.values.push_back(function.value(sites.points.back()));
-            sites.changes.push_back(change);
+            if (isValid(proof.toConfiguration(u).data()))
+                free.emplace_back(Eigen::Map<const Eigen::VectorXd>(u, proof.dimension));
         }
-        return sites;
+        return sitesAsking(std::move(free), proof.function(), change);
     }
 
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,

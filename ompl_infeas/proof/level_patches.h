@@ -52,6 +52,11 @@ namespace ompl_infeas::proof
     /// without a witness) in \e proof's unit coordinates, with the proof's function there.
     PatchSites patchSites(const InfeasibilityProof &proof, const FacetCertification &certification);
 
+    /// \brief Sites at \e points (unit coordinates), with \e function's values there, each asking
+    /// it to change by \e change (sites.changes): the free vertices of a shifted level that a
+    /// pull-back round takes back toward M = 0 (proof/patch_rounds.h), wherever they were found.
+    PatchSites sitesAsking(std::vector<Eigen::VectorXd> points, const manifold::RbfFunction &function, double change);
+
     /// \brief The free vertices of \e proof (intersection points that \e isValid accepts, in
     /// configuration coordinates), the first \e most of them, in unit coordinates, each asking
     /// the function to change by \e change (sites.changes).

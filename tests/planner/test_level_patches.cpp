@@ -376,6 +376,19 @@ TEST_CASE("a level's free vertices become sites that ask for one change each, up
     CHECK(three.points == std::vector<Eigen::VectorXd>(right.begin(), right.begin() + 3));
     // Nothing free: no site.
     CHECK(proof::freeVertexSites(p, [](const double *) { return false; }, -0.25, 10).points.empty());
+    // The planner's pull-back sites are made from its trace's free points by the same rule: the
+    // same points give the same sites, whichever function they ask of.
+    const proof::PatchSites same = proof::sitesAsking(right, p.function(), -0.25);
+    CHECK(same.points == all.points);
+    CHECK(same.values == all.values);
+    CHECK(same.changes == all.changes);
+    const manifold::RbfFunction shifted = p.function().withBias(p.function().bias() + 0.5);
+    const proof::PatchSites other = proof::sitesAsking(right, shifted, 0.125);
+    REQUIRE(other.values.size() == right.size());
+    CHECK(other.values[0] == shifted.value(right[0]));
+    CHECK(other.values[0] != all.values[0]);
+    CHECK(other.changes == std::vector<double>(right.size(), 0.125));
+    CHECK(proof::sitesAsking({}, shifted, 0.125).points.empty());
 }
 
 TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",
