@@ -53,18 +53,23 @@ ompl_infeas_add_cli_test(verify-certified ARGS "verify|${scenes}/point2d_enclose
 set_tests_properties("cli: verify-certified" PROPERTIES DEPENDS "cli: prove-certified")
 # certify-NAME certifies the room's saved chord proof with OPTIONS (a |-list), its output matching
 # OUTPUT; verify-NAME then checks the written proof at level certified, and
-# verify-NAME-open-twin rejects it on the open twin, whose room has a door.
+# verify-NAME-open-twin rejects it on the open twin, whose room has a door. SCENE and TWIN name
+# other scene files for the same proof (default: the room and its open twin).
 function(ompl_infeas_add_certify_chain name)
-  cmake_parse_arguments(arg "" "OPTIONS;OUTPUT" "" ${ARGN})
+  cmake_parse_arguments(arg "" "OPTIONS;OUTPUT;SCENE;TWIN" "" ${ARGN})
+  if(NOT arg_SCENE)
+    set(arg_SCENE "${scenes}/point2d_enclosed_goal.yaml")
+    set(arg_TWIN "${scenes}/point2d_open_goal.yaml")
+  endif()
   set(written "${CMAKE_CURRENT_BINARY_DIR}/${name}.proof")
-  set(args "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${written}")
+  set(args "certify|${arg_SCENE}|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${written}")
   if(arg_OPTIONS)
     string(APPEND args "|${arg_OPTIONS}")
   endif()
   ompl_infeas_add_cli_test(certify-${name} ARGS "${args}" EXIT 0 OUTPUT "${arg_OUTPUT}")
-  ompl_infeas_add_cli_test(verify-${name} ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${written}"
+  ompl_infeas_add_cli_test(verify-${name} ARGS "verify|${arg_SCENE}|${written}"
     EXIT 0 OUTPUT "verdict: VALID \\(level certified\\)")
-  ompl_infeas_add_cli_test(verify-${name}-open-twin ARGS "verify|${scenes}/point2d_open_goal.yaml|${written}"
+  ompl_infeas_add_cli_test(verify-${name}-open-twin ARGS "verify|${arg_TWIN}|${written}"
     EXIT 1 OUTPUT "verdict: INVALID")
   set_tests_properties("cli: verify-${name}" "cli: verify-${name}-open-twin" PROPERTIES DEPENDS "cli: certify-${name}")
 endfunction()
@@ -97,6 +102,21 @@ ompl_infeas_add_cli_test(certify-bad-patch-target
 # function, at level 0, is certified there (docs/planner.md, "Finer lattices").
 ompl_infeas_add_certify_chain(finer OPTIONS "--levels|0|--finer|3"
   OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices; 354 of 354 facets certified.*certified: written to")
+# Pull-back rounds, end to end: in tests/data/point2d_thin_room.yaml (the room's band, thin at two
+# short stretches of its outer side) the chord proof's first shifted level meets free space at
+# three vertices and the patch at its own level's corner chord at one; the shifted level, pulled
+# back toward M = 0 at its three vertices, is certified (docs/planner.md, "Pull-back rounds").
+ompl_infeas_add_certify_chain(pulled-back OPTIONS "--levels|1|--patches|3|--patch-step|4"
+  SCENE "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml"
+  TWIN "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml"
+  OUTPUT "level M = 0: 116 edges, 0 free vertices; 115 of 116 facets certified, 1 with a collision-free point.*level M = -0\\.0396[0-9]*: 120 edges, 3 free vertices; not valid.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): 116 edges, 1 free vertices; not valid.*pulling back level M = -0\\.0396[0-9]* at its 3 free vertices\n.*patch round 1 \\([0-9]+ patches\\): 120 edges, 0 free vertices; 120 of 120 facets certified.*certified: written to")
+# Without patch rounds nothing is pulled back: the same scene is not certified.
+ompl_infeas_add_cli_test(certify-thin-room-no-patches
+  ARGS "certify|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof|--levels|1"
+  EXIT 1 OUTPUT "3 free vertices; not valid at level vertices\nnot certified")
+# The thin room's feasible twin has its path.
+ompl_infeas_add_cli_test(prove-thin-room-open ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml|--time|30|--quiet"
+  EXIT 0 OUTPUT "path found")
 ompl_infeas_add_cli_test(certify-bad-finer
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--finer|0.5"
   EXIT 2 OUTPUT "--finer must be a number 1-4, got '0.5'")
