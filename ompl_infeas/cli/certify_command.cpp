@@ -7,6 +7,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "commands.h"
@@ -157,6 +158,14 @@ namespace ompl_infeas::cli
                 return sites;
             };
             char what[64];
+            // A shifted level whose vertices met free space at a few (proof::mostPulledBackVertices)
+            // may be pulled back there by patches of minus its shift; none other may.
+            const auto pullBackSites = [&](const proof::InfeasibilityProof &traced, std::size_t freeVertices,
+                                           double shift) -> std::optional<proof::PatchSites> {
+                if (shift == 0.0 || freeVertices == 0 || freeVertices > proof::mostPulledBackVertices)
+                    return std::nullopt;
+                return proof::freeVertexSites(traced, validity, -shift, proof::mostPulledBackVertices);
+            };
             detail::LevelSearch search;
             std::vector<Refusal> refused;
             // Shifted levels that met free space at a few vertices (proof::runPullBackRounds).
@@ -173,11 +182,11 @@ namespace ompl_infeas::cli
                     return 1;
                 if (c)
                     refused.push_back(Refusal{what, {p.function(), sitesOf(p, *c), *c}});
-                else if (patchRounds > 0 && freeVertices > 0 && freeVertices <= proof::mostPulledBackVertices)
-                    overshot.push_back(proof::Overshoot{
-                        p.function(),
-                        proof::freeVertexSites(p, validity, -search.shift(), proof::mostPulledBackVertices),
-                        search.shift()});
+                else if (patchRounds > 0)
+                {
+                    if (std::optional<proof::PatchSites> sites = pullBackSites(p, freeVertices, search.shift()))
+                        overshot.push_back(proof::Overshoot{p.function(), std::move(*sites), search.shift()});
+                }
                 // The level search decides on the function's values at the failures just kept.
                 const bool another =
                     c ? search.refused(refused.back().start.sites.values) : freeVertices && search.tooFar();
@@ -200,11 +209,8 @@ namespace ompl_infeas::cli
                 std::snprintf(what, sizeof what, "patch round %d (%d patches)", round, patched.patchCount());
                 std::size_t freeVertices = 0;
                 std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
-                if (!c && pulledShift != 0.0 && freeVertices > 0 && freeVertices <= proof::mostPulledBackVertices)
-                    return {false, std::nullopt,
-                            proof::freeVertexSites(p, validity, -pulledShift, proof::mostPulledBackVertices)};
                 if (!c)
-                    return {};
+                    return {false, std::nullopt, pullBackSites(p, freeVertices, pulledShift)};
                 if (c->complete())
                     return {true, std::nullopt};
                 proof::PatchSites sites = sitesOf(p, *c);
