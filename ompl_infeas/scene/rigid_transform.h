@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "ompl_infeas/core/host_device.h"
+#include "ompl_infeas/core/portable_trig.h"
 
 namespace ompl_infeas::scene
 {
@@ -59,7 +60,10 @@ namespace ompl_infeas::scene
     template <class Real>
     OMPL_INFEAS_HD inline RigidTransform<Real> axisRotation(const Real *axis, Real angle)
     {
-        const Real c = cos(angle), s = sin(angle), v = Real(1) - c;
+        // The portable functions: the CPU and the CUDA kernels must pose the links alike.
+        Real s, c;
+        portableSinCos(angle, s, c);
+        const Real v = Real(1) - c;
         const Real x = axis[0], y = axis[1], z = axis[2];
         return RigidTransform<Real>{{c + x * x * v, x * y * v - z * s, x * z * v + y * s,  //
                                      y * x * v + z * s, c + y * y * v, y * z * v - x * s,  //
