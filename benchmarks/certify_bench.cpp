@@ -10,8 +10,11 @@
 // --edge-sample K examines only the facets that every K-th traced edge owns
 // (CertificationOptions::edgeStride): a sample of the surface, for comparing settings quickly on
 // proofs whose full certification takes minutes.
+// --gpu also certifies with the CUDA backend's examiner (cuda::DeviceFacetCertifier) in the
+// default mode, right after the CPU's row of that mode, and says whether every count matches and
+// the ratio of the two times (the same threads, the same run).
 //   certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] [--default-only]
-//                 [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...]
+//                 [--modes LIST] [--edge-sample K] [--gpu] SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)
 #include <algorithm>
 #include <chrono>
@@ -24,6 +27,7 @@
 
 #include "bench_main.h"
 #include "bench_timing.h"
+#include "ompl_infeas/cuda/facet_certifier.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/proof/proof_input.h"
@@ -45,8 +49,15 @@ static int run(std::vector<std::string> args)
     int maxDepth = proof::CertificationOptions{}.maxDepth;
     std::size_t edgeSample = 1;
     std::string modes = "global,local,first,several";
+    bool gpu = false;
     while (!args.empty())
     {
+        if (args[0] == "--gpu")
+        {
+            gpu = true;
+            args.erase(args.begin());
+            continue;
+        }
         if (args[0] == "--default-only")
         {
             modes = "several";  // only certifyFacets' default (large proofs)
@@ -74,7 +85,7 @@ static int run(std::vector<std::string> args)
     if (args.size() == 1 && args[0] == "--quick")
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
     const char *usage = "certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
-                        "[--default-only] [--modes LIST] [--edge-sample K] SCENE PROOF [SCENE PROOF ...] | --quick";
+                        "[--default-only] [--modes LIST] [--edge-sample K] [--gpu] SCENE PROOF [SCENE PROOF ...] | --quick";
     bench_main::noOptionsLeft(args, usage);
     if (args.empty() || args.size() % 2 != 0)
         throw std::invalid_argument(std::string("expected pairs of a scene and a proof; usage: ") + usage);
@@ -127,6 +138,36 @@ static int run(std::vector<std::string> args)
                         c.stopped ? " (stopped)" : c.sampled ? " (sample)" : "", c.certified, c.freeFacets, c.uncertified, c.pieces, c.deepest,
                         level, verifySeconds, certifySeconds, certifySeconds / std::max(verifySeconds, 1e-9));
             std::fflush(stdout);
+            if (!gpu || mode != "several pairs")
+                continue;
+            proof::CertificationOptions onDevice = options;
+            std::shared_ptr<cuda::DeviceFacetCertifier> certifier;  // kept, for its kernel time
+            onDevice.batchExaminer = [&certifier](const proof::CertificationTables &tables) -> proof::FacetBatchExaminer {
+                certifier = std::make_shared<cuda::DeviceFacetCertifier>(tables);
+                auto held = certifier;
+                return [held](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
+                    held->examine(simplices, count, out);
+                };
+            };
+            proof::FacetCertification g;
+            const double gpuSeconds = timed([&] { g = proof::certifyFacets(p, model, onDevice); });
+            if (!certifier)
+                throw std::runtime_error("--gpu: no CUDA device could examine the facets");
+            const bool same = g.facets == c.facets && g.certified == c.certified && g.freeFacets == c.freeFacets &&
+                              g.uncertified == c.uncertified && g.pieces == c.pieces &&
+                              g.piecesOutsideLimits == c.piecesOutsideLimits && g.deepest == c.deepest;
+            std::printf("| %s | several pairs, GPU examiner | %zu | %zu | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f "
+                        "| %.1fx |\n",
+                        scene->name.c_str(), p.edges.size(), g.facets, g.certified, g.freeFacets, g.uncertified,
+                        g.pieces, g.deepest, !verdict.valid ? "none" : g.complete() ? "certified" : "vertices",
+                        verifySeconds, gpuSeconds, gpuSeconds / std::max(verifySeconds, 1e-9));
+            std::printf("GPU examiner on %s: %s the CPU's counts; CPU %.3f s / GPU %.3f s = %.2fx (kernels %.3f s of "
+                        "the last run)\n",
+                        scene->name.c_str(), same ? "the same as" : "DIFFERENT FROM", certifySeconds, gpuSeconds,
+                        certifySeconds / std::max(gpuSeconds, 1e-9), certifier->kernelMilliseconds() / 1000.0);
+            std::fflush(stdout);
+            if (!same)
+                return 1;
         }
         if (!verdict.valid)
             return 1;

@@ -3,6 +3,7 @@
 add_library(ompl_infeas_kernels STATIC
   devices.cu
   collision_checker.cu
+  facet_certifier.cu
   rbf_evaluator.cu
   subdivider.cu
   tracer.cu

@@ -56,6 +56,7 @@ add_library(ompl_infeas
   planner/free_near.cpp
   planner/device_subdivision.cpp
   cuda/device_list.cpp
+  cuda/facet_examiner.cpp
   render/canvas.cpp
   render/zero_set.cpp
   render/picture.cpp
@@ -67,7 +68,7 @@ add_library(ompl_infeas::ompl_infeas ALIAS ompl_infeas)
 if(NOT OMPL_INFEAS_HAVE_CUDA)
   target_sources(ompl_infeas PRIVATE cuda/devices_unavailable.cpp cuda/collision_checker_unavailable.cpp
     cuda/rbf_evaluator_unavailable.cpp cuda/subdivider_unavailable.cpp cuda/tracer_unavailable.cpp
-    cuda/fault_injection_unavailable.cpp)
+    cuda/fault_injection_unavailable.cpp cuda/facet_certifier_unavailable.cpp)
 endif()
 set_target_properties(ompl_infeas PROPERTIES
   VERSION ${PROJECT_VERSION} SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR})

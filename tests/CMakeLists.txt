@@ -21,6 +21,7 @@ ompl_infeas_add_catch_test(unit_tests SOURCES
   unit/test_version.cpp
   unit/test_implicit_functions.cpp
   unit/test_portable_exp.cpp
+  unit/test_portable_trig.cpp
   unit/test_matrix_game.cpp
   unit/test_level_search.cpp)
 
@@ -78,11 +79,12 @@ target_compile_definitions(soak_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_S
 if(OMPL_INFEAS_HAVE_CUDA)
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
     cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp cuda/test_cuda_shares.cpp
-    LIBS ompl_infeas_kernels)
+    cuda/test_cuda_certification.cpp LIBS ompl_infeas_kernels)
   target_include_directories(cuda_tests PRIVATE "${PROJECT_SOURCE_DIR}/kernels")
 else()
   ompl_infeas_add_catch_test(cuda_tests SOURCES cuda/test_cuda_key_hash.cpp cuda/test_cuda_collision.cpp cuda/test_cuda_rbf.cpp
-    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp cuda/test_cuda_shares.cpp)
+    cuda/test_cuda_subdivider.cpp cuda/test_cuda_tracer.cpp cuda/test_cuda_faults.cpp cuda/test_cuda_shares.cpp
+    cuda/test_cuda_certification.cpp)
 endif()
 target_compile_definitions(cuda_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes")
 

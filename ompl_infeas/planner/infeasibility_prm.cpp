@@ -15,6 +15,7 @@
 
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/cuda/collision_checker.h"
+#include "ompl_infeas/cuda/facet_certifier.h"
 #include "ompl_infeas/cuda/cuda_error.h"
 #include "ompl_infeas/cuda/devices.h"
 #include "ompl_infeas/cuda/rbf_evaluator.h"
@@ -1027,6 +1028,11 @@ namespace ompl_infeas
         options.maxFailures = level.retracesLeft ? levelProbeFailures : maxFreeMilestones;
         options.examples = options.maxFailures;
         options.shouldStop = [&ptc] { return ptc(); };
+        // With the CUDA backend the facets are examined on the first device first; the verdicts
+        // are the CPU's (proof/piece_certifier.h), and where no examiner can be made the CPU
+        // examines them all.
+        if (useDeviceTracing_)
+            options.batchExaminer = cuda::deviceFacetExaminer(shareDevices_.front());
         const auto t = Clock::now();
         stage_ = "certify";
         const proof::FacetCertification c = proof::certifyFacets(p, model, options);

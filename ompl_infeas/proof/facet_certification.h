@@ -13,6 +13,7 @@
 #include <Eigen/Core>
 
 #include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/proof/certification_tables.h"
 #include "ompl_infeas/scene/scene.h"
 
 namespace ompl_infeas::proof
@@ -80,6 +81,14 @@ namespace ompl_infeas::proof
         unsigned threads{0};
         /// Configurations kept as examples of free facet points and of uncertified pieces.
         std::size_t examples{3};
+        /// Makes the batch examiner of one certification's tables (the CUDA backend:
+        /// cuda::deviceFacetExaminer). The facets are then gathered in batches of batchFacets and
+        /// examined there first; the CPU walks only those it does not certify. The result is the
+        /// CPU's alone would be: the examination is the same code and arithmetic. Null, or an
+        /// examiner that cannot be made: every facet on the CPU. One that throws is not called
+        /// again in that certification, and its batch is walked on the CPU.
+        std::function<FacetBatchExaminer(const CertificationTables &)> batchExaminer;
+        std::size_t batchFacets{std::size_t{1} << 16};
         /// Polled between batches of facets; true ends the certification incomplete.
         std::function<bool()> shouldStop;
         /// Called with each facet's fine simplex (N + 1 vertices of N unit coordinates each,
@@ -132,6 +141,17 @@ namespace ompl_infeas::proof
     /// Assumes the proof passed verifyProof at level vertices (its edges cross, closed).
     FacetCertification certifyFacets(const InfeasibilityProof &proof, const CertificationModel &model,
                                      const CertificationOptions &options = {});
+
+    /// \brief The tables certifyFacets examines \e proof's facets with (options.slack widened by
+    /// the model's sphereSlack). Throws std::invalid_argument when the model's joint limits and
+    /// the proof differ in dimension.
+    CertificationTables certificationTables(const InfeasibilityProof &proof, const CertificationModel &model,
+                                            const CertificationOptions &options);
+
+    /// \brief The batch examination a device runs (proof::precheckFacet per facet), run on the
+    /// CPU's threads here: the reference the CUDA kernel is tested against, and a check that
+    /// examined batches give certifyFacets' own result.
+    FacetBatchExaminer hostFacetExaminer(const CertificationTables &tables, unsigned threads = 1);
 
     /// \brief One line that says what certifyFacets found.
     std::string describe(const FacetCertification &certification);

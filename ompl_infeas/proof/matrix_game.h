@@ -9,16 +9,32 @@
 /// penetration at vertex v. The column player looks for weights l (l >= 0, sum 1) with
 /// min_v sum_p l_p a[v][p] as large as possible. The solver only proposes the weights: the
 /// caller evaluates that minimum itself, so a rounding error here can cost a certificate but
-/// never make a wrong one. Fixed-size arrays, no heap: the sizes are template parameters.
+/// never make a wrong one. Fixed-size arrays, no heap: the sizes are template parameters. Shared
+/// by the CPU and the CUDA kernel of facet certification (OMPL_INFEAS_HD, no standard library).
 
-#include <algorithm>
 #include <cmath>
+
+#include "ompl_infeas/core/host_device.h"
 
 namespace ompl_infeas::proof
 {
+    namespace detail
+    {
+        /// The standard minimum and maximum as device code can have them (the same choice of
+        /// two equal values).
+        OMPL_INFEAS_HD inline double smaller(double a, double b)
+        {
+            return b < a ? b : a;
+        }
+        OMPL_INFEAS_HD inline double larger(double a, double b)
+        {
+            return a < b ? b : a;
+        }
+    }  // namespace detail
+
     /// \brief What the weights guarantee: min over the rows of the weighted row sums of the
     /// rows x cols game a (row-major). This, evaluated by the caller, is the certificate.
-    inline double guaranteedValue(const double *a, int rows, int cols, const double *weights)
+    OMPL_INFEAS_HD inline double guaranteedValue(const double *a, int rows, int cols, const double *weights)
     {
         double value = HUGE_VAL;
         for (int v = 0; v < rows; ++v)
@@ -26,7 +42,7 @@ namespace ompl_infeas::proof
             double s = 0.0;
             for (int p = 0; p < cols; ++p)
                 s += a[v * cols + p] * weights[p];
-            value = std::min(value, s);
+            value = detail::smaller(value, s);
         }
         return value;
     }
@@ -41,7 +57,7 @@ namespace ompl_infeas::proof
     /// a^T z <= 1, z >= 0, whose origin is feasible, so one phase of the tableau simplex (Bland's
     /// rule, which cannot cycle) solves it, and y is read off the slacks' reduced costs.
     template <int MaxRows, int MaxCols>
-    double maximinWeights(const double *a, int rows, int cols, double *weights)
+    OMPL_INFEAS_HD inline double maximinWeights(const double *a, int rows, int cols, double *weights)
     {
         if (cols == 1 || rows == 0)
         {
@@ -52,11 +68,11 @@ namespace ompl_infeas::proof
         double lowest = HUGE_VAL, highest = -HUGE_VAL;
         for (int i = 0; i < rows * cols; ++i)
         {
-            lowest = std::min(lowest, a[i]);
-            highest = std::max(highest, a[i]);
+            lowest = detail::smaller(lowest, a[i]);
+            highest = detail::larger(highest, a[i]);
         }
         // Positive entries, scaled near 1 so the pivots' tolerances mean the same for any units.
-        const double scale = std::max(highest - lowest, 1e-300);
+        const double scale = detail::larger(highest - lowest, 1e-300);
         const double shift = 1.0 - lowest / scale;  // entry / scale + shift lies in [1, 2]
         // Tableau: cols constraint rows (sum_v a[v][p] z_v + s_p = 1), then the objective row.
         // Columns: z_0..z_{rows-1}, s_0..s_{cols-1}, right-hand side.
@@ -114,7 +130,7 @@ namespace ompl_infeas::proof
         double total = 0.0;
         for (int p = 0; p < cols; ++p)
         {
-            weights[p] = std::max(0.0, t[cols][rows + p]);
+            weights[p] = detail::larger(0.0, t[cols][rows + p]);
             total += weights[p];
         }
         if (!(total > 0.0))

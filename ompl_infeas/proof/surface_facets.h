@@ -14,41 +14,12 @@
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
+#include "ompl_infeas/proof/simplex_values.h"
 #include "ompl_infeas/proof/vertex_values.h"
 #include "ompl_infeas/tracing/crossing.h"
 
 namespace ompl_infeas::proof
 {
-    /// \brief A simplex in the unit cube with M's linear interpolant given at its vertices.
-    template <int N>
-    struct SimplexValues
-    {
-        double x[N + 1][N];
-        double f[N + 1];
-    };
-
-    /// \brief The largest number of points surfacePoints can write for an N-simplex.
-    template <int N>
-    constexpr int kMaxSurfacePoints = (N + 1) * (N + 1);
-
-    /// \brief The points whose convex hull is the zero set of the interpolant inside the simplex:
-    /// the vertices where it is zero and the crossing points of the edges along which its sign
-    /// changes (in tracing::crossingPoint's arithmetic, as the tracer has them). Returns how many.
-    template <int N>
-    int surfacePoints(const SimplexValues<N> &p, double (*out)[N])
-    {
-        int count = 0;
-        for (int a = 0; a <= N; ++a)
-        {
-            if (p.f[a] == 0.0)
-                std::copy(p.x[a], p.x[a] + N, out[count++]);
-            for (int b = a + 1; b <= N; ++b)
-                if ((p.f[a] < 0.0 && p.f[b] > 0.0) || (p.f[a] > 0.0 && p.f[b] < 0.0))
-                    tracing::crossingPoint<N>(p.x[a], p.x[b], p.f[a], p.f[b], out[count++]);
-        }
-        return count;
-    }
-
     /// \brief Walks the facets of a proof's surface that its traced edges own. Each fine
     /// N-simplex with a traced edge is owned by its smallest traced crossing edge (closure makes
     /// every crossing edge of it traced within the cube), so walking the owned simplices of every

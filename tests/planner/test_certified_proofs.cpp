@@ -3,6 +3,7 @@
 #include <cmath>
 #include <memory>
 #include <random>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,8 @@
 #include <ompl/util/Exception.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/facet_certifier.h"
 #include "ompl_infeas/planner/free_near.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/facet_certification.h"
@@ -553,6 +556,185 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         CHECK(complete > 0);
         CHECK(incomplete > 0);
     }
+}
+
+namespace
+{
+    // Every field of two certifications, the examples too (equal where one thread made both).
+    void requireSameCertification(const proof::FacetCertification &a, const proof::FacetCertification &b,
+                                  bool examplesToo)
+    {
+        CHECK(a.facets == b.facets);
+        CHECK(a.certified == b.certified);
+        CHECK(a.freeFacets == b.freeFacets);
+        CHECK(a.uncertified == b.uncertified);
+        CHECK(a.pieces == b.pieces);
+        CHECK(a.piecesOutsideLimits == b.piecesOutsideLimits);
+        CHECK(a.deepest == b.deepest);
+        CHECK(a.stopped == b.stopped);
+        CHECK(a.sampled == b.sampled);
+        if (!examplesToo)
+            return;
+        REQUIRE(a.freeExamples.size() == b.freeExamples.size());
+        for (std::size_t i = 0; i < a.freeExamples.size(); ++i)
+            CHECK(a.freeExamples[i] == b.freeExamples[i]);
+        REQUIRE(a.uncertifiedExamples.size() == b.uncertifiedExamples.size());
+        for (std::size_t i = 0; i < a.uncertifiedExamples.size(); ++i)
+            CHECK(a.uncertifiedExamples[i] == b.uncertifiedExamples[i]);
+    }
+
+    // A stack of pieces that grows, as the CPU's walk has it.
+    struct VectorPieceStack
+    {
+        std::vector<proof::Piece<2>> items;
+        bool push(const proof::Piece<2> &p)
+        {
+            items.push_back(p);
+            return true;
+        }
+        proof::Piece<2> pop()
+        {
+            const proof::Piece<2> p = items.back();
+            items.pop_back();
+            return p;
+        }
+        bool empty() const
+        {
+            return items.empty();
+        }
+        unsigned long long size() const
+        {
+            return items.size();
+        }
+    };
+}  // namespace
+
+TEST_CASE("examined in batches first, the facets are certified exactly as by the CPU alone", "[proof][certified]")
+{
+    // The device's examination run on the host (proof::hostFacetExaminer) in place of the GPU:
+    // the batching, the fixed stack and the hand-back of what it does not certify must leave
+    // every count and example as the CPU's own walk has them.
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
+    const auto real = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const auto tiny = ballsAtPoints(saved, 1e-4, [](std::size_t) { return 1e-4; });  // free between the points
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> scale(0.4, 1.6);
+    const auto seams = ballsAtPoints(saved, 1e-6, [&](std::size_t) { return 0.02 * scale(rng); });
+    proof::CertificationOptions plain, speedsOnly, tight, stopping, deep;
+    speedsOnly.firstOrder = false;
+    tight.maxPiecesPerFacet = 3;
+    stopping.maxFailures = 5;
+    deep.maxDepth = 40;  // deeper than the examination's fixed stack
+    int batched = 0;
+    for (const auto &s : {real, tiny, seams})
+        for (const proof::CertificationOptions &base : {plain, speedsOnly, tight, stopping, deep})
+            for (const unsigned threads : {1u, 2u})
+            {
+                proof::CertificationOptions cpu = base;
+                cpu.threads = threads;
+                const proof::CertificationModel model = proof::certificationModel(*s);
+                const proof::FacetCertification alone = proof::certifyFacets(saved, model, cpu);
+                for (const std::size_t batch : {std::size_t{1}, std::size_t{5}, std::size_t{4096}})
+                {
+                    INFO("threads " << threads << ", batches of " << batch);
+                    proof::CertificationOptions examined = cpu;
+                    examined.batchFacets = batch;
+                    std::size_t calls = 0;
+                    examined.batchExaminer = [&calls](const proof::CertificationTables &tables) {
+                        const proof::FacetBatchExaminer host = proof::hostFacetExaminer(tables);
+                        return [host, &calls](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
+                            ++calls;
+                            host(simplices, count, out);
+                        };
+                    };
+                    const proof::FacetCertification c = proof::certifyFacets(saved, model, examined);
+                    CHECK(calls > 0);
+                    // A stopped certification's count depends on the threads' race, not on batches.
+                    if (threads == 1 || !alone.stopped)
+                        requireSameCertification(c, alone, threads == 1);
+                    ++batched;
+                }
+            }
+    CHECK(batched == 90);
+}
+
+TEST_CASE("a fixed stack too shallow hands a facet back: never a verdict or count unlike the CPU's",
+          "[proof][certified]")
+{
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
+    const manifold::RbfFunction f = saved.function();
+    const coxeter::LatticeMap<2> map = saved.triangulation().latticeMap<2>();
+    std::size_t handedBack = 0, same = 0;
+    // Balls that leave the segments' middles free (bisected deep) and balls that cover them.
+    for (const double radius : {1e-4, 2e-3, 2e-2})
+    {
+        const auto s = ballsAtPoints(saved, 1e-4, [radius](std::size_t) { return radius; });
+        // Speed bounds only: the point robot's first-order test is exact and never bisects.
+        proof::CertificationOptions speedsOnly;
+        speedsOnly.firstOrder = false;
+        const proof::CertificationTables tables =
+            proof::certificationTables(saved, proof::certificationModel(*s), speedsOnly);
+        const proof::PieceGeometry<2> g = proof::pieceGeometry<2>(tables);
+        proof::SurfaceFacets<2> walk(saved, f, map);
+        for (std::size_t e = 0; e < saved.edges.size(); ++e)
+            walk.forEachOwned(e, [&](const proof::SimplexValues<2> &simplex) {
+            VectorPieceStack growing;
+            proof::FacetOutcome<2> full{};
+            proof::walkFacet(g, tables.settings, simplex, growing, full);
+            REQUIRE(full.verdict != proof::FacetVerdict::Overflow);
+            proof::FixedPieceStack<2, 2> shallow;
+            proof::FacetOutcome<2> bounded{};
+            proof::walkFacet(g, tables.settings, simplex, shallow, bounded);
+            if (bounded.verdict == proof::FacetVerdict::Overflow)
+            {
+                ++handedBack;
+                return;
+            }
+            // What the shallow walk decided, it decided as the full one, piece for piece.
+            CHECK(bounded.verdict == full.verdict);
+            CHECK(bounded.pieces == full.pieces);
+            CHECK(bounded.outside == full.outside);
+            CHECK(bounded.deepest == full.deepest);
+            ++same;
+        });
+    }
+    CHECK(handedBack > 0);
+    CHECK(same > 0);
+}
+
+TEST_CASE("an examiner that cannot be made or that fails leaves the certification to the CPU", "[proof][certified]")
+{
+    const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
+    const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
+    const proof::CertificationModel model = proof::certificationModel(*s);
+    proof::CertificationOptions cpu;
+    cpu.threads = 1;
+    const proof::FacetCertification alone = proof::certifyFacets(saved, model, cpu);
+
+    proof::CertificationOptions unmade = cpu;
+    unmade.batchExaminer = [](const proof::CertificationTables &) -> proof::FacetBatchExaminer {
+        throw std::runtime_error("no device");
+    };
+    requireSameCertification(proof::certifyFacets(saved, model, unmade), alone, true);
+
+    proof::CertificationOptions failing = cpu;
+    failing.batchFacets = 3;
+    std::size_t calls = 0;
+    failing.batchExaminer = [&calls](const proof::CertificationTables &tables) {
+        const proof::FacetBatchExaminer host = proof::hostFacetExaminer(tables);
+        return [host, &calls](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
+            if (++calls == 2)
+                throw std::runtime_error("the device went away");
+            host(simplices, count, out);
+        };
+    };
+    requireSameCertification(proof::certifyFacets(saved, model, failing), alone, true);
+    CHECK(calls == 2);  // not called again after it threw
+
+    // The CUDA backend's own examiner: on a machine without a usable device it cannot be made.
+    proof::CertificationOptions device = cpu;
+    device.batchExaminer = cuda::deviceFacetExaminer(cuda::available() ? 0 : 7);
+    requireSameCertification(proof::certifyFacets(saved, model, device), alone, true);
 }
 
 TEST_CASE("which certification left less to mend: complete before stopped, then counts, or shares when stopped",
