@@ -10,6 +10,7 @@
 #include "batched_launch.h"
 #include "cuda_check.h"
 #include "device_buffer.h"
+#include "device_scene.h"
 #include "ompl_infeas/scene/kinematic_chain.h"
 #include "ompl_infeas/scene/limits.h"
 
@@ -57,10 +58,7 @@ namespace ompl_infeas::cuda
         template <class T>
         detail::DeviceBuffer<T> uploaded(const std::vector<T> &host)
         {
-            detail::DeviceBuffer<T> buffer(host.size());
-            if (!host.empty())
-                buffer.upload(host.data(), host.size());
-            return buffer;
+            return detail::uploaded(host.data(), host.size());
         }
 
         constexpr int kBlock = 128;
@@ -71,11 +69,7 @@ namespace ompl_infeas::cuda
     {
         int dimension{0};
         int device{0};
-        scene::SceneView<double> view{};
-        detail::DeviceBuffer<scene::ChainLink<double>> links;
-        detail::DeviceBuffer<scene::RobotSphere<double>> spheres;
-        detail::DeviceBuffer<scene::Obstacle<double>> obstacles;
-        detail::DeviceBuffer<int> selfPairs;
+        detail::DeviceScene deviceScene;  // its view is what the kernels take
         detail::DeviceBuffer<double> lower, upper;
         std::size_t capacity{kStartCapacity};
         double kernelMilliseconds{0.0};
@@ -87,17 +81,9 @@ namespace ompl_infeas::cuda
         Impl &d = *impl_;
         d.device = device;
         d.dimension = scene.dimension();
-        d.links = uploaded(scene.robot.links);
-        d.spheres = uploaded(scene.robot.spheres);
-        d.obstacles = uploaded(scene.obstacles);
-        d.selfPairs = uploaded(scene.robot.selfPairs);
+        d.deviceScene = detail::uploadScene(scene.view());
         d.lower = uploaded(scene.robot.lower);
         d.upper = uploaded(scene.robot.upper);
-        d.view = scene.view();  // counts and base from the host view, pointers to device copies
-        d.view.links = d.links.data();
-        d.view.spheres = d.spheres.data();
-        d.view.obstacles = d.obstacles.data();
-        d.view.selfPairs = d.selfPairs.data();
     }
 
     DeviceCollisionChecker::~DeviceCollisionChecker()
@@ -112,7 +98,7 @@ namespace ompl_infeas::cuda
         d.kernelMilliseconds = detail::runInBatches(
             configurations, static_cast<std::size_t>(d.dimension), collides, count, d.capacity, kBlock,
             [&d](const double *in, std::size_t items, std::uint8_t *out, int grid) {
-                checkConfigurationsKernel<<<grid, kBlock>>>(d.view, d.lower.data(), d.upper.data(), d.dimension, in,
+                checkConfigurationsKernel<<<grid, kBlock>>>(d.deviceScene.view, d.lower.data(), d.upper.data(), d.dimension, in,
                                                             items, out);
                 OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkConfigurationsKernel");
             });
@@ -135,7 +121,7 @@ namespace ompl_infeas::cuda
         boxWidth.upload(width, n);
         const std::size_t blocks = (count + kBlock - 1) / kBlock;
         const int grid = static_cast<int>(std::min<std::size_t>(blocks, 1u << 20));
-        checkUnitPointsKernel<<<grid, kBlock>>>(d.view, d.lower.data(), d.upper.data(), d.dimension, deviceUnitPoints,
+        checkUnitPointsKernel<<<grid, kBlock>>>(d.deviceScene.view, d.lower.data(), d.upper.data(), d.dimension, deviceUnitPoints,
                                                 count, boxLower.data(), boxWidth.data(), deviceCollides);
         OMPL_INFEAS_CUDA_CHECK_LAUNCH("checkUnitPointsKernel");
         // The buffers above are freed on return: wait for the kernel first.

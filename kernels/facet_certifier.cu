@@ -11,6 +11,7 @@
 #include "batched_launch.h"
 #include "cuda_check.h"
 #include "device_buffer.h"
+#include "device_scene.h"
 #include "ompl_infeas/proof/piece_certifier.h"
 
 namespace ompl_infeas::cuda
@@ -31,18 +32,9 @@ namespace ompl_infeas::cuda
         }
 
         template <class T>
-        detail::DeviceBuffer<T> uploaded(const T *host, std::size_t count)
-        {
-            detail::DeviceBuffer<T> buffer(count);
-            if (count > 0)
-                buffer.upload(host, count);
-            return buffer;
-        }
-
-        template <class T>
         detail::DeviceBuffer<T> uploaded(const std::vector<T> &host)
         {
-            return uploaded(host.data(), host.size());
+            return detail::uploaded(host.data(), host.size());
         }
     }  // namespace
 
@@ -50,11 +42,7 @@ namespace ompl_infeas::cuda
     {
         int device{0};
         proof::CertificationTables tables;  // host copies; view and pointers below are the device's
-        scene::SceneView<double> view{};
-        detail::DeviceBuffer<scene::ChainLink<double>> links;
-        detail::DeviceBuffer<scene::RobotSphere<double>> spheres;
-        detail::DeviceBuffer<scene::Obstacle<double>> obstacles;
-        detail::DeviceBuffer<int> selfPairs;
+        detail::DeviceScene deviceScene;
         detail::DeviceBuffer<double> unitSpeed, curvature;
         std::size_t capacity{kStartCapacity};
         double kernelMilliseconds{0.0};
@@ -65,7 +53,7 @@ namespace ompl_infeas::cuda
         proof::PieceGeometry<N> geometry() const
         {
             proof::PieceGeometry<N> g = proof::pieceGeometry<N>(tables);
-            g.view = view;
+            g.view = deviceScene.view;
             g.unitSpeed = unitSpeed.data();
             g.curvature = curvature.data();
             return g;
@@ -94,18 +82,9 @@ namespace ompl_infeas::cuda
         Impl &d = *impl_;
         d.device = device;
         d.tables = tables;
-        const scene::SceneView<double> &v = tables.view;
-        d.links = uploaded(v.links, static_cast<std::size_t>(v.linkCount));
-        d.spheres = uploaded(v.spheres, static_cast<std::size_t>(v.sphereCount));
-        d.obstacles = uploaded(v.obstacles, static_cast<std::size_t>(v.obstacleCount));
-        d.selfPairs = uploaded(v.selfPairs, 2 * static_cast<std::size_t>(v.selfPairCount));
+        d.deviceScene = detail::uploadScene(tables.view);
         d.unitSpeed = uploaded(tables.unitSpeed);
         d.curvature = uploaded(tables.curvature);
-        d.view = v;  // counts and base from the host view, pointers to the device copies
-        d.view.links = d.links.data();
-        d.view.spheres = d.spheres.data();
-        d.view.obstacles = d.obstacles.data();
-        d.view.selfPairs = d.selfPairs.data();
     }
 
     DeviceFacetCertifier::~DeviceFacetCertifier()

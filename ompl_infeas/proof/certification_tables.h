@@ -48,6 +48,33 @@ namespace ompl_infeas::proof
         return g;
     }
 
+    /// \brief The CPU's stack of pieces for walkFacet: it grows as the walk needs, so it never
+    /// overflows.
+    template <int N>
+    struct GrowingPieceStack
+    {
+        std::vector<Piece<N>> items;
+        bool push(const Piece<N> &p)
+        {
+            items.push_back(p);
+            return true;
+        }
+        Piece<N> pop()
+        {
+            const Piece<N> p = items.back();
+            items.pop_back();
+            return p;
+        }
+        bool empty() const
+        {
+            return items.empty();
+        }
+        unsigned long long size() const
+        {
+            return items.size();
+        }
+    };
+
     /// \brief Examines \e count facets, each an N-simplex as SimplexValues lays it out ((N + 1) x N
     /// unit coordinates, then M's N + 1 values), and writes one FacetPrecheck each. Called from
     /// the certification's worker threads, concurrently; throws on failure.

@@ -24,32 +24,6 @@ namespace ompl_infeas::proof
             std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
         };
 
-        /// The CPU's stack of pieces for walkFacet: it grows as the walk needs.
-        template <int N>
-        struct GrowingPieceStack
-        {
-            std::vector<Piece<N>> items;
-            bool push(const Piece<N> &p)
-            {
-                items.push_back(p);
-                return true;
-            }
-            Piece<N> pop()
-            {
-                const Piece<N> p = items.back();
-                items.pop_back();
-                return p;
-            }
-            bool empty() const
-            {
-                return items.empty();
-            }
-            unsigned long long size() const
-            {
-                return items.size();
-            }
-        };
-
         template <int N>
         class Certifier
         {
@@ -62,7 +36,7 @@ namespace ompl_infeas::proof
             /// Certifies one facet (the surface inside one fine simplex); false when it is not.
             bool facet(const SimplexValues<N> &simplex, Tally &tally) const
             {
-                GrowingPieceStack<N> stack;
+                GrowingPieceStack<N> stack;  // proof/certification_tables.h
                 FacetOutcome<N> outcome;
                 walkFacet(geometry_, settings_, simplex, stack, outcome);
                 tally.pieces += outcome.pieces;

@@ -18,6 +18,7 @@
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/ompl_setup.h"
+#include "same_certification.h"
 #include "scene_file.h"
 
 using namespace ompl_infeas;
@@ -75,15 +76,8 @@ namespace
         cpu.edgeStride = gpu.edgeStride = stride;
         gpu.batchExaminer = cuda::deviceFacetExaminer(0);
         gpu.batchFacets = 4099;  // several batches, not a multiple of the block
-        const proof::FacetCertification a = proof::certifyFacets(p, model, cpu);
-        const proof::FacetCertification b = proof::certifyFacets(p, model, gpu);
-        CHECK(a.facets == b.facets);
-        CHECK(a.certified == b.certified);
-        CHECK(a.freeFacets == b.freeFacets);
-        CHECK(a.uncertified == b.uncertified);
-        CHECK(a.pieces == b.pieces);
-        CHECK(a.piecesOutsideLimits == b.piecesOutsideLimits);
-        CHECK(a.deepest == b.deepest);
+        test_support::requireSameCertification(proof::certifyFacets(p, model, gpu), proof::certifyFacets(p, model, cpu),
+                                               false);
     }
 }  // namespace
 

@@ -28,6 +28,7 @@
 #include "ompl_infeas/scene/sphere_local_speed.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 #include "certified_room_run.h"
+#include "same_certification.h"
 #include "temporary_file.h"
 #include "test_time.h"
 
@@ -558,56 +559,7 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
     }
 }
 
-namespace
-{
-    // Every field of two certifications, the examples too (equal where one thread made both).
-    void requireSameCertification(const proof::FacetCertification &a, const proof::FacetCertification &b,
-                                  bool examplesToo)
-    {
-        CHECK(a.facets == b.facets);
-        CHECK(a.certified == b.certified);
-        CHECK(a.freeFacets == b.freeFacets);
-        CHECK(a.uncertified == b.uncertified);
-        CHECK(a.pieces == b.pieces);
-        CHECK(a.piecesOutsideLimits == b.piecesOutsideLimits);
-        CHECK(a.deepest == b.deepest);
-        CHECK(a.stopped == b.stopped);
-        CHECK(a.sampled == b.sampled);
-        if (!examplesToo)
-            return;
-        REQUIRE(a.freeExamples.size() == b.freeExamples.size());
-        for (std::size_t i = 0; i < a.freeExamples.size(); ++i)
-            CHECK(a.freeExamples[i] == b.freeExamples[i]);
-        REQUIRE(a.uncertifiedExamples.size() == b.uncertifiedExamples.size());
-        for (std::size_t i = 0; i < a.uncertifiedExamples.size(); ++i)
-            CHECK(a.uncertifiedExamples[i] == b.uncertifiedExamples[i]);
-    }
-
-    // A stack of pieces that grows, as the CPU's walk has it.
-    struct VectorPieceStack
-    {
-        std::vector<proof::Piece<2>> items;
-        bool push(const proof::Piece<2> &p)
-        {
-            items.push_back(p);
-            return true;
-        }
-        proof::Piece<2> pop()
-        {
-            const proof::Piece<2> p = items.back();
-            items.pop_back();
-            return p;
-        }
-        bool empty() const
-        {
-            return items.empty();
-        }
-        unsigned long long size() const
-        {
-            return items.size();
-        }
-    };
-}  // namespace
+using test_support::requireSameCertification;
 
 TEST_CASE("examined in batches first, the facets are certified exactly as by the CPU alone", "[proof][certified]")
 {
@@ -678,7 +630,7 @@ TEST_CASE("a fixed stack too shallow hands a facet back: never a verdict or coun
         proof::SurfaceFacets<2> walk(saved, f, map);
         for (std::size_t e = 0; e < saved.edges.size(); ++e)
             walk.forEachOwned(e, [&](const proof::SimplexValues<2> &simplex) {
-            VectorPieceStack growing;
+            proof::GrowingPieceStack<2> growing;
             proof::FacetOutcome<2> full{};
             proof::walkFacet(g, tables.settings, simplex, growing, full);
             REQUIRE(full.verdict != proof::FacetVerdict::Overflow);
