@@ -13,6 +13,8 @@
 #include "commands.h"
 #include "usage.h"
 #include "ompl_infeas/core/parse_number.h"
+#include "ompl_infeas/cuda/devices.h"
+#include "ompl_infeas/cuda/facet_certifier.h"
 #include "ompl_infeas/planner/level_search.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/level_patches.h"
@@ -43,11 +45,12 @@ namespace ompl_infeas::cli
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
         double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
-        std::string patchTarget = "value";
+        std::string patchTarget = "value", backend = "auto";
         for (std::size_t a = 0; a < args.size(); ++a)
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
-                args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--finer")
+                args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--finer" ||
+                args[a] == "--backend")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -73,6 +76,13 @@ namespace ompl_infeas::cli
                                         kCertifyUsage);
                     patchTarget = value;
                 }
+                if (option == "--backend")
+                {
+                    if (value != "auto" && value != "cpu" && value != "cuda")
+                        return badInput("certify", "--backend must be auto, cpu or cuda, got '" + value + "'",
+                                        kCertifyUsage);
+                    backend = value;
+                }
                 if (option == "--finer" && (!parseWhole(value, finer) || !(finer >= 1.0) || !(finer <= 4.0)))
                     return badInput("certify", "--finer must be a number 1-4, got '" + value + "'", kCertifyUsage);
             }
@@ -83,6 +93,12 @@ namespace ompl_infeas::cli
         }
         if (files.size() != 3)
             return badInput("certify", "needs SCENE, PROOF and OUT", kCertifyUsage);
+        // The facets are examined on the GPU first where one is used: the same verdicts
+        // (docs/gpu.md, "Facet certification on the GPU"). Tracing stays on the CPU.
+        const bool onDevice = backend != "cpu" && cuda::available();
+        if (backend == "cuda" && !onDevice)
+            return badInput("certify", "--backend cuda: no usable CUDA device (" + cuda::queryDevices().whyNone + ")",
+                            kCertifyUsage);
         try
         {
             const proof::ProofInput in = proof::loadProofInput(files[0], files[1]);
@@ -109,6 +125,11 @@ namespace ompl_infeas::cli
             const scene::SceneChecker checker(in.held.scene);
             const auto validity = [&checker](const double *q) { return !checker.collides(q); };
             proof::CertificationOptions options;
+            if (onDevice)
+            {
+                options.batchExaminer = cuda::deviceFacetExaminer(0);
+                std::printf("facets examined on CUDA device 0 first\n");
+            }
             const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;

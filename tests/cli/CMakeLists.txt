@@ -20,7 +20,7 @@ ompl_infeas_add_cli_test(help ARGS --help EXIT 0
 ompl_infeas_add_cli_test(prove-help ARGS "prove|--help" EXIT 0
   OUTPUT "usage: ompl_infeas prove SCENE.*--set PARAMETER=VALUE.*--refused FILE.*--keep-inert-joints.*exit: 0 path found, 10 proven infeasible")
 ompl_infeas_add_cli_test(certify-help ARGS "certify|-h" EXIT 0
-  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--finer F.*exit: 0 certified")
+  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--finer F.*--backend auto\\|cpu\\|cuda.*exit: 0 certified")
 ompl_infeas_add_cli_test(verify-help ARGS "verify|--help" EXIT 0 OUTPUT "usage: ompl_infeas verify SCENE PROOF.*exit: 0 valid, 1 invalid")
 ompl_infeas_add_cli_test(info-help ARGS "info|--help" EXIT 0 OUTPUT "usage: ompl_infeas info SCENE")
 ompl_infeas_add_cli_test(render-help ARGS "render|--help" EXIT 0 OUTPUT "usage: ompl_infeas render SCENE.*--view auto")
@@ -120,6 +120,13 @@ ompl_infeas_add_cli_test(prove-thin-room-open ARGS "prove|${PROJECT_SOURCE_DIR}/
 ompl_infeas_add_cli_test(certify-bad-finer
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--finer|0.5"
   EXIT 2 OUTPUT "--finer must be a number 1-4, got '0.5'")
+# --backend cpu: the same chain with the facets examined on the CPU only (the default, auto,
+# examines them on a usable GPU first, with the same verdicts).
+ompl_infeas_add_certify_chain(shifted-cpu OPTIONS "--backend|cpu"
+  OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(certify-bad-backend
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--backend|gpu"
+  EXIT 2 OUTPUT "--backend must be auto, cpu or cuda, got 'gpu'")
 ompl_infeas_add_cli_test(certify-bad-levels
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
   EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")
