@@ -10,8 +10,8 @@
 // --edge-sample K examines only the facets that every K-th traced edge owns
 // (CertificationOptions::edgeStride): a sample of the surface, for comparing settings quickly on
 // proofs whose full certification takes minutes.
-// --gpu also certifies with the CUDA backend's examiner (cuda::DeviceFacetCertifier) in the
-// default mode, right after the CPU's row of that mode, and says whether every count matches and
+// --gpu also certifies with the CUDA backend's examiners (cuda::DeviceFacetCertifier: whole
+// edges, then the facets of the edges it hands back) in the default mode, right after the CPU's row of that mode, and says whether every count matches and
 // the ratio of the two times (the same threads, the same run).
 //   certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] [--default-only]
 //                 [--modes LIST] [--edge-sample K] [--gpu] SCENE PROOF [SCENE PROOF ...]
@@ -147,6 +147,17 @@ static int run(std::vector<std::string> args)
                 auto held = certifier;
                 return [held](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
                     held->examine(simplices, count, out);
+                };
+            };
+            onDevice.edgeExaminer = [&certifier](const proof::CertificationTables &tables,
+                                                 const proof::SurfaceTables &surface) -> proof::EdgeBatchExaminer {
+                // One certifier for the edges and the facets they hand back: one kernel time.
+                if (!certifier)
+                    certifier = std::make_shared<cuda::DeviceFacetCertifier>(tables);
+                certifier->attachSurface(surface);
+                auto held = certifier;
+                return [held](std::size_t first, std::size_t count, std::size_t stride, proof::EdgePrecheck *out) {
+                    held->examineEdges(first, count, stride, out);
                 };
             };
             proof::FacetCertification g;

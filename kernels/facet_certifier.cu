@@ -4,7 +4,9 @@
 // to the CPU, which decides them; so the certification is the CPU's, faster.
 #include "ompl_infeas/cuda/facet_certifier.h"
 
+#include <algorithm>
 #include <mutex>
+#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,7 @@
 #include "cuda_check.h"
 #include "device_buffer.h"
 #include "device_scene.h"
+#include "ompl_infeas/proof/edge_precheck.h"
 #include "ompl_infeas/proof/piece_certifier.h"
 
 namespace ompl_infeas::cuda
@@ -31,10 +34,45 @@ namespace ompl_infeas::cuda
                 out[i] = proof::precheckFacet<N>(geometry, settings, simplices + i * (N + 1) * (N + 1));
         }
 
+        template <int N>
+        __global__ void examineEdgesKernel(proof::PieceGeometry<N> geometry, proof::PieceSettings settings,
+                                           coxeter::LatticeMap<N> map, manifold::RbfView function,
+                                           const coxeter::EdgeKey *edges, std::size_t edgeCount, std::size_t first,
+                                           std::size_t count, std::size_t stride, proof::EdgePrecheck *out)
+        {
+            const std::size_t step = static_cast<std::size_t>(gridDim.x) * blockDim.x;
+            for (std::size_t i = static_cast<std::size_t>(blockIdx.x) * blockDim.x + threadIdx.x; i < count; i += step)
+                out[i] = (first + i) % stride != 0 ? proof::EdgePrecheck{}
+                                                   : proof::precheckEdge<N>(geometry, settings, map, function, edges,
+                                                                            edgeCount, first + i);
+        }
+
         template <class T>
         detail::DeviceBuffer<T> uploaded(const std::vector<T> &host)
         {
             return detail::uploaded(host.data(), host.size());
+        }
+        // Calls run(std::integral_constant<int, N>{}) for N = dimension (2-8; the constructor checks).
+        template <class Run>
+        void withDimension(int dimension, Run &&run)
+        {
+            switch (dimension)
+            {
+                case 2:
+                    return run(std::integral_constant<int, 2>{});
+                case 3:
+                    return run(std::integral_constant<int, 3>{});
+                case 4:
+                    return run(std::integral_constant<int, 4>{});
+                case 5:
+                    return run(std::integral_constant<int, 5>{});
+                case 6:
+                    return run(std::integral_constant<int, 6>{});
+                case 7:
+                    return run(std::integral_constant<int, 7>{});
+                default:
+                    return run(std::integral_constant<int, 8>{});
+            }
         }
     }  // namespace
 
@@ -46,6 +84,11 @@ namespace ompl_infeas::cuda
         detail::DeviceBuffer<double> unitSpeed, curvature;
         std::size_t capacity{kStartCapacity};
         double kernelMilliseconds{0.0};
+        // The attached surface: the host's tables, and the device's copies of its arrays.
+        proof::SurfaceTables surface;
+        detail::DeviceBuffer<double> centres, coefficients;
+        detail::DeviceBuffer<coxeter::EdgeKey> edges;
+        bool surfaceAttached{false};
         std::mutex turn;  // one batch at a time on the device
 
         // The host's geometry with the device's copies of the arrays it points at.
@@ -57,6 +100,27 @@ namespace ompl_infeas::cuda
             g.unitSpeed = unitSpeed.data();
             g.curvature = curvature.data();
             return g;
+        }
+
+        template <int N>
+        void runEdges(std::size_t first, std::size_t count, std::size_t stride, proof::EdgePrecheck *out)
+        {
+            const proof::PieceGeometry<N> g = geometry<N>();
+            const proof::PieceSettings settings = tables.settings;
+            const coxeter::LatticeMap<N> map = proof::latticeMapOf<N>(surface);
+            manifold::RbfView f = surface.function;
+            f.supportVectors = centres.data();
+            f.coefficients = coefficients.data();
+            detail::DeviceBuffer<proof::EdgePrecheck> results(count);
+            const std::size_t blocks = (count + kBlock - 1) / kBlock;
+            const int grid = static_cast<int>(std::min<std::size_t>(blocks, 1u << 20));
+            detail::LaunchTimer timer;
+            timer.start();
+            examineEdgesKernel<N><<<grid, kBlock>>>(g, settings, map, f, edges.data(), surface.edgeCount, first, count,
+                                                    stride, results.data());
+            OMPL_INFEAS_CUDA_CHECK_LAUNCH("examineEdgesKernel");
+            kernelMilliseconds += timer.stop();
+            results.download(out, count);
         }
 
         template <int N>
@@ -99,23 +163,42 @@ namespace ompl_infeas::cuda
         Impl &d = *impl_;
         const std::lock_guard<std::mutex> lock(d.turn);
         detail::DeviceScope scope(d.device);
-        switch (d.tables.dimension)
-        {
-            case 2:
-                return d.run<2>(simplices, count, out);
-            case 3:
-                return d.run<3>(simplices, count, out);
-            case 4:
-                return d.run<4>(simplices, count, out);
-            case 5:
-                return d.run<5>(simplices, count, out);
-            case 6:
-                return d.run<6>(simplices, count, out);
-            case 7:
-                return d.run<7>(simplices, count, out);
-            default:
-                return d.run<8>(simplices, count, out);
-        }
+        withDimension(d.tables.dimension, [&](auto n) { d.template run<decltype(n)::value>(simplices, count, out); });
+    }
+
+    void DeviceFacetCertifier::attachSurface(const proof::SurfaceTables &surface)
+    {
+        Impl &d = *impl_;
+        if (surface.dimension != d.tables.dimension)
+            throw CudaError(1, "DeviceFacetCertifier: a surface of dimension " + std::to_string(surface.dimension) +
+                                   " for tables of dimension " + std::to_string(d.tables.dimension));
+        const std::lock_guard<std::mutex> lock(d.turn);
+        detail::DeviceScope scope(d.device);
+        const manifold::RbfView &f = surface.function;
+        const auto rows = static_cast<std::size_t>(manifold::centreCount(f));
+        d.centres = detail::uploaded(f.supportVectors, rows * static_cast<std::size_t>(f.dimension));
+        d.coefficients = detail::uploaded(f.coefficients, rows);
+        d.edges = detail::uploaded(surface.edges, surface.edgeCount);
+        d.surface = surface;
+        d.surfaceAttached = true;
+    }
+
+    void DeviceFacetCertifier::examineEdges(std::size_t first, std::size_t count, std::size_t stride,
+                                            proof::EdgePrecheck *out)
+    {
+        Impl &d = *impl_;
+        if (!d.surfaceAttached)
+            throw CudaError(1, "DeviceFacetCertifier::examineEdges: no surface attached (attachSurface first)");
+        if (count == 0)
+            return;
+        if (stride == 0 || first + count > d.surface.edgeCount)
+            throw CudaError(1, "DeviceFacetCertifier::examineEdges: edges " + std::to_string(first) + " + " +
+                                   std::to_string(count) + " of " + std::to_string(d.surface.edgeCount) +
+                                   ", stride " + std::to_string(stride));
+        const std::lock_guard<std::mutex> lock(d.turn);
+        detail::DeviceScope scope(d.device);
+        withDimension(d.tables.dimension,
+                      [&](auto n) { d.template runEdges<decltype(n)::value>(first, count, stride, out); });
     }
 
     int DeviceFacetCertifier::stackDepth()

@@ -127,6 +127,7 @@ namespace ompl_infeas::cli
             proof::CertificationOptions options;
             if (onDevice)
             {
+                options.edgeExaminer = cuda::deviceEdgeExaminer(0);
                 options.batchExaminer = cuda::deviceFacetExaminer(0);
                 std::printf("facets examined on CUDA device 0 first\n");
             }

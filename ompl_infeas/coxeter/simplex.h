@@ -109,6 +109,18 @@ namespace ompl_infeas::coxeter
         return v;
     }
 
+    /// \brief All dim + 1 vertices of a full simplex: u_0 = base, u_j = u_{j-1} + e(P_{j-1}).
+    template <int N>
+    OMPL_INFEAS_HD inline void fullSimplexVertices(const Simplex<N> &s, Vertex<N> *u)
+    {
+        u[0] = s.base;
+        for (int j = 1; j <= N; ++j)
+        {
+            u[j] = u[j - 1];
+            addPart<N>(u[j], s.parts[j - 1]);
+        }
+    }
+
     /// \brief The second endpoint of an edge (the first is its base).
     template <int N>
     OMPL_INFEAS_HD inline Vertex<N> edgeEnd(const Edge<N> &e)

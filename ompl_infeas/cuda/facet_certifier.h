@@ -30,6 +30,14 @@ namespace ompl_infeas::cuda
         /// Batches are sized to the device memory; an out-of-memory answer halves them first.
         void examine(const double *simplices, std::size_t count, proof::FacetPrecheck *out);
 
+        /// \brief Uploads a proof's surface (its function, lattice map and traced edges) for
+        /// examineEdges; a later call replaces it.
+        void attachSurface(const proof::SurfaceTables &surface);
+
+        /// \brief proof::EdgeBatchExaminer on the device: one thread per edge enumerates the
+        /// facets it owns and examines them (proof::precheckEdge). Needs attachSurface first.
+        void examineEdges(std::size_t first, std::size_t count, std::size_t stride, proof::EdgePrecheck *out);
+
         /// \brief The depth of the device's stack of pieces: facets that need more are the CPU's.
         static int stackDepth();
         /// \brief Kernel time of all examine calls so far, from CUDA events, in milliseconds.
@@ -44,6 +52,11 @@ namespace ompl_infeas::cuda
     /// for each certification's tables (throws CudaError, as its constructor does, and the
     /// certification then runs on the CPU alone).
     std::function<proof::FacetBatchExaminer(const proof::CertificationTables &)> deviceFacetExaminer(int device = 0);
+
+    /// \brief For CertificationOptions::edgeExaminer: a DeviceFacetCertifier on \e device with the
+    /// certification's surface attached, examining whole edges.
+    std::function<proof::EdgeBatchExaminer(const proof::CertificationTables &, const proof::SurfaceTables &)>
+    deviceEdgeExaminer(int device = 0);
 }  // namespace ompl_infeas::cuda
 
 #endif

@@ -17,6 +17,12 @@ namespace ompl_infeas::cuda
     void DeviceFacetCertifier::examine(const double *, std::size_t, proof::FacetPrecheck *)
     {
     }
+    void DeviceFacetCertifier::attachSurface(const proof::SurfaceTables &)
+    {
+    }
+    void DeviceFacetCertifier::examineEdges(std::size_t, std::size_t, std::size_t, proof::EdgePrecheck *)
+    {
+    }
     int DeviceFacetCertifier::stackDepth()
     {
         return 0;

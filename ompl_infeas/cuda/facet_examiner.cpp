@@ -15,4 +15,17 @@ namespace ompl_infeas::cuda
             };
         };
     }
+
+    std::function<proof::EdgeBatchExaminer(const proof::CertificationTables &, const proof::SurfaceTables &)>
+    deviceEdgeExaminer(int device)
+    {
+        return [device](const proof::CertificationTables &tables,
+                        const proof::SurfaceTables &surface) -> proof::EdgeBatchExaminer {
+            auto certifier = std::make_shared<DeviceFacetCertifier>(tables, device);
+            certifier->attachSurface(surface);
+            return [certifier](std::size_t first, std::size_t count, std::size_t stride, proof::EdgePrecheck *out) {
+                certifier->examineEdges(first, count, stride, out);
+            };
+        };
+    }
 }  // namespace ompl_infeas::cuda

@@ -1028,11 +1028,14 @@ namespace ompl_infeas
         options.maxFailures = level.retracesLeft ? levelProbeFailures : maxFreeMilestones;
         options.examples = options.maxFailures;
         options.shouldStop = [&ptc] { return ptc(); };
-        // With the CUDA backend the facets are examined on the first device first; the verdicts
-        // are the CPU's (proof/piece_certifier.h), and where no examiner can be made the CPU
-        // examines them all.
+        // With the CUDA backend the traced edges and their facets are examined on the first device
+        // first; the verdicts are the CPU's (proof/piece_certifier.h, edge_precheck.h), and where
+        // no examiner can be made the CPU examines them all.
         if (useDeviceTracing_)
+        {
+            options.edgeExaminer = cuda::deviceEdgeExaminer(shareDevices_.front());
             options.batchExaminer = cuda::deviceFacetExaminer(shareDevices_.front());
+        }
         const auto t = Clock::now();
         stage_ = "certify";
         const proof::FacetCertification c = proof::certifyFacets(p, model, options);

@@ -9,6 +9,10 @@
 #include <functional>
 #include <vector>
 
+#include "ompl_infeas/coxeter/edge_key.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/manifold/function_views.h"
+#include "ompl_infeas/proof/edge_precheck.h"
 #include "ompl_infeas/proof/piece_certifier.h"
 #include "ompl_infeas/scene/kinematic_chain.h"
 
@@ -79,6 +83,40 @@ namespace ompl_infeas::proof
     /// unit coordinates, then M's N + 1 values), and writes one FacetPrecheck each. Called from
     /// the certification's worker threads, concurrently; throws on failure.
     using FacetBatchExaminer = std::function<void(const double *simplices, std::size_t count, FacetPrecheck *out)>;
+
+    /// \brief What an edge examiner reads of the proof's surface: M (a view of the proof's
+    /// function, valid while the certification runs), the lattice map, and the sorted traced
+    /// edges (the proof's own array).
+    struct SurfaceTables
+    {
+        int dimension{0};
+        manifold::RbfView function{};
+        std::vector<double> matrix, inverse, offset;  // coxeter::LatticeMap's arrays
+        const coxeter::EdgeKey *edges{nullptr};
+        std::size_t edgeCount{0};
+    };
+
+    /// \brief The lattice map of \e surface for dimension N.
+    template <int N>
+    coxeter::LatticeMap<N> latticeMapOf(const SurfaceTables &surface)
+    {
+        coxeter::LatticeMap<N> map{};
+        for (int i = 0; i < N * N; ++i)
+        {
+            map.matrix[i] = surface.matrix[i];
+            map.inverse[i] = surface.inverse[i];
+        }
+        for (int i = 0; i < N; ++i)
+            map.offset[i] = surface.offset[i];
+        return map;
+    }
+
+    /// \brief Examines the traced edges first .. first + count - 1 whose index is a multiple of
+    /// \e stride, each with all the facets it owns (proof::precheckEdge), and writes one
+    /// EdgePrecheck per edge of the range (the others' as not examined, certified 0). Called from the
+    /// certification's worker threads, concurrently; throws on failure.
+    using EdgeBatchExaminer =
+        std::function<void(std::size_t first, std::size_t count, std::size_t stride, EdgePrecheck *out)>;
 }  // namespace ompl_infeas::proof
 
 #endif

@@ -104,15 +104,16 @@ namespace ompl_infeas::proof
             out.uncertifiedExamples = std::move(retry.uncertifiedExamples);
         }
 
-        /// The batch examiner for \e tables, or null where none is set or it cannot be made (the
-        /// CPU then examines every facet: the same verdicts, only slower).
-        FacetBatchExaminer makeExaminer(const CertificationOptions &options, const CertificationTables &tables)
+        /// An examiner from \e factory, or null where none is set or it cannot be made (the CPU
+        /// then examines every facet: the same verdicts, only slower).
+        template <class Examiner, class Factory, class... Tables>
+        Examiner makeExaminer(const Factory &factory, const Tables &...tables)
         {
-            if (!options.batchExaminer)
+            if (!factory)
                 return nullptr;
             try
             {
-                return options.batchExaminer(tables);
+                return factory(tables...);
             }
             catch (const std::exception &)
             {
@@ -127,8 +128,12 @@ namespace ompl_infeas::proof
             const manifold::RbfFunction f = proof.function();
             const coxeter::LatticeMap<N> map = proof.triangulation().latticeMap<N>();
             const Certifier<N> certifier(tables, options, proof);
-            const FacetBatchExaminer examiner = makeExaminer(options, tables);
+            const FacetBatchExaminer examiner = makeExaminer<FacetBatchExaminer>(options.batchExaminer, tables);
             std::atomic<bool> examinerFailed{false};
+            const SurfaceTables surface = surfaceTables(proof, f);
+            const EdgeBatchExaminer edgeExaminer =
+                options.onFacet ? nullptr : makeExaminer<EdgeBatchExaminer>(options.edgeExaminer, tables, surface);
+            std::atomic<bool> edgeExaminerFailed{false};
             const unsigned threads = resolveThreadCount(options.threads);
             std::vector<Tally> tallies(threads);
             std::vector<std::size_t> facets(threads, 0);
@@ -176,6 +181,51 @@ namespace ompl_infeas::proof
                             stopped = true;
                         return !stopped;
                     };
+                    if (edgeExaminer)
+                    {
+                        // Whole edges examined there; the facets of the rest walked here, edge by
+                        // edge in order, as without an examiner.
+                        const std::size_t batchEdges = std::max<std::size_t>(1, options.batchEdges);
+                        std::vector<EdgePrecheck> edgeChecks;
+                        for (std::size_t first = begin; first < end && !stopped; first += batchEdges)
+                        {
+                            const std::size_t count = std::min(batchEdges, end - first);
+                            bool examined = !edgeExaminerFailed;
+                            if (examined)
+                            {
+                                edgeChecks.assign(count, EdgePrecheck{});
+                                try
+                                {
+                                    edgeExaminer(first, count, stride, edgeChecks.data());
+                                }
+                                catch (const std::exception &)
+                                {
+                                    edgeExaminerFailed = true;
+                                    examined = false;
+                                }
+                            }
+                            for (std::size_t e = first; e < first + count; ++e)
+                            {
+                                if (!goOn(e))
+                                    break;
+                                if (e % stride != 0)
+                                    continue;
+                                const EdgePrecheck *check = examined ? &edgeChecks[e - first] : nullptr;
+                                if (check != nullptr && check->certified != 0)
+                                {
+                                    Tally &tally = tallies[slice];
+                                    facets[slice] += check->facets;
+                                    tally.certified += check->facets;
+                                    tally.pieces += check->pieces;
+                                    tally.outside += check->outside;
+                                    tally.deepest = std::max(tally.deepest, check->deepest);
+                                    continue;
+                                }
+                                facetsOf.forEachOwned(e, [&](const SimplexValues<N> &simplex) { settle(simplex, nullptr); });
+                            }
+                        }
+                        return;
+                    }
                     if (!examiner)
                     {
                         for (std::size_t e = begin; e < end && goOn(e); ++e)
@@ -319,6 +369,45 @@ namespace ompl_infeas::proof
                 parallelFor(count, resolveThreadCount(threads), [&](std::size_t begin, std::size_t end, std::size_t) {
                     for (std::size_t i = begin; i < end; ++i)
                         out[i] = precheckFacet<N>(g, kept->settings, simplices + i * values);
+                });
+            };
+        });
+    }
+
+    SurfaceTables surfaceTables(const InfeasibilityProof &proof, const manifold::RbfFunction &function)
+    {
+        SurfaceTables t;
+        t.dimension = proof.dimension;
+        t.function = function.view();
+        coxeter::dispatchDimension(proof.dimension, [&](auto n) {
+            constexpr int N = decltype(n)::value;
+            const coxeter::LatticeMap<N> map = proof.triangulation().latticeMap<N>();
+            t.matrix.assign(map.matrix, map.matrix + N * N);
+            t.inverse.assign(map.inverse, map.inverse + N * N);
+            t.offset.assign(map.offset, map.offset + N);
+            return 0;
+        });
+        t.edges = proof.edges.data();
+        t.edgeCount = proof.edges.size();
+        return t;
+    }
+
+    EdgeBatchExaminer hostEdgeExaminer(const CertificationTables &tables, const SurfaceTables &surface,
+                                       unsigned threads)
+    {
+        return coxeter::dispatchDimension(tables.dimension, [&](auto n) -> EdgeBatchExaminer {
+            constexpr int N = decltype(n)::value;
+            auto kept = std::make_shared<const CertificationTables>(tables);
+            const coxeter::LatticeMap<N> map = latticeMapOf<N>(surface);
+            return [kept, surface, map, threads](std::size_t first, std::size_t count, std::size_t stride,
+                                                 EdgePrecheck *out) {
+                const PieceGeometry<N> g = pieceGeometry<N>(*kept);
+                parallelFor(count, resolveThreadCount(threads), [&](std::size_t begin, std::size_t end, std::size_t) {
+                    for (std::size_t i = begin; i < end; ++i)
+                        out[i] = (first + i) % stride != 0
+                                     ? EdgePrecheck{}
+                                     : precheckEdge<N>(g, kept->settings, map, surface.function, surface.edges,
+                                                       surface.edgeCount, first + i);
                 });
             };
         });

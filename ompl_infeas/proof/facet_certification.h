@@ -89,6 +89,14 @@ namespace ompl_infeas::proof
         /// again in that certification, and its batch is walked on the CPU.
         std::function<FacetBatchExaminer(const CertificationTables &)> batchExaminer;
         std::size_t batchFacets{std::size_t{1} << 16};
+        /// Makes the edge examiner of one certification (cuda::deviceEdgeExaminer): the traced
+        /// edges are then examined there in batches of batchEdges, each with all the facets it
+        /// owns, enumeration included, and the CPU walks the facets only of the edges it does not
+        /// certify (with batchExaminer, where one is set). The same result again. Not used when
+        /// onFacet is set (it needs every facet's simplex on the CPU). Unmade or throwing: as
+        /// for batchExaminer.
+        std::function<EdgeBatchExaminer(const CertificationTables &, const SurfaceTables &)> edgeExaminer;
+        std::size_t batchEdges{std::size_t{1} << 14};
         /// Polled between batches of facets; true ends the certification incomplete.
         std::function<bool()> shouldStop;
         /// Called with each facet's fine simplex (N + 1 vertices of N unit coordinates each,
@@ -152,6 +160,14 @@ namespace ompl_infeas::proof
     /// CPU's threads here: the reference the CUDA kernel is tested against, and a check that
     /// examined batches give certifyFacets' own result.
     FacetBatchExaminer hostFacetExaminer(const CertificationTables &tables, unsigned threads = 1);
+
+    /// \brief The edge examination a device runs (proof::precheckEdge per edge), on the CPU's
+    /// threads: the CUDA kernel's reference, and a check of certifyFacets' edge batches.
+    EdgeBatchExaminer hostEdgeExaminer(const CertificationTables &tables, const SurfaceTables &surface,
+                                       unsigned threads = 1);
+
+    /// \brief The surface tables of \e proof with \e function (its function(); keep both alive).
+    SurfaceTables surfaceTables(const InfeasibilityProof &proof, const manifold::RbfFunction &function);
 
     /// \brief One line that says what certifyFacets found.
     std::string describe(const FacetCertification &certification);

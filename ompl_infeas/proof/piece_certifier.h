@@ -536,19 +536,13 @@ namespace ompl_infeas::proof
         out.verdict = FacetVerdict::Certified;
     }
 
-    /// \brief Batch examination of one facet, \e in laid out as SimplexValues<N> ((N + 1) x N
-    /// unit coordinates, then M's N + 1 values): the walk on a fixed stack of
-    /// kPrecheckStackDepth pieces, so deeper facets are not certified here. The CUDA kernel runs
-    /// it per thread; proof::hostFacetExaminer runs it on the CPU, the kernel's reference.
+    /// \brief Batch examination of one facet: the walk on a fixed stack of kPrecheckStackDepth
+    /// pieces, so deeper facets are not certified here. The CUDA kernels run it per facet or per
+    /// edge; proof::hostFacetExaminer and hostEdgeExaminer run it on the CPU, their reference.
     template <int N>
-    OMPL_INFEAS_HD inline FacetPrecheck precheckFacet(const PieceGeometry<N> &g, const PieceSettings &o, const double *in)
+    OMPL_INFEAS_HD inline FacetPrecheck precheckSimplex(const PieceGeometry<N> &g, const PieceSettings &o,
+                                                        const SimplexValues<N> &simplex)
     {
-        SimplexValues<N> simplex;
-        for (int v = 0; v <= N; ++v)
-            for (int j = 0; j < N; ++j)
-                simplex.x[v][j] = in[v * N + j];
-        for (int v = 0; v <= N; ++v)
-            simplex.f[v] = in[(N + 1) * N + v];
         FixedPieceStack<N, kPrecheckStackDepth> stack;
         FacetOutcome<N> outcome;
         walkFacet(g, o, simplex, stack, outcome);
@@ -561,6 +555,19 @@ namespace ompl_infeas::proof
             result.deepest = outcome.deepest;
         }
         return result;
+    }
+
+    /// \brief precheckSimplex of a facet laid out as SimplexValues<N> at \e in.
+    template <int N>
+    OMPL_INFEAS_HD inline FacetPrecheck precheckFacet(const PieceGeometry<N> &g, const PieceSettings &o, const double *in)
+    {
+        SimplexValues<N> simplex;
+        for (int v = 0; v <= N; ++v)
+            for (int j = 0; j < N; ++j)
+                simplex.x[v][j] = in[v * N + j];
+        for (int v = 0; v <= N; ++v)
+            simplex.f[v] = in[(N + 1) * N + v];
+        return precheckSimplex(g, o, simplex);
     }
 }  // namespace ompl_infeas::proof
 

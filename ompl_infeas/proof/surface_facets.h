@@ -48,12 +48,7 @@ namespace ompl_infeas::proof
                 // at hand).
                 SimplexValues<N> simplex{};
                 coxeter::Vertex<N> u[N + 1];
-                u[0] = s.base;
-                for (int j = 1; j <= N; ++j)
-                {
-                    u[j] = u[j - 1];
-                    coxeter::addPart<N>(u[j], s.parts[j - 1]);
-                }
+                coxeter::fullSimplexVertices<N>(s, u);
                 for (int j = 0; j <= N; ++j)
                     simplex.f[j] = valueAt_(u[j]);
                 crossingKeys_.clear();

@@ -2,6 +2,7 @@
 // reference, proof::hostFacetExaminer): the same verdict and counts for every facet, bit for bit,
 // and certifyFacets with the device examiner gives the CPU's certification. On the point robot's
 // saved proof and on a proof of the UR5 5-DoF ball made with the CUDA backend.
+#include <algorithm>
 #include <memory>
 #include <string>
 #include <vector>
@@ -72,10 +73,36 @@ namespace
         CHECK(certified > 0);
         CHECK(certifier.kernelMilliseconds() > 0.0);
 
-        proof::CertificationOptions cpu, gpu;
-        cpu.edgeStride = gpu.edgeStride = stride;
+        // Whole edges: the device's own enumeration of each edge's facets, against the host's.
+        const manifold::RbfFunction function = p.function();
+        const proof::SurfaceTables surface = proof::surfaceTables(p, function);
+        const std::size_t edges = std::min<std::size_t>(p.edges.size(), 200003);
+        std::vector<proof::EdgePrecheck> hostEdges(edges), deviceEdges(edges);
+        proof::hostEdgeExaminer(tables, surface, 0)(0, edges, stride, hostEdges.data());
+        certifier.attachSurface(surface);
+        certifier.examineEdges(0, edges, stride, deviceEdges.data());
+        std::size_t edgeMismatches = 0, edgesCertified = 0;
+        for (std::size_t e = 0; e < edges; ++e)
+        {
+            edgesCertified += hostEdges[e].certified;
+            const proof::EdgePrecheck &a = hostEdges[e], &b = deviceEdges[e];
+            if (a.certified != b.certified || a.facets != b.facets || a.pieces != b.pieces || a.outside != b.outside ||
+                a.deepest != b.deepest)
+                ++edgeMismatches;
+        }
+        INFO(edges << " edges, " << edgesCertified << " certified whole by the host's examination");
+        CHECK(edgeMismatches == 0);
+        CHECK(edgesCertified > 0);
+
+        proof::CertificationOptions cpu, gpu, gpuEdges;
+        cpu.edgeStride = gpu.edgeStride = gpuEdges.edgeStride = stride;
         gpu.batchExaminer = cuda::deviceFacetExaminer(0);
         gpu.batchFacets = 4099;  // several batches, not a multiple of the block
+        gpuEdges.batchExaminer = gpu.batchExaminer;
+        gpuEdges.edgeExaminer = cuda::deviceEdgeExaminer(0);
+        gpuEdges.batchEdges = 1009;
+        test_support::requireSameCertification(proof::certifyFacets(p, model, gpuEdges),
+                                               proof::certifyFacets(p, model, cpu), false);
         test_support::requireSameCertification(proof::certifyFacets(p, model, gpu), proof::certifyFacets(p, model, cpu),
                                                false);
     }

@@ -563,9 +563,10 @@ using test_support::requireSameCertification;
 
 TEST_CASE("examined in batches first, the facets are certified exactly as by the CPU alone", "[proof][certified]")
 {
-    // The device's examination run on the host (proof::hostFacetExaminer) in place of the GPU:
-    // the batching, the fixed stack and the hand-back of what it does not certify must leave
-    // every count and example as the CPU's own walk has them.
+    // The device's examinations run on the host (proof::hostFacetExaminer, hostEdgeExaminer) in
+    // place of the GPU: the batching, the device's own enumeration of each edge's facets, the
+    // fixed stack and the hand-back of what it does not certify must leave every count and
+    // example as the CPU's own walk has them.
     const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_TEST_PROOF);
     const auto real = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
     const auto tiny = ballsAtPoints(saved, 1e-4, [](std::size_t) { return 1e-4; });  // free between the points
@@ -604,6 +605,23 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                     // A stopped certification's count depends on the threads' race, not on batches.
                     if (threads == 1 || !alone.stopped)
                         requireSameCertification(c, alone, threads == 1);
+                    // Whole edges examined first (enumeration included), the facet batches after.
+                    proof::CertificationOptions edges = examined;
+                    edges.batchEdges = batch;
+                    std::size_t edgeCalls = 0;
+                    edges.edgeExaminer = [&edgeCalls](const proof::CertificationTables &tables,
+                                                      const proof::SurfaceTables &surface) {
+                        const proof::EdgeBatchExaminer host = proof::hostEdgeExaminer(tables, surface);
+                        return [host, &edgeCalls](std::size_t first, std::size_t count, std::size_t stride,
+                                                  proof::EdgePrecheck *out) {
+                            ++edgeCalls;
+                            host(first, count, stride, out);
+                        };
+                    };
+                    const proof::FacetCertification byEdges = proof::certifyFacets(saved, model, edges);
+                    CHECK(edgeCalls > 0);
+                    if (threads == 1 || !alone.stopped)
+                        requireSameCertification(byEdges, alone, threads == 1);
                     ++batched;
                 }
             }

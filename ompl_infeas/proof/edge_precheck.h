@@ -1,0 +1,131 @@
+#ifndef OMPL_INFEAS_PROOF_EDGE_PRECHECK_H
+#define OMPL_INFEAS_PROOF_EDGE_PRECHECK_H
+
+/// \file
+/// \brief Batch examination of all the facets one traced edge owns, enumeration included, for
+/// the device (OMPL_INFEAS_HD, no heap): the same facets as proof::SurfaceFacets::forEachOwned
+/// (M's values by manifold::evaluate, as the CPU's VertexValues has them), each examined by
+/// precheckSimplex. An edge is certified only when every facet it owns is.
+
+#include <cstddef>
+
+#include "ompl_infeas/coxeter/edge_key.h"
+#include "ompl_infeas/coxeter/lattice_map.h"
+#include "ompl_infeas/coxeter/queries.h"
+#include "ompl_infeas/manifold/function_views.h"
+#include "ompl_infeas/proof/piece_certifier.h"
+#include "ompl_infeas/tracing/crossing.h"
+
+namespace ompl_infeas::proof
+{
+    /// \brief What an edge examination found: whether every facet the edge owns was certified
+    /// and, if so, how many and the walks' counts. An edge not certified is walked again on the
+    /// CPU, facet by facet.
+    struct EdgePrecheck
+    {
+        unsigned long long facets{0}, pieces{0}, outside{0};
+        int deepest{0};
+        unsigned char certified{0};
+    };
+
+    namespace detail
+    {
+        /// Is \e key among the sorted \e edges? (std::binary_search, for the device.)
+        OMPL_INFEAS_HD inline bool tracedEdge(const coxeter::EdgeKey *edges, std::size_t count,
+                                              const coxeter::EdgeKey &key)
+        {
+            std::size_t lo = 0, hi = count;
+            while (lo < hi)
+            {
+                const std::size_t mid = lo + (hi - lo) / 2;
+                if (edges[mid] < key)
+                    lo = mid + 1;
+                else
+                    hi = mid;
+            }
+            return lo < count && !(key < edges[lo]);
+        }
+    }  // namespace detail
+
+    /// \brief Examines the facets traced edge \e e of the sorted \e edges owns (each fine
+    /// N-simplex is owned by its smallest traced crossing edge, as SurfaceFacets has it). A
+    /// crossing edge whose key cannot be packed leaves the edge uncertified: the CPU decides it.
+    template <int N>
+    OMPL_INFEAS_HD inline EdgePrecheck precheckEdge(const PieceGeometry<N> &g, const PieceSettings &o,
+                                                    const coxeter::LatticeMap<N> &map, const manifold::RbfView &f,
+                                                    const coxeter::EdgeKey *edges, std::size_t edgeCount,
+                                                    std::size_t e)
+    {
+        EdgePrecheck out{};
+        out.certified = 1;
+        const coxeter::EdgeKey key = edges[e];
+        const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
+        coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
+            if (out.certified == 0)
+                return;  // the CPU walks this edge again anyway
+            SimplexValues<N> simplex{};
+            coxeter::Vertex<N> u[N + 1];
+            coxeter::fullSimplexVertices<N>(s, u);
+            for (int j = 0; j <= N; ++j)
+            {
+                // The CPU keys every vertex for its cache of values, and throws where one cannot
+                // be keyed: such an edge is the CPU's to decide.
+                coxeter::EdgeKey vertexKey;
+                if (!coxeter::packEdgeKey<N>(coxeter::Edge<N>{u[j], 0}, vertexKey))
+                {
+                    out.certified = 0;
+                    return;
+                }
+                coxeter::cartesian<N>(map, u[j], simplex.x[j]);
+                simplex.f[j] = manifold::evaluate(f, simplex.x[j]);
+            }
+            constexpr int kMaxCrossings = N * (N + 1) / 2;
+            coxeter::EdgeKey crossing[kMaxCrossings];
+            int crossings = 0;
+            for (int va = 0; va < N; ++va)
+            {
+                coxeter::PartMask mask = 0;
+                for (int vb = va + 1; vb <= N; ++vb)
+                {
+                    mask = static_cast<coxeter::PartMask>(mask | s.parts[vb - 1]);
+                    if (!tracing::crosses(simplex.f[va], simplex.f[vb]))
+                        continue;
+                    coxeter::EdgeKey k;
+                    if (!coxeter::packEdgeKey<N>(coxeter::Edge<N>{u[va], mask}, k))
+                    {
+                        out.certified = 0;
+                        return;
+                    }
+                    // Insertion into the sorted list.
+                    int at = crossings++;
+                    while (at > 0 && k < crossing[at - 1])
+                    {
+                        crossing[at] = crossing[at - 1];
+                        --at;
+                    }
+                    crossing[at] = k;
+                }
+            }
+            for (int c = 0; c < crossings; ++c)
+            {
+                if (crossing[c] == key)
+                    break;  // this edge owns the simplex
+                if (detail::tracedEdge(edges, edgeCount, crossing[c]))
+                    return;  // a smaller traced edge owns it
+            }
+            ++out.facets;
+            const FacetPrecheck p = precheckSimplex<N>(g, o, simplex);
+            if (p.certified == 0)
+            {
+                out.certified = 0;
+                return;
+            }
+            out.pieces += p.pieces;
+            out.outside += p.outside;
+            out.deepest = p.deepest > out.deepest ? p.deepest : out.deepest;
+        });
+        return out;
+    }
+}  // namespace ompl_infeas::proof
+
+#endif
