@@ -11,8 +11,9 @@
 // (CertificationOptions::edgeStride): a sample of the surface, for comparing settings quickly on
 // proofs whose full certification takes minutes.
 // --gpu also certifies with the CUDA backend's examiners (cuda::DeviceFacetCertifier: whole
-// edges, then the facets of the edges it hands back) in the default mode, right after the CPU's row of that mode, and says whether every count matches and
-// the ratio of the two times (the same threads, the same run).
+// edges; facet batches only where the edge examiner cannot be made) in the default mode, right
+// after the CPU's row of that mode, and says whether every count matches and the ratio of the
+// two times (the same threads, the same run).
 //   certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] [--default-only]
 //                 [--modes LIST] [--edge-sample K] [--gpu] SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)

@@ -91,10 +91,10 @@ namespace ompl_infeas::proof
         std::size_t batchFacets{std::size_t{1} << 16};
         /// Makes the edge examiner of one certification (cuda::deviceEdgeExaminer): the traced
         /// edges are then examined there in batches of batchEdges, each with all the facets it
-        /// owns, enumeration included, and the CPU walks the facets only of the edges it does not
-        /// certify (with batchExaminer, where one is set). The same result again. Not used when
-        /// onFacet is set (it needs every facet's simplex on the CPU). Unmade or throwing: as
-        /// for batchExaminer.
+        /// owns, enumeration included, and the CPU itself walks the facets of the edges it does
+        /// not certify (batchExaminer serves only where no edge examiner is used). The same
+        /// result again. Not used when onFacet is set (it needs every facet's simplex on the CPU).
+        /// Unmade: batchExaminer's batches instead; throwing: the rest on the CPU.
         std::function<EdgeBatchExaminer(const CertificationTables &, const SurfaceTables &)> edgeExaminer;
         std::size_t batchEdges{std::size_t{1} << 14};
         /// Polled between batches of facets; true ends the certification incomplete.
