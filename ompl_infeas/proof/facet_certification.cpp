@@ -128,12 +128,15 @@ namespace ompl_infeas::proof
             const manifold::RbfFunction f = proof.function();
             const coxeter::LatticeMap<N> map = proof.triangulation().latticeMap<N>();
             const Certifier<N> certifier(tables, options, proof);
-            const FacetBatchExaminer examiner = makeExaminer<FacetBatchExaminer>(options.batchExaminer, tables);
-            std::atomic<bool> examinerFailed{false};
             const SurfaceTables surface = surfaceTables(proof, f);
             const EdgeBatchExaminer edgeExaminer =
                 options.onFacet ? nullptr : makeExaminer<EdgeBatchExaminer>(options.edgeExaminer, tables, surface);
             std::atomic<bool> edgeExaminerFailed{false};
+            // The facet examiner only where whole edges are not examined: each examiner holds a
+            // device's copy of the tables, and the edge path never calls it.
+            const FacetBatchExaminer examiner =
+                edgeExaminer ? nullptr : makeExaminer<FacetBatchExaminer>(options.batchExaminer, tables);
+            std::atomic<bool> examinerFailed{false};
             const unsigned threads = resolveThreadCount(options.threads);
             std::vector<Tally> tallies(threads);
             std::vector<std::size_t> facets(threads, 0);

@@ -605,7 +605,7 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                     // A stopped certification's count depends on the threads' race, not on batches.
                     if (threads == 1 || !alone.stopped)
                         requireSameCertification(c, alone, threads == 1);
-                    // Whole edges examined first (enumeration included), the facet batches after.
+                    // Whole edges examined there (enumeration included), the facets of the rest walked here.
                     proof::CertificationOptions edges = examined;
                     edges.batchEdges = batch;
                     std::size_t edgeCalls = 0;
@@ -618,8 +618,10 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                             host(first, count, stride, out);
                         };
                     };
+                    const std::size_t facetCallsBefore = calls;
                     const proof::FacetCertification byEdges = proof::certifyFacets(saved, model, edges);
                     CHECK(edgeCalls > 0);
+                    CHECK(calls == facetCallsBefore);  // the facet examiner is not made beside it
                     if (threads == 1 || !alone.stopped)
                         requireSameCertification(byEdges, alone, threads == 1);
                     ++batched;
