@@ -99,6 +99,13 @@ if(ompl_DIR MATCHES "^(.*)/share/ompl/cmake$")
   set_tests_properties("setup: OMPL cache check rejects partial caches" PROPERTIES LABELS setup SKIP_RETURN_CODE 4)
 endif()
 
+# The device's chain scripts, run here on the CPU with this build's binary.
+add_test(NAME "gpu scripts: the prove-certify-verify chains run detached and come back"
+  COMMAND "${CMAKE_CURRENT_SOURCE_DIR}/gpu_scripts/check_chains_on_cpu.sh" "${PROJECT_SOURCE_DIR}"
+          $<TARGET_FILE:ompl_infeas_cli> "${CMAKE_CURRENT_BINARY_DIR}/gpu_chains")
+set_tests_properties("gpu scripts: the prove-certify-verify chains run detached and come back" PROPERTIES
+  LABELS scripts TIMEOUT 240)
+
 # The HTML viewer opened from disk in headless Chromium (needs the vendored three.js).
 if(OMPL_INFEAS_HAVE_VIEWER)
   add_test(NAME "render: the HTML viewer renders in Chromium"
