@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <mutex>
-#include <type_traits>
 #include <string>
 #include <vector>
 
@@ -14,6 +13,7 @@
 #include "cuda_check.h"
 #include "device_buffer.h"
 #include "device_scene.h"
+#include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/proof/edge_precheck.h"
 #include "ompl_infeas/proof/piece_certifier.h"
 
@@ -51,28 +51,6 @@ namespace ompl_infeas::cuda
         detail::DeviceBuffer<T> uploaded(const std::vector<T> &host)
         {
             return detail::uploaded(host.data(), host.size());
-        }
-        // Calls run(std::integral_constant<int, N>{}) for N = dimension (2-8; the constructor checks).
-        template <class Run>
-        void withDimension(int dimension, Run &&run)
-        {
-            switch (dimension)
-            {
-                case 2:
-                    return run(std::integral_constant<int, 2>{});
-                case 3:
-                    return run(std::integral_constant<int, 3>{});
-                case 4:
-                    return run(std::integral_constant<int, 4>{});
-                case 5:
-                    return run(std::integral_constant<int, 5>{});
-                case 6:
-                    return run(std::integral_constant<int, 6>{});
-                case 7:
-                    return run(std::integral_constant<int, 7>{});
-                default:
-                    return run(std::integral_constant<int, 8>{});
-            }
         }
     }  // namespace
 
@@ -163,7 +141,8 @@ namespace ompl_infeas::cuda
         Impl &d = *impl_;
         const std::lock_guard<std::mutex> lock(d.turn);
         detail::DeviceScope scope(d.device);
-        withDimension(d.tables.dimension, [&](auto n) { d.template run<decltype(n)::value>(simplices, count, out); });
+        coxeter::dispatchDimension(d.tables.dimension,
+                                   [&](auto n) { d.template run<decltype(n)::value>(simplices, count, out); });
     }
 
     void DeviceFacetCertifier::attachSurface(const proof::SurfaceTables &surface)
@@ -197,8 +176,8 @@ namespace ompl_infeas::cuda
                                    ", stride " + std::to_string(stride));
         const std::lock_guard<std::mutex> lock(d.turn);
         detail::DeviceScope scope(d.device);
-        withDimension(d.tables.dimension,
-                      [&](auto n) { d.template runEdges<decltype(n)::value>(first, count, stride, out); });
+        coxeter::dispatchDimension(d.tables.dimension,
+                                   [&](auto n) { d.template runEdges<decltype(n)::value>(first, count, stride, out); });
     }
 
     int DeviceFacetCertifier::stackDepth()

@@ -93,9 +93,9 @@ namespace ompl_infeas::proof
         /// edges are then examined there in batches of batchEdges, each with all the facets it
         /// owns, enumeration included, and the CPU itself walks the facets of the edges it does
         /// not certify (batchExaminer is then not made: it serves only where no edge examiner
-        /// is made). The same
-        /// result again. Not used when onFacet is set (it needs every facet's simplex on the CPU).
-        /// Unmade: batchExaminer's batches instead; throwing: the rest on the CPU.
+        /// is made). The same result again. Not used when onFacet is set (it needs every facet's
+        /// simplex on the CPU). Unmade: batchExaminer's batches instead; throwing: the rest on
+        /// the CPU.
         std::function<EdgeBatchExaminer(const CertificationTables &, const SurfaceTables &)> edgeExaminer;
         std::size_t batchEdges{std::size_t{1} << 14};
         /// Polled between batches of facets; true ends the certification incomplete.
