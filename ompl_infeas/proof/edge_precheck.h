@@ -13,8 +13,8 @@
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/manifold/function_views.h"
+#include "ompl_infeas/proof/facet_ownership.h"
 #include "ompl_infeas/proof/piece_certifier.h"
-#include "ompl_infeas/tracing/crossing.h"
 
 namespace ompl_infeas::proof
 {
@@ -28,28 +28,9 @@ namespace ompl_infeas::proof
         unsigned char certified{0};
     };
 
-    namespace detail
-    {
-        /// Is \e key among the sorted \e edges? (std::binary_search, for the device.)
-        OMPL_INFEAS_HD inline bool tracedEdge(const coxeter::EdgeKey *edges, std::size_t count,
-                                              const coxeter::EdgeKey &key)
-        {
-            std::size_t lo = 0, hi = count;
-            while (lo < hi)
-            {
-                const std::size_t mid = lo + (hi - lo) / 2;
-                if (edges[mid] < key)
-                    lo = mid + 1;
-                else
-                    hi = mid;
-            }
-            return lo < count && !(key < edges[lo]);
-        }
-    }  // namespace detail
-
-    /// \brief Examines the facets traced edge \e e of the sorted \e edges owns (each fine
-    /// N-simplex is owned by its smallest traced crossing edge, as SurfaceFacets has it). A
-    /// crossing edge whose key cannot be packed leaves the edge uncertified: the CPU decides it.
+    /// \brief Examines the facets traced edge \e e of the sorted \e edges owns (proof::facetOwnership,
+    /// the rule SurfaceFacets walks by). A crossing edge whose key cannot be packed leaves the
+    /// edge uncertified: the CPU decides it.
     template <int N>
     OMPL_INFEAS_HD inline EdgePrecheck precheckEdge(const PieceGeometry<N> &g, const PieceSettings &o,
                                                     const coxeter::LatticeMap<N> &map, const manifold::RbfView &f,
@@ -79,40 +60,14 @@ namespace ompl_infeas::proof
                 coxeter::cartesian<N>(map, u[j], simplex.x[j]);
                 simplex.f[j] = manifold::evaluate(f, simplex.x[j]);
             }
-            constexpr int kMaxCrossings = N * (N + 1) / 2;
-            coxeter::EdgeKey crossing[kMaxCrossings];
-            int crossings = 0;
-            for (int va = 0; va < N; ++va)
+            const OwnershipAnswer<N> owner = facetOwnership<N>(s, u, simplex.f, key, edges, edgeCount);
+            if (owner.ownership == Ownership::Unkeyable)
             {
-                coxeter::PartMask mask = 0;
-                for (int vb = va + 1; vb <= N; ++vb)
-                {
-                    mask = static_cast<coxeter::PartMask>(mask | s.parts[vb - 1]);
-                    if (!tracing::crosses(simplex.f[va], simplex.f[vb]))
-                        continue;
-                    coxeter::EdgeKey k;
-                    if (!coxeter::packEdgeKey<N>(coxeter::Edge<N>{u[va], mask}, k))
-                    {
-                        out.certified = 0;
-                        return;
-                    }
-                    // Insertion into the sorted list.
-                    int at = crossings++;
-                    while (at > 0 && k < crossing[at - 1])
-                    {
-                        crossing[at] = crossing[at - 1];
-                        --at;
-                    }
-                    crossing[at] = k;
-                }
+                out.certified = 0;
+                return;
             }
-            for (int c = 0; c < crossings; ++c)
-            {
-                if (crossing[c] == key)
-                    break;  // this edge owns the simplex
-                if (detail::tracedEdge(edges, edgeCount, crossing[c]))
-                    return;  // a smaller traced edge owns it
-            }
+            if (owner.ownership == Ownership::NotOwned)
+                return;
             ++out.facets;
             const FacetPrecheck p = precheckSimplex<N>(g, o, simplex);
             if (p.certified == 0)
