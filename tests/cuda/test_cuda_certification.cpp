@@ -101,10 +101,10 @@ namespace
         gpuEdges.batchExaminer = gpu.batchExaminer;
         gpuEdges.edgeExaminer = cuda::deviceEdgeExaminer(0);
         gpuEdges.batchEdges = 1009;
-        test_support::requireSameCertification(proof::certifyFacets(p, model, gpuEdges),
-                                               proof::certifyFacets(p, model, cpu), false);
-        test_support::requireSameCertification(proof::certifyFacets(p, model, gpu), proof::certifyFacets(p, model, cpu),
-                                               false);
+        // The CPU's certification once: on the UR5 proof it is most of this case's time.
+        const proof::FacetCertification onCpu = proof::certifyFacets(p, model, cpu);
+        test_support::requireSameCertification(proof::certifyFacets(p, model, gpuEdges), onCpu, false);
+        test_support::requireSameCertification(proof::certifyFacets(p, model, gpu), onCpu, false);
     }
 }  // namespace
 
