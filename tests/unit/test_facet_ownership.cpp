@@ -34,6 +34,8 @@ namespace
         return f;
     }
 
+    // A simplex named by its vertex set, not by its canonical form (coxeter_test::flat): two
+    // spellings of one simplex must not hide a second owner.
     template <int N>
     std::vector<int> sortedVertices(const Vertex<N> (&u)[N + 1])
     {
