@@ -23,7 +23,8 @@ ompl_infeas_add_catch_test(unit_tests SOURCES
   unit/test_portable_exp.cpp
   unit/test_portable_trig.cpp
   unit/test_matrix_game.cpp
-  unit/test_level_search.cpp)
+  unit/test_level_search.cpp
+  unit/test_edge_runs.cpp)
 
 # The Coxeter triangulation against GUDHI, the oracle.
 ompl_infeas_add_catch_test(coxeter_tests SOURCES

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <sstream>
@@ -9,6 +10,7 @@
 
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
+#include "ompl_infeas/proof/edge_runs.h"
 #include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 
@@ -22,6 +24,17 @@ namespace ompl_infeas::proof
             std::size_t certified{0}, freeFacets{0}, uncertified{0}, pieces{0}, outside{0};
             int deepest{0};
             std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
+        };
+
+        /// What one run of consecutive edges (detail::EdgeRuns) gave, whichever worker took it.
+        template <int N>
+        struct RunTally
+        {
+            std::size_t begin{0};
+            std::size_t facets{0};
+            std::size_t onDevice{0};  // facets certified by the device's examination
+            Tally tally;
+            std::vector<SimplexValues<N>> uncertified;  // kept for the retry
         };
 
         template <int N>
@@ -137,24 +150,44 @@ namespace ompl_infeas::proof
             const FacetBatchExaminer examiner =
                 edgeExaminer ? nullptr : makeExaminer<FacetBatchExaminer>(options.batchExaminer, tables);
             std::atomic<bool> examinerFailed{false};
-            const unsigned threads = resolveThreadCount(options.threads);
-            std::vector<Tally> tallies(threads);
-            std::vector<std::size_t> facets(threads, 0);
-            std::vector<std::vector<SimplexValues<N>>> uncertified(threads);  // kept for the retry
+            // Workers as before (at most one per 64 edges); the edges handed out in runs
+            // (proof/edge_runs.h): a CPU worker's an eighth of its share, so that
+            // the last runs end about together, and the device's as long as its speed warrants.
+            // Not shorter: each worker caches M at the vertices it meets, and runs scattered
+            // over the surface meet more of them (runs of 1,024 edges: 16 workers on a 5-D
+            // proof of 2.59 million edges held 510 MB where one slice each held 295 MB, and took
+            // 6% longer; an eighth: 314 MB, as fast; certify_bench, 2-core VM, 2026-12-23).
+            const std::size_t edgeCount = proof.edges.size();
+            const std::size_t workers = std::max<std::size_t>(
+                1, std::min<std::size_t>({resolveThreadCount(options.threads), edgeCount, edgeCount / 64}));
+            const std::size_t cpuRun = std::clamp<std::size_t>(edgeCount / (workers * 8), 1, std::size_t{1} << 16);
+            const bool withDevice = edgeExaminer || examiner;
+            detail::EdgeRuns schedule(edgeCount, workers, cpuRun, std::max<std::size_t>(1, options.batchEdges));
+            std::vector<std::vector<RunTally<N>>> runs(workers);
             std::atomic<bool> stopped{false};
             std::atomic<std::size_t> failures{0};
             const std::size_t stride = std::max<std::size_t>(1, options.edgeStride);
             const std::size_t batchFacets = std::max<std::size_t>(1, options.batchFacets);
-            // Each facet once (SurfaceFacets), the edges split among the threads.
+            using Clock = std::chrono::steady_clock;
+            const auto secondsSince = [](Clock::time_point t) {
+                return std::chrono::duration<double>(Clock::now() - t).count();
+            };
             parallelFor(
-                proof.edges.size(), threads,
-                [&](std::size_t begin, std::size_t end, std::size_t slice) {
+                workers, static_cast<unsigned>(workers),
+                [&](std::size_t, std::size_t, std::size_t worker) {
                     SurfaceFacets<N> facetsOf(proof, f, map);
-                    // One facet's verdict, in the order the edges own them; precheck: the
-                    // examiner's, if it certified the facet.
-                    auto settle = [&](const SimplexValues<N> &simplex, const FacetPrecheck *precheck) {
-                        ++facets[slice];
-                        Tally &tally = tallies[slice];
+                    std::size_t polled = 0;  // edges since worker 0 last polled shouldStop
+                    // Whether to go on to the next edge: the termination condition is polled by
+                    // one worker only, every 256 of its edges.
+                    auto goOn = [&]() {
+                        if (worker == 0 && options.shouldStop && polled++ % 256 == 0 && options.shouldStop())
+                            stopped = true;
+                        return !stopped;
+                    };
+                    // One facet's verdict; precheck: the device's, if it certified the facet.
+                    auto settle = [&](RunTally<N> &run, const SimplexValues<N> &simplex, const FacetPrecheck *precheck) {
+                        ++run.facets;
+                        Tally &tally = run.tally;
                         bool certified = false;
                         if (precheck != nullptr && precheck->certified != 0)
                         {
@@ -162,131 +195,160 @@ namespace ompl_infeas::proof
                             tally.outside += precheck->outside;
                             tally.deepest = std::max(tally.deepest, precheck->deepest);
                             ++tally.certified;
+                            ++run.onDevice;
                             certified = true;
                         }
                         else
                         {
                             const std::size_t freeBefore = tally.freeFacets;
                             certified = certifier.facet(simplex, tally);
-                            if (!certified && tally.freeFacets == freeBefore &&
-                                uncertified[slice].size() < options.retryFacets)
-                                uncertified[slice].push_back(simplex);
+                            if (!certified && tally.freeFacets == freeBefore && run.uncertified.size() < options.retryFacets)
+                                run.uncertified.push_back(simplex);
                         }
                         if (options.onFacet)
                             options.onFacet(&simplex.x[0][0], simplex.f, N, certified);
                         if (!certified && options.maxFailures > 0 && ++failures >= options.maxFailures)
                             stopped = true;  // the proof cannot reach certified: enough said
                     };
-                    // Whether to go on to edge e: the termination condition is polled by one
-                    // thread only, every 256 edges.
-                    auto goOn = [&](std::size_t e) {
-                        if (slice == 0 && (e - begin) % 256 == 0 && options.shouldStop && options.shouldStop())
-                            stopped = true;
-                        return !stopped;
-                    };
-                    if (edgeExaminer)
-                    {
-                        // Whole edges examined there; the facets of the rest walked here, edge by
-                        // edge in order, as without an examiner.
-                        const std::size_t batchEdges = std::max<std::size_t>(1, options.batchEdges);
-                        std::vector<EdgePrecheck> edgeChecks;
-                        for (std::size_t first = begin; first < end && !stopped; first += batchEdges)
-                        {
-                            const std::size_t count = std::min(batchEdges, end - first);
-                            bool examined = !edgeExaminerFailed;
-                            if (examined)
-                            {
-                                edgeChecks.assign(count, EdgePrecheck{});
-                                try
-                                {
-                                    edgeExaminer(first, count, stride, edgeChecks.data());
-                                }
-                                catch (const std::exception &)
-                                {
-                                    edgeExaminerFailed = true;
-                                    examined = false;
-                                }
-                            }
-                            for (std::size_t e = first; e < first + count; ++e)
-                            {
-                                if (!goOn(e))
-                                    break;
-                                if (e % stride != 0)
-                                    continue;
-                                const EdgePrecheck *check = examined ? &edgeChecks[e - first] : nullptr;
-                                if (check != nullptr && check->certified != 0)
-                                {
-                                    Tally &tally = tallies[slice];
-                                    facets[slice] += check->facets;
-                                    tally.certified += check->facets;
-                                    tally.pieces += check->pieces;
-                                    tally.outside += check->outside;
-                                    tally.deepest = std::max(tally.deepest, check->deepest);
-                                    continue;
-                                }
-                                facetsOf.forEachOwned(e, [&](const SimplexValues<N> &simplex) { settle(simplex, nullptr); });
-                            }
-                        }
-                        return;
-                    }
-                    if (!examiner)
-                    {
-                        for (std::size_t e = begin; e < end && goOn(e); ++e)
+                    // A run walked here, edge by edge, without the device.
+                    auto walk = [&](RunTally<N> &run, std::size_t begin, std::size_t end) {
+                        for (std::size_t e = begin; e < end && goOn(); ++e)
                             if (e % stride == 0)
-                                facetsOf.forEachOwned(e, [&](const SimplexValues<N> &simplex) { settle(simplex, nullptr); });
-                        return;
-                    }
-                    // With an examiner the facets are gathered in batches, examined there, and
-                    // settled in the same order, edge by edge, as without one.
+                                facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) { settle(run, s, nullptr); });
+                    };
+                    // A run's whole edges examined there (the device's turn held), then the facets
+                    // of those it did not certify walked here, edge by edge in order.
+                    std::vector<EdgePrecheck> edgeChecks;
+                    auto byEdges = [&](RunTally<N> &run, std::size_t begin, std::size_t end) {
+                        const Clock::time_point t = Clock::now();
+                        bool examined = true;
+                        edgeChecks.assign(end - begin, EdgePrecheck{});
+                        try
+                        {
+                            edgeExaminer(begin, end - begin, stride, edgeChecks.data());
+                        }
+                        catch (const std::exception &)
+                        {
+                            edgeExaminerFailed = true;  // this run and the rest on the CPU
+                            examined = false;
+                        }
+                        schedule.releaseDevice();
+                        if (examined)
+                            schedule.recordDevice(end - begin, secondsSince(t));
+                        for (std::size_t e = begin; e < end && goOn(); ++e)
+                        {
+                            if (e % stride != 0)
+                                continue;
+                            const EdgePrecheck *check = examined ? &edgeChecks[e - begin] : nullptr;
+                            if (check != nullptr && check->certified != 0)
+                            {
+                                run.facets += check->facets;
+                                run.onDevice += check->facets;
+                                run.tally.certified += check->facets;
+                                run.tally.pieces += check->pieces;
+                                run.tally.outside += check->outside;
+                                run.tally.deepest = std::max(run.tally.deepest, check->deepest);
+                                continue;
+                            }
+                            facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) { settle(run, s, nullptr); });
+                        }
+                    };
+                    // A run's facets gathered in batches, examined there (the device's turn held
+                    // until the last), and settled in the same order, edge by edge.
                     std::vector<SimplexValues<N>> batch;
                     std::vector<std::size_t> edgeOf;
                     std::vector<FacetPrecheck> prechecks;
-                    auto settleBatch = [&]() {
-                        bool examined = !examinerFailed;
-                        if (examined)
-                        {
-                            prechecks.assign(batch.size(), FacetPrecheck{});
-                            try
+                    auto byFacets = [&](RunTally<N> &run, std::size_t begin, std::size_t end) {
+                        const Clock::time_point t = Clock::now();
+                        double examining = 0.0;
+                        auto settleBatch = [&]() {
+                            bool examined = !examinerFailed;
+                            if (examined)
                             {
-                                examiner(&batch.front().x[0][0], batch.size(), prechecks.data());
+                                const Clock::time_point call = Clock::now();
+                                prechecks.assign(batch.size(), FacetPrecheck{});
+                                try
+                                {
+                                    examiner(&batch.front().x[0][0], batch.size(), prechecks.data());
+                                }
+                                catch (const std::exception &)
+                                {
+                                    examinerFailed = true;  // this batch and the rest on the CPU
+                                    examined = false;
+                                }
+                                examining += secondsSince(call);
                             }
-                            catch (const std::exception &)
+                            for (std::size_t i = 0; i < batch.size(); ++i)
                             {
-                                examinerFailed = true;  // this batch and the rest on the CPU
-                                examined = false;
+                                if ((i == 0 || edgeOf[i] != edgeOf[i - 1]) && !goOn())
+                                    break;
+                                settle(run, batch[i], examined ? &prechecks[i] : nullptr);
                             }
-                        }
-                        for (std::size_t i = 0; i < batch.size(); ++i)
+                            batch.clear();
+                            edgeOf.clear();
+                        };
+                        for (std::size_t e = begin; e < end && !stopped; ++e)
                         {
-                            if ((i == 0 || edgeOf[i] != edgeOf[i - 1]) && !goOn(edgeOf[i]))
-                                break;
-                            settle(batch[i], examined ? &prechecks[i] : nullptr);
+                            if (e % stride != 0)
+                                continue;
+                            facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) {
+                                batch.push_back(s);
+                                edgeOf.push_back(e);
+                            });
+                            if (batch.size() >= batchFacets)
+                                settleBatch();
                         }
-                        batch.clear();
-                        edgeOf.clear();
-                    };
-                    for (std::size_t e = begin; e < end && !stopped; ++e)
-                    {
-                        if (e % stride != 0)
-                            continue;
-                        facetsOf.forEachOwned(e, [&](const SimplexValues<N> &simplex) {
-                            batch.push_back(simplex);
-                            edgeOf.push_back(e);
-                        });
-                        if (batch.size() >= batchFacets)
+                        if (!batch.empty())
                             settleBatch();
+                        schedule.releaseDevice();
+                        // The gathering is the device's cost too: the CPU walks those edges anyway.
+                        if (!examinerFailed && examining > 0.0)
+                            schedule.recordDevice(end - begin, secondsSince(t));
+                    };
+                    while (!stopped)
+                    {
+                        const bool usable = edgeExaminer ? !edgeExaminerFailed : examiner && !examinerFailed;
+                        const bool device = withDevice && usable && schedule.takeDevice();
+                        std::size_t begin = 0, end = 0;
+                        if (!schedule.claim(device ? schedule.deviceRun() : schedule.cpuRun(), begin, end))
+                        {
+                            if (device)
+                                schedule.releaseDevice();
+                            break;
+                        }
+                        runs[worker].push_back(RunTally<N>{});
+                        RunTally<N> &run = runs[worker].back();
+                        run.begin = begin;
+                        if (device && edgeExaminer)
+                            byEdges(run, begin, end);
+                        else if (device)
+                            byFacets(run, begin, end);
+                        else
+                        {
+                            const Clock::time_point t = Clock::now();
+                            walk(run, begin, end);
+                            schedule.recordCpu(end - begin, secondsSince(t));
+                        }
                     }
-                    if (!batch.empty())
-                        settleBatch();
                 },
-                64);
+                1);
+            // The runs in edge order: the counts, the first examples and the facets kept for
+            // the retry are those of one worker walking every edge in order.
+            std::vector<RunTally<N>> ordered;
+            for (std::vector<RunTally<N>> &mine : runs)
+                for (RunTally<N> &run : mine)
+                    ordered.push_back(std::move(run));
+            std::sort(ordered.begin(), ordered.end(),
+                      [](const RunTally<N> &a, const RunTally<N> &b) { return a.begin < b.begin; });
             FacetCertification out;
             out.stopped = stopped;
             out.sampled = stride > 1;
-            for (std::size_t slice = 0; slice < threads; ++slice)
+            std::vector<std::vector<SimplexValues<N>>> uncertified;  // kept for the retry
+            for (RunTally<N> &run : ordered)
             {
-                Tally &t = tallies[slice];
-                out.facets += facets[slice];
+                Tally &t = run.tally;
+                out.facets += run.facets;
+                out.facetsOnDevice += run.onDevice;
                 out.certified += t.certified;
                 out.freeFacets += t.freeFacets;
                 out.uncertified += t.uncertified;
@@ -299,6 +361,7 @@ namespace ompl_infeas::proof
                 for (Eigen::VectorXd &q : t.uncertifiedExamples)
                     if (out.uncertifiedExamples.size() < options.examples)
                         out.uncertifiedExamples.push_back(std::move(q));
+                uncertified.push_back(std::move(run.uncertified));
             }
             if (!out.stopped && out.freeFacets == 0 && out.uncertified > 0 && out.uncertified <= options.retryFacets)
                 retryUncertified(proof, tables, options, uncertified, out);
@@ -449,7 +512,10 @@ namespace ompl_infeas::proof
         if (c.sampled)
             s << ", a sample of the facets";
         s << " (" << c.pieces << " pieces, " << c.piecesOutsideLimits << " beyond the joint limits, bisection depth "
-          << c.deepest << ")";
+          << c.deepest;
+        if (c.facetsOnDevice > 0)
+            s << ", " << c.facetsOnDevice << " facets certified by the device's examination";
+        s << ")";
         return s.str();
     }
 }  // namespace ompl_infeas::proof

@@ -82,23 +82,30 @@ namespace ompl_infeas::proof
         /// Configurations kept as examples of free facet points and of uncertified pieces.
         std::size_t examples{3};
         /// Makes the batch examiner of one certification's tables (the CUDA backend:
-        /// cuda::deviceFacetExaminer). The facets are then gathered in batches of batchFacets and
-        /// examined there first; the CPU walks only those it does not certify. The result is the
-        /// CPU's alone would be: the examination is the same code and arithmetic. Null, or an
-        /// examiner that cannot be made: every facet on the CPU. One that throws is not called
-        /// again in that certification, and its batch is walked on the CPU.
+        /// cuda::deviceFacetExaminer). The facets of the device's runs of edges (below) are then
+        /// gathered in batches of batchFacets and examined there first; the CPU walks only those
+        /// it does not certify. The result is the CPU's alone would be: the examination is the
+        /// same code and arithmetic. Null, or an examiner that cannot be made: every facet on the
+        /// CPU. One that throws is not called again in that certification, and its batch is
+        /// walked on the CPU.
         std::function<FacetBatchExaminer(const CertificationTables &)> batchExaminer;
         std::size_t batchFacets{std::size_t{1} << 16};
         /// Makes the edge examiner of one certification (cuda::deviceEdgeExaminer): the traced
-        /// edges are then examined there in batches of batchEdges, each with all the facets it
+        /// edges of the device's runs are then examined there, each with all the facets it
         /// owns, enumeration included, and the CPU itself walks the facets of the edges it does
         /// not certify (batchExaminer is then not made: it serves only where no edge examiner
         /// is made). The same result again. Not used when onFacet is set (it needs every facet's
         /// simplex on the CPU). Unmade: batchExaminer's batches instead; throwing: the rest on
         /// the CPU.
+        ///
+        /// The device is one worker among the CPU's (proof/edge_runs.h): a worker that finds it
+        /// free gives it the next run of edges, at most batchEdges, sized to its measured speed
+        /// against the CPU workers'; a worker that finds it busy walks a short run itself. So a
+        /// device slower than the CPU costs about one worker's share, not the certification's
+        /// pace, and the verdict, counts and examples never depend on how the edges were shared.
         std::function<EdgeBatchExaminer(const CertificationTables &, const SurfaceTables &)> edgeExaminer;
-        std::size_t batchEdges{std::size_t{1} << 14};
-        /// Polled between batches of facets; true ends the certification incomplete.
+        std::size_t batchEdges{std::size_t{1} << 16};
+        /// Polled by one worker every 256 of its edges; true ends the certification incomplete.
         std::function<bool()> shouldStop;
         /// Called with each facet's fine simplex (N + 1 vertices of N unit coordinates each,
         /// row-major, and M's N + 1 values there), N, and whether it was certified: for
@@ -120,6 +127,10 @@ namespace ompl_infeas::proof
         std::size_t freeFacets{0};
         /// Facets with a piece left without a witness after maxDepth bisections.
         std::size_t uncertified{0};
+        /// Of the certified facets, those a device examiner certified (CertificationOptions::
+        /// edgeExaminer, batchExaminer); the CPU walked the rest. How the work was shared, not a
+        /// verdict: it depends on the device's speed against the CPU's.
+        std::size_t facetsOnDevice{0};
         /// Pieces examined, pieces certified by the joint limits, the deepest bisection used.
         std::size_t pieces{0}, piecesOutsideLimits{0};
         int deepest{0};

@@ -1,10 +1,13 @@
 // The certified level (certified-proofs issue): sphere speed bounds, facet certification, the
 // level in the proof file and in verify, and the planner's proof_level.
+#include <atomic>
+#include <chrono>
 #include <cmath>
 #include <memory>
 #include <random>
 #include <stdexcept>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include <catch2/catch_test_macros.hpp>
@@ -20,6 +23,7 @@
 #include "ompl_infeas/planner/free_near.h"
 #include "ompl_infeas/planner/infeasibility_prm.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/level_retrace.h"
 #include "ompl_infeas/proof/proof_file.h"
 #include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/ompl_setup.h"
@@ -604,7 +608,7 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                     CHECK(calls > 0);
                     // A stopped certification's count depends on the threads' race, not on batches.
                     if (threads == 1 || !alone.stopped)
-                        requireSameCertification(c, alone, threads == 1);
+                        requireSameCertification(c, alone, true);
                     // Whole edges examined there (enumeration included), the facets of the rest walked here.
                     proof::CertificationOptions edges = examined;
                     edges.batchEdges = batch;
@@ -623,11 +627,77 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                     CHECK(edgeCalls > 0);
                     CHECK(calls == facetCallsBefore);  // the facet examiner is not made beside it
                     if (threads == 1 || !alone.stopped)
-                        requireSameCertification(byEdges, alone, threads == 1);
+                        requireSameCertification(byEdges, alone, true);
                     ++batched;
                 }
             }
     CHECK(batched == 90);
+}
+
+TEST_CASE("a device busy with one run of edges leaves the next to the CPU's workers: the same certification",
+          "[proof][certified]")
+{
+    // The saved proof traced again four times finer: enough edges for several workers' runs.
+    const proof::InfeasibilityProof finer =
+        proof::traceOnFinerLattice(proof::loadProof(OMPL_INFEAS_TEST_PROOF), 4.0);
+    REQUIRE(finer.edges.size() >= 4 * 64);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> scale(0.4, 1.6);
+    // Balls at the points, with seams between them: certified, free and uncertified facets.
+    const auto seams = ballsAtPoints(finer, 1e-6, [&](std::size_t) { return 0.003 * scale(rng); });
+    const proof::CertificationModel model = proof::certificationModel(*seams);
+    proof::CertificationOptions one;
+    one.threads = 1;
+    one.examples = 1000;
+    const proof::FacetCertification alone = proof::certifyFacets(finer, model, one);
+    REQUIRE(alone.facets > 0);
+    REQUIRE(alone.facetsOnDevice == 0);
+    REQUIRE(alone.certified > 0);
+    REQUIRE(alone.certified < alone.facets);
+    for (const unsigned threads : {2u, 4u})
+        for (const bool byEdges : {true, false})
+        {
+            INFO(threads << " threads, " << (byEdges ? "edges" : "facets") << " examined on the slow device");
+            proof::CertificationOptions shared = one;
+            shared.threads = threads;
+            shared.batchEdges = 16;
+            shared.batchFacets = 8;
+            std::atomic<int> busy{0}, overlapping{0};
+            std::atomic<std::size_t> given{0};  // edges or facets handed to the device
+            // A device slower than the CPU: each call sleeps, and two never overlap.
+            const auto slowly = [&busy, &overlapping, &given](std::size_t count, auto &&examine) {
+                if (++busy > 1)
+                    ++overlapping;
+                given += count;
+                std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                examine();
+                --busy;
+            };
+            if (byEdges)
+                shared.edgeExaminer = [&slowly](const proof::CertificationTables &tables,
+                                                const proof::SurfaceTables &surface) {
+                    const proof::EdgeBatchExaminer host = proof::hostEdgeExaminer(tables, surface, 1);
+                    return [host, &slowly](std::size_t first, std::size_t count, std::size_t stride,
+                                           proof::EdgePrecheck *out) {
+                        slowly(count, [&] { host(first, count, stride, out); });
+                    };
+                };
+            else
+                shared.batchExaminer = [&slowly](const proof::CertificationTables &tables) {
+                    const proof::FacetBatchExaminer host = proof::hostFacetExaminer(tables, 1);
+                    return [host, &slowly](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
+                        slowly(count, [&] { host(simplices, count, out); });
+                    };
+                };
+            const proof::FacetCertification c = proof::certifyFacets(finer, model, shared);
+            requireSameCertification(c, alone, true);
+            CHECK(overlapping == 0);
+            // Both did some: the device certified facets, and while it slept the CPU's workers
+            // took runs of their own, never handed to it.
+            CHECK(c.facetsOnDevice > 0);
+            CHECK(given > 0);
+            CHECK(given < (byEdges ? finer.edges.size() : alone.facets));
+        }
 }
 
 TEST_CASE("a fixed stack too shallow hands a facet back: never a verdict or count unlike the CPU's",
