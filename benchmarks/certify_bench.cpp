@@ -174,9 +174,10 @@ static int run(std::vector<std::string> args)
                         g.pieces, g.deepest, !verdict.valid ? "none" : g.complete() ? "certified" : "vertices",
                         verifySeconds, gpuSeconds, gpuSeconds / std::max(verifySeconds, 1e-9));
             std::printf("GPU examiner on %s: %s the CPU's counts; CPU %.3f s / GPU %.3f s = %.2fx (kernels %.3f s of "
-                        "the last run)\n",
+                        "the last run; %zu of its %zu certified facets certified on the device)\n",
                         scene->name.c_str(), same ? "the same as" : "DIFFERENT FROM", certifySeconds, gpuSeconds,
-                        certifySeconds / std::max(gpuSeconds, 1e-9), certifier->kernelMilliseconds() / 1000.0);
+                        certifySeconds / std::max(gpuSeconds, 1e-9), certifier->kernelMilliseconds() / 1000.0,
+                        g.facetsOnDevice, g.certified);
             std::fflush(stdout);
             if (!same)
                 return 1;

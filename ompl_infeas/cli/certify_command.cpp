@@ -2,6 +2,7 @@
 // own function at shifted levels (docs/planner.md, "Shifted levels"), then with local patches at
 // the refused levels' failures (proof/level_patches.h), as the planner does after a refusal.
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <iostream>
 #include <memory>
@@ -142,6 +143,15 @@ namespace ompl_infeas::cli
                 std::string what;
                 proof::PatchStart start;
             };
+            // Each step's line ends with its wall time since the step before's line: its
+            // tracing, its vertices and its facets (what a device call must fit).
+            auto stepStart = std::chrono::steady_clock::now();
+            const auto stepSeconds = [&stepStart]() {
+                const auto now = std::chrono::steady_clock::now();
+                const double seconds = std::chrono::duration<double>(now - stepStart).count();
+                stepStart = now;
+                return seconds;
+            };
             // The vertices first (and closure, parity, the start and goal): a level that meets
             // free space went too far, and an invalid proof is not certified at any level.
             // Returns the certification when the vertices hold.
@@ -152,12 +162,12 @@ namespace ompl_infeas::cli
                 std::printf("%s: %zu edges, %zu free vertices", what.c_str(), p.edges.size(), freeVertices);
                 if (!vertices.valid)
                 {
-                    std::printf("; not valid at level vertices\n");
+                    std::printf("; not valid at level vertices [%.1f s]\n", stepSeconds());
                     return std::nullopt;
                 }
                 std::fflush(stdout);  // a 6-D certification takes minutes: say where it is
                 proof::FacetCertification c = proof::certifyFacets(p, model, options);
-                std::printf("; %s\n", proof::describe(c).c_str());
+                std::printf("; %s [%.1f s]\n", proof::describe(c).c_str(), stepSeconds());
                 std::fflush(stdout);
                 return c;
             };
