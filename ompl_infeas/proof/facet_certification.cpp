@@ -7,6 +7,7 @@
 #include <memory>
 #include <sstream>
 #include <stdexcept>
+#include <string>
 
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
@@ -30,7 +31,7 @@ namespace ompl_infeas::proof
         template <int N>
         struct RunTally
         {
-            std::size_t begin{0};
+            std::size_t begin{0}, end{0};  // the edges [begin, end), end set once all were examined
             std::size_t facets{0};
             std::size_t onDevice{0};  // facets certified by the device's examination
             Tally tally;
@@ -329,6 +330,8 @@ namespace ompl_infeas::proof
                             walk(run, begin, end);
                             schedule.recordCpu(end - begin, secondsSince(t));
                         }
+                        if (!stopped)
+                            run.end = end;
                     }
                 },
                 1);
@@ -340,6 +343,21 @@ namespace ompl_infeas::proof
                     ordered.push_back(std::move(run));
             std::sort(ordered.begin(), ordered.end(),
                       [](const RunTally<N> &a, const RunTally<N> &b) { return a.begin < b.begin; });
+            // Every edge examined, or the certification says it stopped: a facet never examined
+            // must never count toward "certified" (complete() compares certified with facets).
+            if (!stopped)
+            {
+                std::size_t covered = 0;  // edges [0, covered) examined
+                for (const RunTally<N> &run : ordered)
+                {
+                    if (run.begin != covered || run.end <= run.begin)
+                        break;
+                    covered = run.end;
+                }
+                if (covered != edgeCount)
+                    throw std::logic_error("certifyFacets: edge " + std::to_string(covered) + " of " +
+                                           std::to_string(edgeCount) + " was not examined");
+            }
             FacetCertification out;
             out.stopped = stopped;
             out.sampled = stride > 1;
