@@ -14,8 +14,13 @@
 // edges; facet batches only where the edge examiner cannot be made) in the default mode, right
 // after the CPU's row of that mode, and says whether every count matches and the ratio of the
 // two times (the same threads, the same run).
+// --host-examiner does the same with the device's examination run on the host
+// (proof::hostEdgeExaminer, the kernel's code) by one worker, so that every edge goes through it:
+// no device needed. Its time means little, but the facets it certifies are those the device
+// would, so it says without a GPU how many the device hands back to the CPU (an edge with a facet
+// that is free, without a witness or deeper than the device's fixed stack of pieces).
 //   certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] [--default-only]
-//                 [--modes LIST] [--edge-sample K] [--gpu] SCENE PROOF [SCENE PROOF ...]
+//                 [--modes LIST] [--edge-sample K] [--gpu | --host-examiner] SCENE PROOF [SCENE PROOF ...]
 //   certify_bench --quick     the saved point-robot proof (ctest smoke run)
 #include <algorithm>
 #include <chrono>
@@ -50,12 +55,12 @@ static int run(std::vector<std::string> args)
     int maxDepth = proof::CertificationOptions{}.maxDepth;
     std::size_t edgeSample = 1;
     std::string modes = "global,local,first,several";
-    bool gpu = false;
+    bool gpu = false, hostExaminer = false;
     while (!args.empty())
     {
-        if (args[0] == "--gpu")
+        if (args[0] == "--gpu" || args[0] == "--host-examiner")
         {
-            gpu = true;
+            (args[0] == "--gpu" ? gpu : hostExaminer) = true;
             args.erase(args.begin());
             continue;
         }
@@ -86,7 +91,8 @@ static int run(std::vector<std::string> args)
     if (args.size() == 1 && args[0] == "--quick")
         args = {OMPL_INFEAS_SCENE_DIR "/point2d_enclosed_goal.yaml", OMPL_INFEAS_TEST_PROOF};
     const char *usage = "certify_bench [--threads N] [--max-failures N] [--max-pieces N] [--max-depth N] "
-                        "[--default-only] [--modes LIST] [--edge-sample K] [--gpu] SCENE PROOF [SCENE PROOF ...] | --quick";
+                        "[--default-only] [--modes LIST] [--edge-sample K] [--gpu | --host-examiner] SCENE PROOF [SCENE PROOF ...] | "
+                        "--quick";
     bench_main::noOptionsLeft(args, usage);
     if (args.empty() || args.size() % 2 != 0)
         throw std::invalid_argument(std::string("expected pairs of a scene and a proof; usage: ") + usage);
@@ -139,6 +145,28 @@ static int run(std::vector<std::string> args)
                         c.stopped ? " (stopped)" : c.sampled ? " (sample)" : "", c.certified, c.freeFacets, c.uncertified, c.pieces, c.deepest,
                         level, verifySeconds, certifySeconds, certifySeconds / std::max(verifySeconds, 1e-9));
             std::fflush(stdout);
+            if (hostExaminer && mode == "several pairs")
+            {
+                // One worker, so that every run goes through the examiner: its share is the device's.
+                proof::CertificationOptions onHost = options;
+                onHost.threads = 1;
+                onHost.edgeExaminer = [](const proof::CertificationTables &tables, const proof::SurfaceTables &surface) {
+                    return proof::hostEdgeExaminer(tables, surface, 1);
+                };
+                proof::FacetCertification h;
+                const double hostSeconds = timed([&] { h = proof::certifyFacets(p, model, onHost); });
+                const bool same = h.facets == c.facets && h.certified == c.certified && h.freeFacets == c.freeFacets &&
+                                  h.uncertified == c.uncertified && h.pieces == c.pieces;
+                std::printf("host examiner (the device's code) on %s: %s the CPU's counts; of %zu certified facets "
+                            "it certified %zu (%.4f%%), the CPU's walk the rest; %.3f s\n",
+                            scene->name.c_str(), same ? "the same as" : "DIFFERENT FROM", h.certified,
+                            h.facetsOnDevice, 100.0 * static_cast<double>(h.facetsOnDevice) /
+                                                  static_cast<double>(std::max<std::size_t>(1, h.certified)),
+                            hostSeconds);
+                std::fflush(stdout);
+                if (!same)
+                    return 1;
+            }
             if (!gpu || mode != "several pairs")
                 continue;
             proof::CertificationOptions onDevice = options;
