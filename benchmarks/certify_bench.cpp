@@ -43,6 +43,14 @@ using namespace ompl_infeas;
 
 static int run(std::vector<std::string> args);
 
+// Every count of two certifications of one proof (their examples aside).
+static bool sameCounts(const proof::FacetCertification &a, const proof::FacetCertification &b)
+{
+    return a.facets == b.facets && a.certified == b.certified && a.freeFacets == b.freeFacets &&
+           a.uncertified == b.uncertified && a.pieces == b.pieces && a.piecesOutsideLimits == b.piecesOutsideLimits &&
+           a.deepest == b.deepest;
+}
+
 int main(int argc, char **argv)
 {
     return bench_main::reportingErrors("certify_bench", argc, argv, run);
@@ -155,8 +163,7 @@ static int run(std::vector<std::string> args)
                 };
                 proof::FacetCertification h;
                 const double hostSeconds = timed([&] { h = proof::certifyFacets(p, model, onHost); });
-                const bool same = h.facets == c.facets && h.certified == c.certified && h.freeFacets == c.freeFacets &&
-                                  h.uncertified == c.uncertified && h.pieces == c.pieces;
+                const bool same = sameCounts(h, c);
                 std::printf("host examiner (the device's code) on %s: %s the CPU's counts; of %zu certified facets "
                             "it certified %zu (%.4f%%), the CPU's walk the rest; %.3f s\n",
                             scene->name.c_str(), same ? "the same as" : "DIFFERENT FROM", h.certified,
@@ -193,9 +200,7 @@ static int run(std::vector<std::string> args)
             const double gpuSeconds = timed([&] { g = proof::certifyFacets(p, model, onDevice); });
             if (!certifier)
                 throw std::runtime_error("--gpu: no CUDA device could examine the facets");
-            const bool same = g.facets == c.facets && g.certified == c.certified && g.freeFacets == c.freeFacets &&
-                              g.uncertified == c.uncertified && g.pieces == c.pieces &&
-                              g.piecesOutsideLimits == c.piecesOutsideLimits && g.deepest == c.deepest;
+            const bool same = sameCounts(g, c);
             std::printf("| %s | several pairs, GPU examiner | %zu | %zu | %zu | %zu | %zu | %zu | %d | %s | %.3f | %.3f "
                         "| %.1fx |\n",
                         scene->name.c_str(), p.edges.size(), g.facets, g.certified, g.freeFacets, g.uncertified,

@@ -36,6 +36,17 @@ namespace ompl_infeas::proof
             std::size_t onDevice{0};  // facets certified by the device's examination
             Tally tally;
             std::vector<SimplexValues<N>> uncertified;  // kept for the retry
+
+            /// Facets the device certified, with its walks' counts (a facet's or an edge's).
+            void creditDevice(std::size_t count, std::size_t pieces, std::size_t outside, int deepest)
+            {
+                facets += count;
+                onDevice += count;
+                tally.certified += count;
+                tally.pieces += pieces;
+                tally.outside += outside;
+                tally.deepest = std::max(tally.deepest, deepest);
+            }
         };
 
         template <int N>
@@ -162,7 +173,6 @@ namespace ompl_infeas::proof
             const std::size_t workers = std::max<std::size_t>(
                 1, std::min<std::size_t>({resolveThreadCount(options.threads), edgeCount, edgeCount / 64}));
             const std::size_t cpuRun = std::clamp<std::size_t>(edgeCount / (workers * 8), 1, std::size_t{1} << 16);
-            const bool withDevice = edgeExaminer || examiner;
             detail::EdgeRuns schedule(edgeCount, workers, cpuRun, std::max<std::size_t>(1, options.batchEdges));
             std::vector<std::vector<RunTally<N>>> runs(workers);
             std::atomic<bool> stopped{false};
@@ -187,20 +197,16 @@ namespace ompl_infeas::proof
                     };
                     // One facet's verdict; precheck: the device's, if it certified the facet.
                     auto settle = [&](RunTally<N> &run, const SimplexValues<N> &simplex, const FacetPrecheck *precheck) {
-                        ++run.facets;
                         Tally &tally = run.tally;
                         bool certified = false;
                         if (precheck != nullptr && precheck->certified != 0)
                         {
-                            tally.pieces += precheck->pieces;
-                            tally.outside += precheck->outside;
-                            tally.deepest = std::max(tally.deepest, precheck->deepest);
-                            ++tally.certified;
-                            ++run.onDevice;
+                            run.creditDevice(1, precheck->pieces, precheck->outside, precheck->deepest);
                             certified = true;
                         }
                         else
                         {
+                            ++run.facets;
                             const std::size_t freeBefore = tally.freeFacets;
                             certified = certifier.facet(simplex, tally);
                             if (!certified && tally.freeFacets == freeBefore && run.uncertified.size() < options.retryFacets)
@@ -243,12 +249,7 @@ namespace ompl_infeas::proof
                             const EdgePrecheck *check = examined ? &edgeChecks[e - begin] : nullptr;
                             if (check != nullptr && check->certified != 0)
                             {
-                                run.facets += check->facets;
-                                run.onDevice += check->facets;
-                                run.tally.certified += check->facets;
-                                run.tally.pieces += check->pieces;
-                                run.tally.outside += check->outside;
-                                run.tally.deepest = std::max(run.tally.deepest, check->deepest);
+                                run.creditDevice(check->facets, check->pieces, check->outside, check->deepest);
                                 continue;
                             }
                             facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) { settle(run, s, nullptr); });
@@ -309,7 +310,7 @@ namespace ompl_infeas::proof
                     while (!stopped)
                     {
                         const bool usable = edgeExaminer ? !edgeExaminerFailed : examiner && !examinerFailed;
-                        const bool device = withDevice && usable && schedule.takeDevice();
+                        const bool device = usable && schedule.takeDevice();
                         std::size_t begin = 0, end = 0;
                         if (!schedule.claim(device ? schedule.deviceRun() : schedule.cpuRun(), begin, end))
                         {
