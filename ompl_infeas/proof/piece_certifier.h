@@ -255,6 +255,8 @@ namespace ompl_infeas::proof
                 double rest = -1.0;  // computed on the first pair the speeds leave uncovered
                 for (int ob = 0; ob < s.obstacleCount; ++ob)
                 {
+                    if (scene::sphereBeyond(s.obstacles[ob], c, r, 0.0))
+                        continue;  // apart at w, as the margin below would say
                     const double depth = -scene::sphereMargin(s.obstacles[ob], c, r);
                     if (depth < 0.0)
                         continue;
@@ -309,14 +311,15 @@ namespace ompl_infeas::proof
                     double c[3];
                     scene::sphereCentre(s, poses, k, c);
                     const double r = s.spheres[k].radius;
-                    double nearby = -1.0;  // globalReach(k), on the first pair apart
+                    const double nearby = globalReach(k);
                     for (int ob = 0; ob < s.obstacleCount; ++ob)
                     {
+                        // Farther than the sphere can move on the piece: consider would drop it.
+                        if (scene::sphereBeyond(s.obstacles[ob], c, r, nearby))
+                            continue;
                         const double depth = -scene::sphereMargin(s.obstacles[ob], c, r);
                         if (depth >= 0.0)
                             continue;
-                        if (nearby < 0.0)
-                            nearby = globalReach(k);
                         consider(Candidate<N>{k, ob, false, depth, false, {}}, nearby);
                     }
                 }

@@ -95,6 +95,17 @@ namespace ompl_infeas::scene
         return p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= reach * reach;
     }
 
+    /// \brief Is the sphere (world centre, radius) farther than \e gap >= 0 from the obstacle?
+    /// Only by the bounding ball, so false says nothing; true implies sphereMargin > gap, since
+    /// the ball holds the shape. Lets a search over pairs skip the far ones with one distance.
+    template <class Real>
+    OMPL_INFEAS_HD inline bool sphereBeyond(const Obstacle<Real> &o, const Real *centre, Real radius, Real gap)
+    {
+        const Real dx = centre[0] - o.pose.t[0], dy = centre[1] - o.pose.t[1], dz = centre[2] - o.pose.t[2];
+        const Real reach = radius + o.bound + gap;
+        return dx * dx + dy * dy + dz * dz > reach * reach;
+    }
+
     /// \brief Signed distance from a point (world) to the obstacle's surface: positive outside,
     /// minus the penetration depth inside.
     template <class Real>
