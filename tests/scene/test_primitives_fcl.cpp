@@ -141,3 +141,41 @@ TEST_CASE("touching counts as collision, and margins are exact in each box regio
     CHECK(sphereCollides(cylinder, ring, 0.5));
     CHECK_FALSE(sphereCollides(cylinder, ring, 0.49));
 }
+
+TEST_CASE("a sphere beyond the bounding ball by a gap is farther than the gap from the shape", "[scene]")
+{
+    // Facet certification skips such pairs (proof/piece_certifier.h): a pair it skips must be
+    // one whose exact margin exceeds the gap, for each shape, at every gap.
+    std::mt19937 rng(77);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    for (const int type : {kBox, kCylinder, kSphere})
+    {
+        int beyond = 0, within = 0, wrong = 0, sphereMismatch = 0;
+        for (int k = 0; k < 100000; ++k)
+        {
+            Pair p = randomPair(rng, type, false);
+            // Spread the spheres out to the ball's edge and past it.
+            const double push = 3.0 * u(rng);
+            for (int i = 0; i < 3; ++i)
+                p.centre[i] = p.obstacle.pose.t[i] + (1.0 + push) * (p.centre[i] - p.obstacle.pose.t[i]);
+            const double gap = u(rng) < 0.25 ? 0.0 : u(rng);
+            const double margin = sphereMargin(p.obstacle, p.centre, p.radius);
+            if (sphereBeyond(p.obstacle, p.centre, p.radius, gap))
+            {
+                ++beyond;
+                wrong += margin > gap ? 0 : 1;
+            }
+            else
+                ++within;
+            // A sphere obstacle is its own bounding ball: there the test is exact.
+            if (type == kSphere && std::abs(margin - gap) > 1e-12 &&
+                sphereBeyond(p.obstacle, p.centre, p.radius, gap) != (margin > gap))
+                ++sphereMismatch;
+        }
+        INFO("type " << type << ": " << beyond << " beyond, " << within << " within");
+        CHECK(beyond > 10000);
+        CHECK(within > 10000);
+        CHECK(wrong == 0);
+        CHECK(sphereMismatch == 0);
+    }
+}
