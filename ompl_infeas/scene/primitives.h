@@ -54,15 +54,23 @@ namespace ompl_infeas::scene
             p[i] = fabs(p[i]);
     }
 
+    /// \brief Is the sphere (world centre, radius) farther than \e gap >= 0 from the obstacle?
+    /// Only by the bounding ball, so false says nothing; true implies sphereMargin > gap, since
+    /// the ball holds the shape. Lets a search over pairs skip the far ones with one distance.
+    template <class Real>
+    OMPL_INFEAS_HD inline bool sphereBeyond(const Obstacle<Real> &o, const Real *centre, Real radius, Real gap)
+    {
+        const Real dx = centre[0] - o.pose.t[0], dy = centre[1] - o.pose.t[1], dz = centre[2] - o.pose.t[2];
+        const Real reach = radius + o.bound + gap;
+        return dx * dx + dy * dy + dz * dz > reach * reach;
+    }
+
     /// \brief The paper's test: does a sphere (world centre, radius) touch or overlap the
     /// obstacle? Cheap rejections first, square roots only where a region needs one.
     template <class Real>
     OMPL_INFEAS_HD inline bool sphereCollides(const Obstacle<Real> &o, const Real *centre, Real radius)
     {
-        // Beyond the bounding ball grown by the radius: certainly apart (the ball holds the shape).
-        const Real dx = centre[0] - o.pose.t[0], dy = centre[1] - o.pose.t[1], dz = centre[2] - o.pose.t[2];
-        const Real reachBound = radius + o.bound;
-        if (dx * dx + dy * dy + dz * dz > reachBound * reachBound)
+        if (sphereBeyond(o, centre, radius, Real(0)))
             return false;
         Real p[3];
         foldedCentre(o, centre, p);
@@ -93,17 +101,6 @@ namespace ompl_infeas::scene
         // Sphere.
         const Real reach = radius + o.size[0];
         return p[0] * p[0] + p[1] * p[1] + p[2] * p[2] <= reach * reach;
-    }
-
-    /// \brief Is the sphere (world centre, radius) farther than \e gap >= 0 from the obstacle?
-    /// Only by the bounding ball, so false says nothing; true implies sphereMargin > gap, since
-    /// the ball holds the shape. Lets a search over pairs skip the far ones with one distance.
-    template <class Real>
-    OMPL_INFEAS_HD inline bool sphereBeyond(const Obstacle<Real> &o, const Real *centre, Real radius, Real gap)
-    {
-        const Real dx = centre[0] - o.pose.t[0], dy = centre[1] - o.pose.t[1], dz = centre[2] - o.pose.t[2];
-        const Real reach = radius + o.bound + gap;
-        return dx * dx + dy * dy + dz * dz > reach * reach;
     }
 
     /// \brief Signed distance from a point (world) to the obstacle's surface: positive outside,

@@ -160,7 +160,8 @@ TEST_CASE("a sphere beyond the bounding ball by a gap is farther than the gap fr
                 p.centre[i] = p.obstacle.pose.t[i] + (1.0 + push) * (p.centre[i] - p.obstacle.pose.t[i]);
             const double gap = u(rng) < 0.25 ? 0.0 : u(rng);
             const double margin = sphereMargin(p.obstacle, p.centre, p.radius);
-            if (sphereBeyond(p.obstacle, p.centre, p.radius, gap))
+            const bool skipped = sphereBeyond(p.obstacle, p.centre, p.radius, gap);
+            if (skipped)
             {
                 ++beyond;
                 wrong += margin > gap ? 0 : 1;
@@ -168,8 +169,7 @@ TEST_CASE("a sphere beyond the bounding ball by a gap is farther than the gap fr
             else
                 ++within;
             // A sphere obstacle is its own bounding ball: there the test is exact.
-            if (type == kSphere && std::abs(margin - gap) > 1e-12 &&
-                sphereBeyond(p.obstacle, p.centre, p.radius, gap) != (margin > gap))
+            if (type == kSphere && std::abs(margin - gap) > 1e-12 && skipped != (margin > gap))
                 ++sphereMismatch;
         }
         INFO("type " << type << ": " << beyond << " beyond, " << within << " within");
