@@ -32,6 +32,7 @@ ompl_infeas_add_catch_test(coxeter_tests SOURCES
   unit/test_coxeter_triangulation.cpp
   unit/test_edge_key.cpp
   unit/test_facet_ownership.cpp
+  unit/test_edge_vertex_values.cpp
   LIBS GUDHI::GUDHI)
 
 ompl_infeas_add_catch_test(tracing_tests SOURCES

@@ -4,8 +4,9 @@
 /// \file
 /// \brief Batch examination of all the facets one traced edge owns, enumeration included, for
 /// the device (OMPL_INFEAS_HD, no heap): the same facets as proof::SurfaceFacets::forEachOwned
-/// (M's values by manifold::evaluate, as the CPU's VertexValues has them), each examined by
-/// precheckSimplex. An edge is certified only when every facet it owns is.
+/// (M's values by manifold::evaluate, as the CPU's VertexValues has them, each vertex's once per
+/// edge: proof::EdgeVertexValues), each examined by precheckSimplex. An edge is certified only
+/// when every facet it owns is.
 
 #include <cstddef>
 
@@ -13,6 +14,7 @@
 #include "ompl_infeas/coxeter/lattice_map.h"
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/manifold/function_views.h"
+#include "ompl_infeas/proof/edge_vertex_values.h"
 #include "ompl_infeas/proof/facet_ownership.h"
 #include "ompl_infeas/proof/piece_certifier.h"
 
@@ -41,6 +43,8 @@ namespace ompl_infeas::proof
         out.certified = 1;
         const coxeter::EdgeKey key = edges[e];
         const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(key);
+        EdgeVertexValues<N> valueAt(edge.base);
+        const auto evaluateAt = [&f](const double *x) { return manifold::evaluate(f, x); };
         coxeter::forEachFullCoface<N>(edge, [&](const coxeter::Simplex<N> &s) {
             if (out.certified == 0)
                 return;  // the CPU walks this edge again anyway
@@ -58,7 +62,7 @@ namespace ompl_infeas::proof
                     return;
                 }
                 coxeter::cartesian<N>(map, u[j], simplex.x[j]);
-                simplex.f[j] = manifold::evaluate(f, simplex.x[j]);
+                simplex.f[j] = valueAt(u[j], simplex.x[j], evaluateAt);
             }
             const OwnershipAnswer<N> owner = facetOwnership<N>(s, u, simplex.f, key, edges, edgeCount);
             if (owner.ownership == Ownership::Unkeyable)
