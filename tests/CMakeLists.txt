@@ -23,6 +23,7 @@ ompl_infeas_add_catch_test(unit_tests SOURCES
   unit/test_portable_exp.cpp
   unit/test_portable_trig.cpp
   unit/test_matrix_game.cpp
+  unit/test_surface_points.cpp
   unit/test_level_search.cpp
   unit/test_edge_runs.cpp)
 

@@ -18,9 +18,30 @@ namespace ompl_infeas::proof
         double f[N + 1];
     };
 
-    /// \brief The largest number of points surfacePoints can write for an N-simplex.
+    namespace detail
+    {
+        /// The most points surfacePoints writes: z zero vertices and k positive and m negative
+        /// ones (z + k + m = N + 1) give z + k m, largest at z = 0 with k and m balanced, or at
+        /// z = N + 1 (every vertex zero) when that is more (N = 2).
+        template <int N>
+        constexpr int mostSurfacePoints()
+        {
+            int most = 0;
+            for (int z = 0; z <= N + 1; ++z)
+            {
+                const int rest = N + 1 - z, k = rest / 2;
+                const int points = z + k * (rest - k);
+                most = points > most ? points : most;
+            }
+            return most;
+        }
+    }  // namespace detail
+
+    /// \brief The largest number of points surfacePoints can write for an N-simplex (12 for
+    /// N = 6): the size of every per-point array of the facet examination, which the device
+    /// keeps in each thread's local memory.
     template <int N>
-    constexpr int kMaxSurfacePoints = (N + 1) * (N + 1);
+    constexpr int kMaxSurfacePoints = detail::mostSurfacePoints<N>();
 
     /// \brief The points whose convex hull is the zero set of the interpolant inside the simplex:
     /// the vertices where it is zero and the crossing points of the edges along which its sign
