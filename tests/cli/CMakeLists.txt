@@ -1,6 +1,11 @@
 # The command-line tool as a user runs it.
 function(ompl_infeas_add_cli_test name)
   cmake_parse_arguments(arg "" "ARGS;EXIT;OUTPUT;REJECT" "" ${ARGN})
+  # A ';' in OUTPUT or REJECT splits the regex into a list: the test would match its first part
+  # only (it did, unnoticed, until 2026-12-24). Write '.' for a ';' in a regex.
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "cli test '${name}': unexpected arguments '${arg_UNPARSED_ARGUMENTS}' (a ';' in a regex? write '.')")
+  endif()
   set(reject)
   if(DEFINED arg_REJECT)
     set(reject "-DREJECT_OUTPUT=${arg_REJECT}")
@@ -57,6 +62,9 @@ set_tests_properties("cli: verify-certified" PROPERTIES DEPENDS "cli: prove-cert
 # other scene files for the same proof (default: the room and its open twin).
 function(ompl_infeas_add_certify_chain name)
   cmake_parse_arguments(arg "" "OPTIONS;OUTPUT;SCENE;TWIN" "" ${ARGN})
+  if(arg_UNPARSED_ARGUMENTS)
+    message(FATAL_ERROR "certify chain '${name}': unexpected arguments '${arg_UNPARSED_ARGUMENTS}' (a ';' in a regex? write '.')")
+  endif()
   if(NOT arg_SCENE)
     set(arg_SCENE "${scenes}/point2d_enclosed_goal.yaml")
     set(arg_TWIN "${scenes}/point2d_open_goal.yaml")
@@ -80,28 +88,28 @@ ompl_infeas_add_certify_chain(shifted
   OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-not
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
-  EXIT 1 OUTPUT "2 with a collision-free point.*free vertices; not valid at level vertices.*not certified")
+  EXIT 1 OUTPUT "2 with a collision-free point.*free vertices. not valid at level vertices.*not certified")
 ompl_infeas_add_cli_test(certify-open-twin
   ARGS "certify|${scenes}/point2d_open_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
   EXIT 1 OUTPUT "not valid at level vertices")
 # With no shifted level, patches at the chord's failure mend it instead (docs/planner.md, "Local
 # patches"); the result is a version 3 file that verifies, and on the open twin it is invalid.
 ompl_infeas_add_certify_chain(patched OPTIONS "--levels|0|--patches|3"
-  OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 116 of 116 facets certified.*certified: written to")
+  OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices. 116 of 116 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-bad-patches
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-width|0"
   EXIT 2 OUTPUT "--patch-width must be a number 0.5-100, got '0'")
 # The probed target (proof/patch_probe.h) mends the same chord from the room's walls, not from
 # the function's value there.
 ompl_infeas_add_certify_chain(probed OPTIONS "--levels|0|--patches|3|--patch-target|probe"
-  OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices; 122 of 122 facets certified.*certified: written to")
+  OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices. 122 of 122 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(certify-bad-patch-target
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-target|far"
   EXIT 2 OUTPUT "--patch-target must be 'value' or 'probe', got 'far'")
 # On a lattice three times finer the chord is shallow enough to stay in the wall: the proof's own
 # function, at level 0, is certified there (docs/planner.md, "Finer lattices").
 ompl_infeas_add_certify_chain(finer OPTIONS "--levels|0|--finer|3"
-  OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices; 354 of 354 facets certified.*certified: written to")
+  OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices. 354 of 354 facets certified.*certified: written to")
 # Pull-back rounds, end to end: in tests/data/point2d_thin_room.yaml (the room's band, thin at two
 # short stretches of its outer side) the chord proof's first shifted level meets free space at
 # three vertices and the patch at its own level's corner chord at one; the shifted level, pulled
@@ -109,11 +117,11 @@ ompl_infeas_add_certify_chain(finer OPTIONS "--levels|0|--finer|3"
 ompl_infeas_add_certify_chain(pulled-back OPTIONS "--levels|1|--patches|3|--patch-step|4"
   SCENE "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml"
   TWIN "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml"
-  OUTPUT "level M = 0: 116 edges, 0 free vertices; 115 of 116 facets certified, 1 with a collision-free point.*level M = -0\\.0396[0-9]*: 120 edges, 3 free vertices; not valid.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): 116 edges, 1 free vertices; not valid.*pulling back level M = -0\\.0396[0-9]* at its 3 free vertices\n.*patch round 1 \\([0-9]+ patches\\): 120 edges, 0 free vertices; 120 of 120 facets certified.*certified: written to")
+  OUTPUT "level M = 0: 116 edges, 0 free vertices. 115 of 116 facets certified, 1 with a collision-free point.*level M = -0\\.0396[0-9]*: 120 edges, 3 free vertices. not valid.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): 116 edges, 1 free vertices. not valid.*pulling back level M = -0\\.0396[0-9]* at its 3 free vertices\n.*patch round 1 \\([0-9]+ patches\\): 120 edges, 0 free vertices. 120 of 120 facets certified.*certified: written to")
 # Without patch rounds nothing is pulled back: the same scene is not certified.
 ompl_infeas_add_cli_test(certify-thin-room-no-patches
   ARGS "certify|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof|--levels|1"
-  EXIT 1 OUTPUT "3 free vertices; not valid at level vertices\nnot certified")
+  EXIT 1 OUTPUT "3 free vertices. not valid at level vertices \\[[0-9.]+ s\\]\nnot certified")
 # The thin room's feasible twin has its path.
 ompl_infeas_add_cli_test(prove-thin-room-open ARGS "prove|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml|--time|30|--quiet"
   EXIT 0 OUTPUT "path found")
@@ -179,7 +187,7 @@ ompl_infeas_add_cli_test(render-proof
 ompl_infeas_add_cli_test(render-bad-view ARGS "render|${scenes}/planar3_post.yaml|--view|sideways" EXIT 2
   OUTPUT "--view expects auto, cspace or workspace, not 'sideways'")
 ompl_infeas_add_cli_test(render-cspace-6dof ARGS "render|${scenes}/ur5_6dof_cup.yaml|--view|cspace|--out|${CMAKE_CURRENT_BINARY_DIR}/ur5.png"
-  EXIT 2 OUTPUT "needs 2 or 3 DoF; ur5_6dof_cup has 6")
+  EXIT 2 OUTPUT "needs 2 or 3 DoF. ur5_6dof_cup has 6")
 ompl_infeas_add_cli_test(render-bad-proof ARGS "render|${scenes}/point2d_enclosed_goal.yaml|--proof|${scenes}/point2d_open_goal.yaml"
   EXIT 2 OUTPUT "not an ompl_infeas proof file")
 ompl_infeas_add_cli_test(render-bad-extension ARGS "render|${scenes}/planar3_post.yaml|--out|${CMAKE_CURRENT_BINARY_DIR}/x.gif"
