@@ -190,13 +190,21 @@ namespace ompl_infeas::cli
                 return sites;
             };
             char what[64];
-            // A shifted level whose vertices met free space at a few (proof::mostPulledBackVertices)
-            // may be pulled back there by patches of minus its shift; none other may.
+            // The free vertices of a surface that met free space at a few (proof::mostPulledBackVertices),
+            // each asking for \p change: where patches pull a shifted level back, or a patch
+            // round steps back (proof::runPatchRounds, its own changes).
+            const auto freeSites = [&](const proof::InfeasibilityProof &traced, std::size_t freeVertices,
+                                       double change) -> std::optional<proof::PatchSites> {
+                if (freeVertices == 0 || freeVertices > proof::mostPulledBackVertices)
+                    return std::nullopt;
+                return proof::freeVertexSites(traced, validity, change, proof::mostPulledBackVertices);
+            };
+            // A shifted level may be pulled back by patches of minus its shift; M = 0 may not.
             const auto pullBackSites = [&](const proof::InfeasibilityProof &traced, std::size_t freeVertices,
                                            double shift) -> std::optional<proof::PatchSites> {
-                if (shift == 0.0 || freeVertices == 0 || freeVertices > proof::mostPulledBackVertices)
+                if (shift == 0.0)
                     return std::nullopt;
-                return proof::freeVertexSites(traced, validity, -shift, proof::mostPulledBackVertices);
+                return freeSites(traced, freeVertices, -shift);
             };
             detail::LevelSearch search;
             std::vector<Refusal> refused;
@@ -232,9 +240,9 @@ namespace ompl_infeas::cli
             // A patch mends only the failures it is placed at: each round wants all of them.
             options.maxFailures = 2000;
             options.examples = options.maxFailures;
-            // Patches that move the surface into free space went too far there: the rounds from
-            // a refused level stop (proof/patch_rounds.h), rather than guess which way those
-            // vertices should go; while a shifted level is pulled back, the way is back to M = 0.
+            // Patches that move the surface into free space at a few vertices went too far there:
+            // the rounds step back halfway there (proof/patch_rounds.h); while a shifted level is
+            // pulled back, the way is back to M = 0.
             double pulledShift = 0.0;  // the shift of the level being pulled back (0: none)
             const auto traceRound = [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
                 p = proof::traceFunction(original, patched);
@@ -242,7 +250,7 @@ namespace ompl_infeas::cli
                 std::size_t freeVertices = 0;
                 std::optional<proof::FacetCertification> c = examine(p, what, freeVertices);
                 if (!c)
-                    return {false, std::nullopt, pullBackSites(p, freeVertices, pulledShift)};
+                    return {false, std::nullopt, freeSites(p, freeVertices, -pulledShift)};
                 if (c->complete())
                     return {true, std::nullopt};
                 proof::PatchSites sites = sitesOf(p, *c);

@@ -131,8 +131,8 @@ namespace ompl_infeas
         bool retracesLeft{false};    // another level may follow this one's refusal
         int patchRound{0};           // 0: no patches; else the round of proof/level_patches.h
         bool pullingBack{false};     // the patches take a shifted level back toward M = 0 (patch_rounds.h)
-        // A shifted level's free vertices, when its whole trace met free space at a few
-        // (proof::mostPulledBackVertices): where a pull-back round goes.
+        // A shifted level's or a patch round's free vertices, when its whole trace met free space
+        // at a few (proof::mostPulledBackVertices): where a pull-back round goes, or a step back.
         std::optional<proof::PatchSites> freeVertices;
         proof::PatchSites failures;  // certification's failures, and the traced function there
         proof::FacetCertification certification;  // of the last refusal
@@ -642,9 +642,9 @@ namespace ompl_infeas
             const LevelOutcome outcome = traceLevel(ptc, cycle, patched, level);
             if (outcome == LevelOutcome::Proof)
                 return {true, std::nullopt};
-            // Patches that move a refused level into free space went too far there: those rounds
-            // stop; while a shifted level is pulled back, its free vertices are the next sites.
-            if (outcome == LevelOutcome::FreePoints && level.pullingBack && level.freeVertices)
+            // Patches that move a surface into free space at a few vertices went too far there:
+            // a patch round steps back there, a pull-back round goes on there (proof/patch_rounds.h).
+            if (outcome == LevelOutcome::FreePoints && level.freeVertices)
                 return {false, std::nullopt, std::move(*level.freeVertices)};
             if (outcome != LevelOutcome::Refused)
                 return {};
@@ -893,9 +893,10 @@ namespace ompl_infeas
         }
         freePoints_ += freeFound.size();
         // A shifted level whose whole trace met free space at a few vertices may be pulled back
-        // there (proof::runPullBackRounds); a trace stopped early has not shown them all.
+        // there (proof::runPullBackRounds), a patch round steps back there (runPatchRounds); a
+        // trace stopped early has not shown them all.
         level.freeVertices.reset();
-        if (level.shift != 0.0 && patchRounds_ > 0 && !freeFound.empty() && !traced.stoppedEarly &&
+        if ((level.shift != 0.0 || level.patchRound > 0) && patchRounds_ > 0 && !freeFound.empty() && !traced.stoppedEarly &&
             !traced.fine.truncated && freeFound.size() <= proof::mostPulledBackVertices)
         {
             std::vector<Eigen::VectorXd> unitPoints;

@@ -195,10 +195,11 @@ namespace ompl_infeas
         /// \brief proof_level certified: after the shifted levels, how many rounds of local
         /// patches one training's surface may get (proof/level_patches.h): narrow bumps at the
         /// failures of a refused level, which move the surface there only, each round traced and
-        /// certified again while it leaves fewer failures; from each refused level in turn, the
+        /// certified again while it leaves fewer failures, a round that met free space at a few
+        /// vertices stepping back there by half its change; from each refused level in turn, the
         /// one that left the least to mend first (0: none); then as many pull-back rounds from
         /// each shifted level whose trace met free space at a few vertices (proof/patch_rounds.h).
-        /// See docs/planner.md, "Local patches" and "Pull-back rounds".
+        /// See docs/planner.md, "Local patches", "Step backs" and "Pull-back rounds".
         void setPatchRounds(int rounds);
         int getPatchRounds() const;
         /// \brief The half-value width of a patch, in fine simplices (lambda): > 0.

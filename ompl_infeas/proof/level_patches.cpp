@@ -47,6 +47,20 @@ namespace ompl_infeas::proof
         return sitesAsking(std::move(free), proof.function(), change);
     }
 
+    PatchSites stepBackSites(PatchSites sites, const manifold::RbfFunction &before, const manifold::RbfFunction &patched,
+                             double share)
+    {
+        sites.values.resize(sites.points.size());
+        sites.changes.resize(sites.points.size());
+        for (std::size_t s = 0; s < sites.points.size(); ++s)
+        {
+            const Eigen::VectorXd &u = sites.points[s];
+            sites.values[s] = patched.value(u);
+            sites.changes[s] = share * (before.value(u) - sites.values[s]);
+        }
+        return sites;
+    }
+
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options)
     {

@@ -68,6 +68,16 @@ namespace ompl_infeas::proof
     PatchSites freeVertexSites(const InfeasibilityProof &proof, const ValidityFunction &isValid, double change,
                                std::size_t most);
 
+    /// \brief \e sites (a patched surface's free vertices) asking each for \e share of the change
+    /// from \e before to \e patched there to be undone: share * (before(u) - patched(u)) at u.
+    ///
+    /// Why: a patch round whose vertices meet free space moved the surface too far near those
+    /// vertices; the surface before it cut into free space on the other side (its failures). The
+    /// band of collision lies between the two there, so a step back by half of the round's change,
+    /// near those vertices only, bisects it, as the level search bisects the shifts.
+    PatchSites stepBackSites(PatchSites sites, const manifold::RbfFunction &before, const manifold::RbfFunction &patched,
+                             double share);
+
     /// \brief \e function plus one round of patches at \e sites (sites whose change, step times
     /// the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are
     /// the deepest sites at least spacing * halfWidth apart; their coefficients solve for the chosen change at every centre

@@ -4,9 +4,11 @@
 /// \file
 /// \brief The rules by which rounds of local patches go on, shared by the planner and
 /// `ompl_infeas certify`: each round patches the refused surface that left the least to mend so
-/// far, and the rounds end at the first one that is certified, that is not refused (its vertices
-/// met free space, or the caller stopped), or that leaves no fewer failures than the best before.
-/// Pull-back rounds do the same from a shifted level that met free space at a few vertices.
+/// far, and the rounds end at the first one that is certified, that is not refused (the caller
+/// stopped, or its vertices met free space at too many), or that leaves no fewer failures than
+/// the best before. A round whose vertices met free space at a few steps back there, halfway
+/// toward the surface it patched (stepBackSites). Pull-back rounds do the same from a shifted
+/// level that met free space at a few vertices.
 ///
 /// Why one rule: the Schunk shelf's failures fell round after round from the best surface, and
 /// the ball's patches from its level with the fewest failures made things worse at once
@@ -49,10 +51,19 @@ namespace ompl_infeas::proof
         /// not certified: the rounds end (free vertices, another outcome, or the caller stopped).
         std::optional<PatchStart> refused;
         /// Its vertices met free space, at these few (freeVertexSites, each asking for the change
-        /// that takes the surface back toward M = 0): what runPullBackRounds goes on from. Empty
-        /// when there were none, too many, or the caller does not pull back.
+        /// that takes a shifted level back toward M = 0): what runPullBackRounds goes on from, and
+        /// where runPatchRounds steps back (its own changes). Empty when there were none or too many.
         std::optional<PatchSites> freeVertices;
     };
+
+    /// \brief The share of a patch round's change that a step back undoes at the free vertices
+    /// the round met (stepBackSites): a half bisects the band between the two surfaces.
+    ///
+    /// Why all of it after a step back that met no fewer: on the Schunk key (seed-1 CPU proof,
+    /// 2026-12-24) the halves took the free vertices from 59 to 1 and from 102 to 1, and then a
+    /// half at the last left its vertex free (the same edge count): the round had moved it by
+    /// its patches' far tails only, so half of that change moved it by almost nothing.
+    constexpr double stepBackShare = 0.5;
 
     /// \brief A shifted level that met free space at more vertices than this is not pulled back:
     /// it went too far in too many places for local patches.
@@ -111,8 +122,11 @@ namespace ompl_infeas::proof
     /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
     /// best surface's failures (addPatches with \e options) and calls
     /// traceRound(const manifold::RbfFunction &patched, int round) -> PatchRoundResult.
-    /// Returns true when a round is certified; false when the rounds end otherwise, including a
-    /// round whose failures give no patch to add.
+    /// A round whose vertices met free space at a few steps back there (stepBackSites, from the
+    /// best surface, stepBackShare), again while each step back meets fewer; one that meets no
+    /// fewer is followed by one step back that undoes all of the change at its free vertices, and
+    /// the step backs go on from there while each meets fewer. Each step back is a round. Returns true when a round is certified; false when the rounds end otherwise,
+    /// including a round whose failures give no patch to add.
     template <class TraceRound>
     bool runPatchRounds(PatchStart from, int rounds, const PatchOptions &options, TraceRound &&traceRound)
     {
@@ -122,6 +136,28 @@ namespace ompl_infeas::proof
                 detail::traceRoundAt(from.function, from.sites, options, round, traceRound);
             if (!traced || traced->result.certified)
                 return traced.has_value();
+            std::size_t leastFree = static_cast<std::size_t>(-1);
+            double share = stepBackShare;
+            while (!traced->result.refused && traced->result.freeVertices && round < rounds)
+            {
+                const std::size_t count = traced->result.freeVertices->points.size();
+                if (count >= leastFree)
+                {
+                    // A vertex the round's far tails moved is not moved back by a part of so
+                    // little: undo all of the change there, once.
+                    if (share >= 1.0)
+                        break;
+                    share = 1.0;
+                }
+                leastFree = std::min(leastFree, count);
+                const PatchSites back =
+                    stepBackSites(std::move(*traced->result.freeVertices), from.function, traced->patched, share);
+                std::optional<detail::TracedRound> stepped =
+                    detail::traceRoundAt(traced->patched, back, options, ++round, traceRound);
+                if (!stepped || stepped->result.certified)
+                    return stepped.has_value() && stepped->result.certified;
+                traced = std::move(stepped);
+            }
             std::optional<PatchStart> &refused = traced->result.refused;
             if (!refused || !fewerFailures(refused->certification, from.certification))
                 return false;

@@ -112,12 +112,19 @@ ompl_infeas_add_certify_chain(finer OPTIONS "--levels|0|--finer|3"
   OUTPUT "traced on a lattice 3 times finer: lambda 0\\.00333.*level M = 0: [0-9]+ edges, 0 free vertices. 354 of 354 facets certified.*certified: written to")
 # Pull-back rounds, end to end: in tests/data/point2d_thin_room.yaml (the room's band, thin at two
 # short stretches of its outer side) the chord proof's first shifted level meets free space at
-# three vertices and the patch at its own level's corner chord at one; the shifted level, pulled
-# back toward M = 0 at its three vertices, is certified (docs/planner.md, "Pull-back rounds").
-ompl_infeas_add_certify_chain(pulled-back OPTIONS "--levels|1|--patches|3|--patch-step|4"
+# three vertices and the patch at its own level's corner chord at one; with one round, no step
+# back follows it, and the shifted level, pulled back toward M = 0 at its three vertices, is
+# certified (docs/planner.md, "Pull-back rounds").
+ompl_infeas_add_certify_chain(pulled-back OPTIONS "--levels|1|--patches|1|--patch-step|4"
   SCENE "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml"
   TWIN "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml"
   OUTPUT "level M = 0: 116 edges, 0 free vertices. 115 of 116 facets certified, 1 with a collision-free point.*level M = -0\\.0396[0-9]*: 120 edges, 3 free vertices. not valid.*patching from level M = 0\n.*patch round 1 \\(1 patches\\): 116 edges, 1 free vertices. not valid.*pulling back level M = -0\\.0396[0-9]* at its 3 free vertices\n.*patch round 1 \\([0-9]+ patches\\): 120 edges, 0 free vertices. 120 of 120 facets certified.*certified: written to")
+# Step backs, end to end: with a second round, the patch that met free space at one vertex steps
+# back there by half its change, and that surface is certified (docs/planner.md, "Step backs").
+ompl_infeas_add_certify_chain(stepped-back OPTIONS "--levels|1|--patches|3|--patch-step|4"
+  SCENE "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml"
+  TWIN "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml"
+  OUTPUT "patching from level M = 0\npatch round 1 \\(1 patches\\): 116 edges, 1 free vertices. not valid at level vertices[^\n]*\npatch round 2 \\(2 patches\\): 116 edges, 0 free vertices. 116 of 116 facets certified.*certified: written to")
 # Without patch rounds nothing is pulled back: the same scene is not certified.
 ompl_infeas_add_cli_test(certify-thin-room-no-patches
   ARGS "certify|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof|--levels|1"

@@ -286,6 +286,138 @@ TEST_CASE("pull-back rounds go on while each meets fewer free vertices, and hand
     }
 }
 
+TEST_CASE("a patch round that met free space at a few vertices steps back halfway there, while each meets fewer",
+          "[proof][patches]")
+{
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    // 50 failed facets of 1,000 at (0.2, 0.5), where round 1's patch goes.
+    const proof::PatchStart from = refusalWith(plainBowl(), 50, 0.2);
+    const Eigen::Vector2d site(0.2, 0.5);
+    std::vector<std::string> rounds;
+    std::vector<manifold::RbfFunction> traced;
+    // Scripted outcomes, one a round: "free N" (met free space at N vertices, the first at the
+    // patch's site, or \p drift further along x each round), "refused N", "certified", or
+    // "other" (not refused, no free vertices kept).
+    const auto scripted = [&](std::vector<std::string> script, double drift = 0.0) {
+        return [&rounds, &traced, script, drift](const manifold::RbfFunction &patched,
+                                                 int round) -> proof::PatchRoundResult {
+            const std::string step = rounds.size() < script.size() ? script[rounds.size()] : "other";
+            rounds.push_back(std::to_string(round) + ":" + std::to_string(patched.patchCount()) + ":" + step);
+            traced.push_back(patched);
+            const auto number = [&step] { return static_cast<std::size_t>(std::stoul(step.substr(step.find(' ') + 1))); };
+            if (step == "certified")
+                return {true, std::nullopt};
+            if (step.rfind("free", 0) == 0)
+            {
+                proof::PatchSites sites;
+                for (std::size_t k = 0; k < number(); ++k)
+                    sites.points.emplace_back(
+                        Eigen::Vector2d(0.2 + drift * (round - 1) + 0.001 * static_cast<double>(k), 0.5));
+                return {false, std::nullopt, sites};
+            }
+            if (step.rfind("refused", 0) == 0)
+                return {false, refusalWith(patched, number(), 0.6)};
+            return {};
+        };
+    };
+    SECTION("a step back, then certified: half of the round's change undone at the free vertex")
+    {
+        CHECK(proof::runPatchRounds(from, 8, options, scripted({"free 1", "certified"})));
+        CHECK(rounds == std::vector<std::string>{"1:1:free 1", "2:2:certified"});
+        // Round 1 raised the bowl by 1.5 x 0.01 at the site; the step back lowers it by half that.
+        const double before = from.function.value(site);
+        CHECK(std::abs(traced[0].value(site) - (before + 0.015)) < 1e-12);
+        CHECK(std::abs(traced[1].value(site) - (before + 0.0075)) < 1e-12);
+    }
+    SECTION("step backs go on while each meets fewer free vertices, halving what is left each time")
+    {
+        CHECK(proof::runPatchRounds(from, 8, options, scripted({"free 3", "free 2", "free 1", "certified"})));
+        REQUIRE(rounds.size() == 4);
+        const double before = from.function.value(site);
+        // The rounds are from the surface patched last, each asking for half of what is left.
+        CHECK(std::abs(traced[2].value(site) - (before + 0.015 / 4)) < 1e-6);
+        CHECK(std::abs(traced[3].value(site) - (before + 0.015 / 8)) < 1e-6);
+    }
+    SECTION("a step back that meets as many free vertices is followed by one that undoes all of the change")
+    {
+        CHECK(proof::runPatchRounds(from, 8, options, scripted({"free 2", "free 2", "certified"})));
+        REQUIRE(rounds.size() == 3);
+        // Round 2 took the site halfway back; round 3 all the way, to the surface patched.
+        const double before = from.function.value(site);
+        CHECK(std::abs(traced[1].value(site) - (before + 0.0075)) < 1e-12);
+        CHECK(std::abs(traced[2].value(site) - before) < 1e-12);
+    }
+    SECTION("after a whole step back, the step backs go on while each meets fewer, whole")
+    {
+        // Each round's free vertices a little further along, where the change is not yet undone.
+        CHECK(proof::runPatchRounds(from, 8, options,
+                                    scripted({"free 3", "free 3", "free 2", "free 1", "certified"}, 0.004)));
+        CHECK(rounds.size() == 5);
+    }
+    SECTION("a whole step back that meets no fewer ends the rounds")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, scripted({"free 2", "free 2", "free 2", "certified"})));
+        CHECK(rounds.size() == 3);
+        rounds.clear();
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, scripted({"free 2", "free 3", "free 3", "certified"})));
+        CHECK(rounds.size() == 3);
+    }
+    SECTION("a step back refused with fewer failures goes on as patch rounds from its failures")
+    {
+        CHECK(proof::runPatchRounds(from, 8, options, scripted({"free 2", "refused 10", "certified"})));
+        // Round 3 patches the stepped-back surface (2 patches) at its failure.
+        CHECK(rounds == std::vector<std::string>{"1:1:free 2", "2:2:refused 10", "3:3:certified"});
+    }
+    SECTION("a step back refused with no fewer failures than the surface patched ends them")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, scripted({"free 2", "refused 50", "certified"})));
+        CHECK(rounds.size() == 2);
+    }
+    SECTION("each step back is a round: the round limit ends them")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 2, options, scripted({"free 3", "free 2", "certified"})));
+        CHECK(rounds.size() == 2);
+        rounds.clear();
+        CHECK_FALSE(proof::runPatchRounds(from, 1, options, scripted({"free 1", "certified"})));
+        CHECK(rounds.size() == 1);
+    }
+    SECTION("a round not refused with no free vertices kept ends them")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, scripted({"other", "certified"})));
+        CHECK(rounds.size() == 1);
+    }
+}
+
+TEST_CASE("a step back asks each free vertex for a share of the change from the surface before to the one patched",
+          "[proof][patches]")
+{
+    const manifold::RbfFunction before = plainBowl();
+    proof::PatchSites round;
+    round.points = {Eigen::Vector2d(0.2, 0.5)};
+    round.values = {0.01};
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    const manifold::RbfFunction patched = proof::addPatches(before, round, options);
+    proof::PatchSites free;
+    free.points = {Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.23, 0.5), Eigen::Vector2d(0.9, 0.5)};
+    free.changes = {7.0, 7.0, 7.0};  // replaced
+    const proof::PatchSites back = proof::stepBackSites(free, before, patched, 0.5);
+    REQUIRE(back.points == free.points);
+    REQUIRE(back.values.size() == 3);
+    REQUIRE(back.changes.size() == 3);
+    for (std::size_t k = 0; k < 3; ++k)
+    {
+        CHECK(back.values[k] == patched.value(free.points[k]));
+        CHECK(back.changes[k] == 0.5 * (before.value(free.points[k]) - patched.value(free.points[k])));
+    }
+    // At the patch's centre the round changed M by 1.5 x 0.01, a half-width away by half that,
+    // and far away by nothing: so the step back asks for -0.0075, about -0.00375 and 0.
+    CHECK(std::abs(back.changes[0] + 0.0075) < 1e-12);
+    CHECK(std::abs(back.changes[1] + 0.00375) < 1e-6);
+    CHECK(std::abs(back.changes[2]) < 1e-12);
+}
+
 TEST_CASE("a probed patch moves the surface toward the band of collision along the gradient, not by the value",
           "[proof][patches]")
 {
