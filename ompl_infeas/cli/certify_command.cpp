@@ -199,13 +199,6 @@ namespace ompl_infeas::cli
                     return std::nullopt;
                 return proof::freeVertexSites(traced, validity, change, proof::mostPulledBackVertices);
             };
-            // A shifted level may be pulled back by patches of minus its shift; M = 0 may not.
-            const auto pullBackSites = [&](const proof::InfeasibilityProof &traced, std::size_t freeVertices,
-                                           double shift) -> std::optional<proof::PatchSites> {
-                if (shift == 0.0)
-                    return std::nullopt;
-                return freeSites(traced, freeVertices, -shift);
-            };
             detail::LevelSearch search;
             std::vector<Refusal> refused;
             // Shifted levels that met free space at a few vertices (proof::runPullBackRounds).
@@ -222,9 +215,10 @@ namespace ompl_infeas::cli
                     return 1;
                 if (c)
                     refused.push_back(Refusal{what, {p.function(), sitesOf(p, *c), *c}});
-                else if (patchRounds > 0)
+                else if (patchRounds > 0 && search.shift() != 0.0)
                 {
-                    if (std::optional<proof::PatchSites> sites = pullBackSites(p, freeVertices, search.shift()))
+                    // A shifted level may be pulled back by patches of minus its shift; M = 0 may not.
+                    if (std::optional<proof::PatchSites> sites = freeSites(p, freeVertices, -search.shift()))
                         overshot.push_back(proof::Overshoot{p.function(), std::move(*sites), search.shift()});
                 }
                 // The level search decides on the function's values at the failures just kept.

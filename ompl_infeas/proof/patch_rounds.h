@@ -7,7 +7,7 @@
 /// far, and the rounds end at the first one that is certified, that is not refused (the caller
 /// stopped, or its vertices met free space at too many), or that leaves no fewer failures than
 /// the best before. A round whose vertices met free space at a few steps back there, halfway
-/// toward the surface it patched (stepBackSites). Pull-back rounds do the same from a shifted
+/// toward the surface it patched, and all the way once a half meets no fewer (stepBackSites). Pull-back rounds do the same from a shifted
 /// level that met free space at a few vertices.
 ///
 /// Why one rule: the Schunk shelf's failures fell round after round from the best surface, and
@@ -48,7 +48,8 @@ namespace ompl_infeas::proof
         /// The patched surface is certified: the rounds end in success.
         bool certified{false};
         /// Certification refused it: its failures, from which the next round may go on. Empty and
-        /// not certified: the rounds end (free vertices, another outcome, or the caller stopped).
+        /// not certified: the rounds end (another outcome, or the caller stopped), unless
+        /// freeVertices holds a few for a step back or a pull-back round.
         std::optional<PatchStart> refused;
         /// Its vertices met free space, at these few (freeVertexSites, each asking for the change
         /// that takes a shifted level back toward M = 0): what runPullBackRounds goes on from, and
@@ -125,8 +126,9 @@ namespace ompl_infeas::proof
     /// A round whose vertices met free space at a few steps back there (stepBackSites, from the
     /// best surface, stepBackShare), again while each step back meets fewer; one that meets no
     /// fewer is followed by one step back that undoes all of the change at its free vertices, and
-    /// the step backs go on from there while each meets fewer. Each step back is a round. Returns true when a round is certified; false when the rounds end otherwise,
-    /// including a round whose failures give no patch to add.
+    /// the step backs go on from there while each meets fewer. Each step back is a round.
+    /// Returns true when a round is certified; false when the rounds end otherwise, including a
+    /// round whose failures or free vertices give no patch to add.
     template <class TraceRound>
     bool runPatchRounds(PatchStart from, int rounds, const PatchOptions &options, TraceRound &&traceRound)
     {
@@ -155,7 +157,7 @@ namespace ompl_infeas::proof
                 std::optional<detail::TracedRound> stepped =
                     detail::traceRoundAt(traced->patched, back, options, ++round, traceRound);
                 if (!stepped || stepped->result.certified)
-                    return stepped.has_value() && stepped->result.certified;
+                    return stepped.has_value();
                 traced = std::move(stepped);
             }
             std::optional<PatchStart> &refused = traced->result.refused;
