@@ -219,6 +219,31 @@ namespace
         }
         return o;
     }
+
+    // A traceRound that plays \p script, one outcome a round: "free N" (met free space at the N
+    // vertices freeAt(N, round) gives), "refused N" (N failed facets, its failure at x =
+    // refusedAt), "certified", or "other" (not refused, no free vertices kept; also past the
+    // script's end). Each round is logged to \p rounds as "ROUND:PATCHES:OUTCOME" and its
+    // function kept in \p traced.
+    template <class FreeAt>
+    auto scriptedRounds(std::vector<std::string> &rounds, std::vector<manifold::RbfFunction> &traced,
+                        std::vector<std::string> script, FreeAt freeAt, double refusedAt)
+    {
+        return [&rounds, &traced, script = std::move(script), freeAt, refusedAt](
+                   const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
+            const std::string step = rounds.size() < script.size() ? script[rounds.size()] : "other";
+            rounds.push_back(std::to_string(round) + ":" + std::to_string(patched.patchCount()) + ":" + step);
+            traced.push_back(patched);
+            const auto number = [&step] { return static_cast<std::size_t>(std::stoul(step.substr(step.find(' ') + 1))); };
+            if (step == "certified")
+                return {true, std::nullopt};
+            if (step.rfind("free", 0) == 0)
+                return {false, std::nullopt, freeAt(number(), round)};
+            if (step.rfind("refused", 0) == 0)
+                return {false, refusalWith(patched, number(), refusedAt)};
+            return {};
+        };
+    }
 }  // namespace
 
 TEST_CASE("pull-back rounds go on while each meets fewer free vertices, and hand a refusal to patch rounds",
@@ -227,21 +252,10 @@ TEST_CASE("pull-back rounds go on while each meets fewer free vertices, and hand
     proof::PatchOptions options;
     options.halfWidth = 0.03;
     std::vector<std::string> rounds;
-    // Scripted outcomes, one a round: "free N" (met free space at N vertices), "refused N" (N
-    // failed facets), "certified", or "other".
+    std::vector<manifold::RbfFunction> traced;
     const auto scripted = [&](std::vector<std::string> script) {
-        return [&rounds, script](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
-            const std::string step = rounds.size() < script.size() ? script[rounds.size()] : "other";
-            rounds.push_back(std::to_string(round) + ":" + std::to_string(patched.patchCount()) + ":" + step);
-            const auto number = [&step] { return static_cast<std::size_t>(std::stoul(step.substr(step.find(' ') + 1))); };
-            if (step == "certified")
-                return {true, std::nullopt};
-            if (step.rfind("free", 0) == 0)
-                return {false, std::nullopt, overshootWith(number(), 0.7).sites};
-            if (step.rfind("refused", 0) == 0)
-                return {false, refusalWith(patched, number(), 0.3)};
-            return {};
-        };
+        return scriptedRounds(rounds, traced, std::move(script),
+                              [](std::size_t count, int) { return overshootWith(count, 0.7).sites; }, 0.3);
     };
     SECTION("fewer free vertices each round, then certified")
     {
@@ -296,30 +310,15 @@ TEST_CASE("a patch round that met free space at a few vertices steps back halfwa
     const Eigen::Vector2d site(0.2, 0.5);
     std::vector<std::string> rounds;
     std::vector<manifold::RbfFunction> traced;
-    // Scripted outcomes, one a round: "free N" (met free space at N vertices, the first at the
-    // patch's site, or \p drift further along x each round), "refused N", "certified", or
-    // "other" (not refused, no free vertices kept).
+    // "free N": N vertices, the first at the patch's site, or \p drift further along x each round.
     const auto scripted = [&](std::vector<std::string> script, double drift = 0.0) {
-        return [&rounds, &traced, script, drift](const manifold::RbfFunction &patched,
-                                                 int round) -> proof::PatchRoundResult {
-            const std::string step = rounds.size() < script.size() ? script[rounds.size()] : "other";
-            rounds.push_back(std::to_string(round) + ":" + std::to_string(patched.patchCount()) + ":" + step);
-            traced.push_back(patched);
-            const auto number = [&step] { return static_cast<std::size_t>(std::stoul(step.substr(step.find(' ') + 1))); };
-            if (step == "certified")
-                return {true, std::nullopt};
-            if (step.rfind("free", 0) == 0)
-            {
-                proof::PatchSites sites;
-                for (std::size_t k = 0; k < number(); ++k)
-                    sites.points.emplace_back(
-                        Eigen::Vector2d(0.2 + drift * (round - 1) + 0.001 * static_cast<double>(k), 0.5));
-                return {false, std::nullopt, sites};
-            }
-            if (step.rfind("refused", 0) == 0)
-                return {false, refusalWith(patched, number(), 0.6)};
-            return {};
+        const auto freeAt = [drift](std::size_t count, int round) {
+            proof::PatchSites sites;
+            for (std::size_t k = 0; k < count; ++k)
+                sites.points.emplace_back(Eigen::Vector2d(0.2 + drift * (round - 1) + 0.001 * static_cast<double>(k), 0.5));
+            return sites;
         };
+        return scriptedRounds(rounds, traced, std::move(script), freeAt, 0.6);
     };
     SECTION("a step back, then certified: half of the round's change undone at the free vertex")
     {
