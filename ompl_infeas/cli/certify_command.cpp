@@ -46,11 +46,12 @@ namespace ompl_infeas::cli
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
         double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
-        std::string patchTarget = "value", backend = "auto";
+        std::string patchTarget = "value", patchShape = "gaussian", backend = "auto";
         for (std::size_t a = 0; a < args.size(); ++a)
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
-                args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--finer" ||
+                args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--patch-shape" ||
+                args[a] == "--finer" ||
                 args[a] == "--backend")
             {
                 const std::string option = args[a];
@@ -76,6 +77,13 @@ namespace ompl_infeas::cli
                         return badInput("certify", "--patch-target must be 'value' or 'probe', got '" + value + "'",
                                         kCertifyUsage);
                     patchTarget = value;
+                }
+                if (option == "--patch-shape")
+                {
+                    if (value != "gaussian" && value != "wendland")
+                        return badInput("certify", "--patch-shape must be 'gaussian' or 'wendland', got '" + value + "'",
+                                        kCertifyUsage);
+                    patchShape = value;
                 }
                 if (option == "--backend")
                 {
@@ -231,6 +239,7 @@ namespace ompl_infeas::cli
             proof::PatchOptions patching;
             patching.halfWidth = patchWidth * original.lambda;
             patching.step = patchStep;
+            patching.shape = patchShape == "wendland" ? manifold::PatchShape::Wendland : manifold::PatchShape::Gaussian;
             // A patch mends only the failures it is placed at: each round wants all of them.
             options.maxFailures = 2000;
             options.examples = options.maxFailures;

@@ -23,7 +23,8 @@ namespace ompl_infeas::cli
 
     const char *const kCertifyUsage =
         "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
-        "                              [--patch-target value|probe] [--finer F] [--backend auto|cpu|cuda]\n"
+        "                              [--patch-target value|probe] [--patch-shape gaussian|wendland] [--finer F]\n"
+        "                              [--backend auto|cpu|cuda]\n"
         "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
         "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
         "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
@@ -33,7 +34,8 @@ namespace ompl_infeas::cli
         "band of collision found along the gradient there; a round that met free space at no more than 256\n"
         "vertices steps back there, by half of its change; then, from each shifted level that met free space at\n"
         "no more than 256 vertices (the fewest first), up to R rounds of patches at those vertices that take it\n"
-        "back toward M = 0 there;\n"
+        "back toward M = 0 there; --patch-shape wendland makes each patch a bump that is zero beyond about four\n"
+        "and a half widths (default gaussian), so that it leaves the rest of the surface where it was;\n"
         "writes the first proof certified to OUT; --backend cuda (auto: where a device is usable) examines the\n"
         "facets on the GPU first, with the same verdicts\n"
         "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";

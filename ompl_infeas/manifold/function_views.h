@@ -20,11 +20,23 @@ namespace ompl_infeas::manifold
         int dimension;
     };
 
-    /// \brief M(q) = sum_i a_i exp(-gamma |q - x_i|^2) + sum_j c_j exp(-patchGamma |q - p_j|^2) + b:
-    /// an RBF-SVM decision function with support vectors x_i (row-major, count x dimension), dual
+    /// \brief The bump each local patch adds (proof/level_patches.h).
+    enum class PatchShape : int
+    {
+        /// exp(-patchGamma |q - p|^2): never zero, so a patch moves the whole surface a little.
+        Gaussian = 0,
+        /// Wendland's (1 - t)^(l+1) ((l+1) t + 1) for t = sqrt(patchGamma) |q - p| < 1, else 0,
+        /// with l = dimension / 2 + 2 (positive definite in that dimension, twice differentiable):
+        /// a patch leaves the function exactly unchanged farther than 1 / sqrt(patchGamma).
+        Wendland = 1,
+    };
+
+    /// \brief M(q) = sum_i a_i exp(-gamma |q - x_i|^2) + sum_j c_j phi(|q - p_j|) + b: an RBF-SVM
+    /// decision function with support vectors x_i (row-major, count x dimension), dual
     /// coefficients a_i (label times alpha), kernel width gamma and bias b, plus patchCount local
-    /// patches p_j of a narrower width (proof/level_patches.h), stored after the support vectors
-    /// in the same two arrays: count + patchCount rows of supportVectors and coefficients.
+    /// patches p_j, bumps phi of width patchGamma and shape patchShape (proof/level_patches.h),
+    /// stored after the support vectors in the same two arrays: count + patchCount rows of
+    /// supportVectors and coefficients.
     struct RbfView
     {
         const double *supportVectors;
@@ -35,6 +47,7 @@ namespace ompl_infeas::manifold
         double bias;
         int patchCount;
         double patchGamma;
+        PatchShape patchShape;
     };
 
     /// \brief The rows of a view's arrays: its support vectors and its patches.
@@ -86,10 +99,63 @@ namespace ompl_infeas::manifold
         return sum;
     }
 
+    /// \brief Wendland's exponent l for a dimension (PatchShape::Wendland).
+    OMPL_INFEAS_HD inline int wendlandExponent(int dimension)
+    {
+        return dimension / 2 + 2;
+    }
+
+    /// \brief (1 - t)^e by repeated multiplication, in one order on the CPU and the GPU.
+    OMPL_INFEAS_HD inline double powerOf(double s, int e)
+    {
+        double p = 1.0;
+        for (int k = 0; k < e; ++k)
+            p *= s;
+        return p;
+    }
+
+    /// \brief Wendland's bump at t = sqrt(t2) (0 for t2 >= 1), and in \e slope, when not null,
+    /// the factor k with d phi / dq = -k (q - p) per unit patchGamma: (l+1)(l+2) (1 - t)^l.
+    OMPL_INFEAS_HD inline double wendlandBump(double t2, int dimension, double *slope)
+    {
+        if (!(t2 < 1.0))
+        {
+            if (slope != nullptr)
+                *slope = 0.0;
+            return 0.0;
+        }
+        const int l = wendlandExponent(dimension);
+        const double t = sqrt(t2);  // correctly rounded on both sides, so the two agree
+        const double s = 1.0 - t;
+        const double sl = powerOf(s, l);
+        if (slope != nullptr)
+            *slope = static_cast<double>((l + 1) * (l + 2)) * sl;
+        return sl * s * (static_cast<double>(l + 1) * t + 1.0);
+    }
+
+    /// \brief \e sum plus the patches' terms, rows [count, count + patchCount), in row order;
+    /// their gradients are added to \e gradient when it is not null.
+    OMPL_INFEAS_HD inline double patchTerms(const RbfView &f, const double *q, double sum, double *gradient)
+    {
+        if (f.patchShape == PatchShape::Gaussian)
+            return rbfTerms(f, q, f.count, centreCount(f), f.patchGamma, sum, gradient);
+        for (int s = f.count; s < centreCount(f); ++s)
+        {
+            const double *x = f.supportVectors + static_cast<long>(s) * f.dimension;
+            const double t2 = f.patchGamma * squaredDistance(q, x, f.dimension);
+            double slope = 0.0;
+            sum += f.coefficients[s] * wendlandBump(t2, f.dimension, gradient != nullptr ? &slope : nullptr);
+            if (gradient != nullptr && slope != 0.0)
+                for (int i = 0; i < f.dimension; ++i)
+                    gradient[i] += -f.patchGamma * f.coefficients[s] * slope * (q[i] - x[i]);
+        }
+        return sum;
+    }
+
     OMPL_INFEAS_HD inline double evaluate(const RbfView &f, const double *q)
     {
         const double svm = rbfTerms(f, q, 0, f.count, f.gamma, f.bias, nullptr);
-        return rbfTerms(f, q, f.count, centreCount(f), f.patchGamma, svm, nullptr);
+        return patchTerms(f, q, svm, nullptr);
     }
 
     /// \brief Value and gradient, sum_i -2 gamma a_i exp(-gamma |q - x_i|^2) (q - x_i) and the
@@ -99,7 +165,7 @@ namespace ompl_infeas::manifold
         for (int i = 0; i < f.dimension; ++i)
             gradient[i] = 0.0;
         const double svm = rbfTerms(f, q, 0, f.count, f.gamma, f.bias, gradient);
-        return rbfTerms(f, q, f.count, centreCount(f), f.patchGamma, svm, gradient);
+        return patchTerms(f, q, svm, gradient);
     }
 }  // namespace ompl_infeas::manifold
 

@@ -104,7 +104,7 @@ namespace ompl_infeas::manifold
     }
 
     RbfFunction RbfFunction::withPatches(const Eigen::MatrixXd &centres, const Eigen::VectorXd &coefficients,
-                                         double patchGamma) const
+                                         double patchGamma, PatchShape shape) const
     {
         if (centres.cols() != dimension_)
             throw std::invalid_argument("RbfFunction: patch centres have " + std::to_string(centres.cols()) +
@@ -116,6 +116,11 @@ namespace ompl_infeas::manifold
         if (!(patchGamma > 0.0) || !std::isfinite(patchGamma))
             throw std::invalid_argument("RbfFunction: patchGamma is " + std::to_string(patchGamma) +
                                         "; expected finite > 0");
+        if (shape != PatchShape::Gaussian && shape != PatchShape::Wendland)
+            throw std::invalid_argument("RbfFunction: patch shape " + std::to_string(static_cast<int>(shape)) +
+                                        " is neither Gaussian (0) nor Wendland (1)");
+        if (patchCount_ > 0 && shape != patchShape_)
+            throw std::invalid_argument("RbfFunction: patch shape differs from the existing patches' shape");
         if (patchCount_ > 0 && patchGamma != patchGamma_)
             throw std::invalid_argument("RbfFunction: patchGamma differs from the existing patches' width");
         if (!centres.allFinite() || !coefficients.allFinite())
@@ -129,6 +134,7 @@ namespace ompl_infeas::manifold
         }
         f.patchCount_ += static_cast<int>(centres.rows());
         f.patchGamma_ = f.patchCount_ > 0 ? patchGamma : 0.0;
+        f.patchShape_ = f.patchCount_ > 0 ? shape : PatchShape::Gaussian;
         return f;
     }
 
@@ -145,6 +151,11 @@ namespace ompl_infeas::manifold
     double RbfFunction::patchGamma() const
     {
         return patchGamma_;
+    }
+
+    PatchShape RbfFunction::patchShape() const
+    {
+        return patchShape_;
     }
 
     Eigen::MatrixXd RbfFunction::patchCentres() const
@@ -178,7 +189,7 @@ namespace ompl_infeas::manifold
     RbfView RbfFunction::view() const
     {
         return RbfView{supportVectors_.data(), coefficients_.data(), supportVectorCount(), dimension_, gamma_, bias_,
-                       patchCount_, patchGamma_};
+                       patchCount_, patchGamma_, patchShape_};
     }
 
     void RbfFunction::values(const double *points, std::size_t count, double *values) const

@@ -70,11 +70,12 @@ namespace ompl_infeas::manifold
         /// \brief This function with its bias replaced: its zero set is this one's level M = b - bias.
         RbfFunction withBias(double bias) const;
 
-        /// \brief This function plus the local patches sum_j c_j exp(-patchGamma |q - p_j|^2), after
-        /// any it has already (which must have the same width): \e centres one row per p_j,
-        /// \e coefficients the c_j. Throws std::invalid_argument naming a mismatched field.
+        /// \brief This function plus the local patches sum_j c_j phi(|q - p_j|), bumps of width
+        /// \e patchGamma and shape \e shape (function_views.h), after any it has already (which
+        /// must have the same width and shape): \e centres one row per p_j, \e coefficients the
+        /// c_j. Throws std::invalid_argument naming a mismatched field.
         RbfFunction withPatches(const Eigen::MatrixXd &centres, const Eigen::VectorXd &coefficients,
-                                double patchGamma) const;
+                                double patchGamma, PatchShape shape = PatchShape::Gaussian) const;
 
         /// \brief The number of support vectors (the patches not counted).
         int supportVectorCount() const;
@@ -83,6 +84,8 @@ namespace ompl_infeas::manifold
         /// \brief The number of patches, and their kernel width (0 without patches).
         int patchCount() const;
         double patchGamma() const;
+        /// \brief The patches' bump (Gaussian without patches).
+        PatchShape patchShape() const;
         /// \brief The patches' centres (one row each) and coefficients.
         Eigen::MatrixXd patchCentres() const;
         Eigen::VectorXd patchCoefficients() const;
@@ -98,6 +101,7 @@ namespace ompl_infeas::manifold
         double bias_;
         int patchCount_{0};
         double patchGamma_{0.0};
+        PatchShape patchShape_{PatchShape::Gaussian};
     };
 }  // namespace ompl_infeas::manifold
 

@@ -183,6 +183,8 @@ namespace ompl_infeas
                              "0.5:0.5:100.");
         declareParam<std::string>("patch_target", this, &InfeasibilityPRM::setPatchTarget,
                                   &InfeasibilityPRM::getPatchTarget, "value,probe");
+        declareParam<std::string>("patch_shape", this, &InfeasibilityPRM::setPatchShape,
+                                  &InfeasibilityPRM::getPatchShape, "gaussian,wendland");
         declareParam<bool>("svm_warm_start", this, &InfeasibilityPRM::setSvmWarmStart,
                            &InfeasibilityPRM::getSvmWarmStart, "0,1");
         declareParam<double>("edge_budget", this, &InfeasibilityPRM::setEdgeBudget, &InfeasibilityPRM::getEdgeBudget,
@@ -632,6 +634,7 @@ namespace ompl_infeas
             return false;
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
+        patching.shape = patchShape_ == "wendland" ? manifold::PatchShape::Wendland : manifold::PatchShape::Gaussian;
         level.retracesLeft = false;
         level.chooseLambda = false;  // the patched surface keeps the scale its patches were sized for
         const auto traceRound = [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {
@@ -934,6 +937,7 @@ namespace ompl_infeas
         p->patchCentres = surface.patchCentres();
         p->patchCoefficients = surface.patchCoefficients();
         p->patchGamma = surface.patchGamma();
+        p->patchShape = surface.patchShape();
         p->lambda = lambda;
         p->k = subdivision_;
         p->matrix = fine.matrix();
@@ -1274,6 +1278,16 @@ namespace ompl_infeas
     const std::string &InfeasibilityPRM::getPatchTarget() const
     {
         return patchTarget_;
+    }
+
+    void InfeasibilityPRM::setPatchShape(const std::string &shape)
+    {
+        patchShape_ = detail::checkedChoice(getName(), "patch_shape", shape, {"gaussian", "wendland"});
+    }
+
+    const std::string &InfeasibilityPRM::getPatchShape() const
+    {
+        return patchShape_;
     }
 
     void InfeasibilityPRM::setCycleCallback(std::function<void(const CycleReport &)> callback)

@@ -211,6 +211,11 @@ namespace ompl_infeas
         /// in the function's own zero set; proof/patch_probe.h).
         void setPatchTarget(const std::string &target);
         const std::string &getPatchTarget() const;
+        /// \brief Each patch's bump: "gaussian" (default) or "wendland" (zero beyond about four
+        /// and a half widths, so a patch leaves the rest of the surface exactly where it was;
+        /// manifold/function_views.h).
+        void setPatchShape(const std::string &shape);
+        const std::string &getPatchShape() const;
         /// \brief Which colliding manifold points the next trainings keep (outer rows): "first"
         /// (default: the first 20,000, sampled configurations' included, and no later ones) or
         /// "recent" (a uniform sample of 5,000 of each trace's, the last four traces' worth, and
@@ -316,6 +321,7 @@ namespace ompl_infeas
         int patchRounds_{0};
         double patchWidth_{3.0};
         std::string patchTarget_{"value"};
+        std::string patchShape_{"gaussian"};
         std::string proofLevel_{"vertices"};
         bool svmWarmStart_{true};
         int threads_{0};

@@ -28,11 +28,13 @@ namespace ompl_infeas::proof
         Eigen::VectorXd coefficients;
         double gamma{0.0};
         double bias{0.0};
-        /// \brief Local patches added to M, sum_j c_j exp(-patchGamma |u - p_j|^2) (one row per p_j;
-        /// none for a proof of the learned function or one of its levels; proof/level_patches.h).
+        /// \brief Local patches added to M, sum_j c_j phi(|u - p_j|) with bumps phi of width
+        /// patchGamma and shape patchShape (manifold/function_views.h; one row per p_j; none for a
+        /// proof of the learned function or one of its levels; proof/level_patches.h).
         Eigen::MatrixXd patchCentres;
         Eigen::VectorXd patchCoefficients;
         double patchGamma{0.0};
+        manifold::PatchShape patchShape{manifold::PatchShape::Gaussian};
         /// \brief The fine triangulation (lambda times GUDHI's A~n matrix, and its offset), and
         /// the subdivision factor k it was reached with.
         double lambda{0.0};

@@ -61,6 +61,30 @@ namespace ompl_infeas::proof
         return sites;
     }
 
+    namespace
+    {
+        double bump(manifold::PatchShape shape, int dimension, double patchGamma, double d2)
+        {
+            return shape == manifold::PatchShape::Gaussian ? std::exp(-patchGamma * d2)
+                                                            : manifold::wendlandBump(patchGamma * d2, dimension, nullptr);
+        }
+    }  // namespace
+
+    double patchGammaFor(manifold::PatchShape shape, int dimension, double halfWidth)
+    {
+        if (shape == manifold::PatchShape::Gaussian)
+            return std::log(2.0) / (halfWidth * halfWidth);
+        // Wendland's bump falls from 1 at t = 0 to 0 at t = 1: bisect for its half value.
+        double lo = 0.0, hi = 1.0;
+        for (int i = 0; i < 80; ++i)
+        {
+            const double mid = 0.5 * (lo + hi);
+            (manifold::wendlandBump(mid * mid, dimension, nullptr) > 0.5 ? lo : hi) = mid;
+        }
+        const double t = 0.5 * (lo + hi);
+        return (t * t) / (halfWidth * halfWidth);
+    }
+
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options)
     {
@@ -94,7 +118,7 @@ namespace ompl_infeas::proof
             return function;
         const auto m = static_cast<Eigen::Index>(centres.size());
         const int n = function.dimension();
-        const double patchGamma = std::log(2.0) / (options.halfWidth * options.halfWidth);
+        const double patchGamma = patchGammaFor(options.shape, n, options.halfWidth);
         Eigen::MatrixXd at(m, n), kernel(m, m);
         Eigen::VectorXd change(m);
         for (Eigen::Index i = 0; i < m; ++i)
@@ -104,13 +128,14 @@ namespace ompl_infeas::proof
         }
         for (Eigen::Index i = 0; i < m; ++i)
             for (Eigen::Index j = 0; j < m; ++j)
-                kernel(i, j) = std::exp(-patchGamma * (at.row(i) - at.row(j)).squaredNorm());
-        // A Gaussian kernel matrix of distinct points is positive definite; the centres are
-        // spaced, so it is well conditioned too. If rounding says otherwise, each bump alone.
+                kernel(i, j) = bump(options.shape, n, patchGamma, (at.row(i) - at.row(j)).squaredNorm());
+        // A Gaussian kernel matrix of distinct points is positive definite, and so is Wendland's
+        // of the exponent function_views.h takes for the dimension; the centres are spaced, so it
+        // is well conditioned too. If rounding says otherwise, each bump alone.
         const Eigen::LLT<Eigen::MatrixXd> llt(kernel);
         Eigen::VectorXd coefficients = llt.info() == Eigen::Success ? Eigen::VectorXd(llt.solve(change)) : change;
         if (!coefficients.allFinite())
             coefficients = change;
-        return function.withPatches(at, coefficients, patchGamma);
+        return function.withPatches(at, coefficients, patchGamma, options.shape);
     }
 }  // namespace ompl_infeas::proof

@@ -26,9 +26,13 @@ namespace ompl_infeas::proof
     /// \brief How patches are placed and sized.
     struct PatchOptions
     {
-        /// Half-value width of each bump (unit coordinates): exp(-patchGamma d^2) = 1/2 at d.
+        /// Half-value width of each bump (unit coordinates): the bump is 1/2 at this distance.
         /// The planner takes a few fine simplices (patch_width times lambda).
         double halfWidth{0.05};
+        /// The bump (manifold/function_views.h). Wendland's is zero beyond about 4.4 half-widths
+        /// in 6 dimensions, so a patch leaves the rest of the surface exactly where it was;
+        /// a Gaussian's tails move every vertex a little.
+        manifold::PatchShape shape{manifold::PatchShape::Gaussian};
         /// Each patch raises (or lowers) the function at its centre by step times the failure's
         /// depth there, as planner/level_search.h's shift does for the whole surface.
         double step{1.5};
@@ -82,6 +86,10 @@ namespace ompl_infeas::proof
     /// the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are
     /// the deepest sites at least spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
     /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
+    /// \brief The width (RbfView::patchGamma) of a bump of \e shape in \e dimension that is 1/2
+    /// at distance \e halfWidth from its centre.
+    double patchGammaFor(manifold::PatchShape shape, int dimension, double halfWidth);
+
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options);
 }  // namespace ompl_infeas::proof

@@ -35,6 +35,7 @@ namespace ompl_infeas::proof
         p.patchCentres = function.patchCentres();
         p.patchCoefficients = function.patchCoefficients();
         p.patchGamma = function.patchGamma();
+        p.patchShape = function.patchShape();
         const int n = p.dimension;
         // A few thousand seeds spread over the old surface reach every component of the new one
         // that lies near it; batch triangulation's closure finds the rest of each.

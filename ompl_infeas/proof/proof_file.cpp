@@ -18,7 +18,10 @@ namespace ompl_infeas::proof
         // 2 added the level line; version 1 files (no level) load as level vertices.
         // Version 3 adds the local patches (proof/level_patches.h); a proof without them is still
         // written as version 2, byte for byte as before, so that readers of version 2 read it.
-        constexpr int kVersion = 3;
+        // Version 4 adds the patches' shape (patch_shape; version 3's are Gaussian). A proof with
+        // Gaussian patches is still written as version 3, and one without patches as version 2.
+        constexpr int kVersion = 4;
+        constexpr int kVersionGaussianPatches = 3;
         constexpr int kVersionWithoutPatches = 2;
         static_assert(sizeof(double) == 8, "IEEE doubles");
 
@@ -99,9 +102,14 @@ namespace ompl_infeas::proof
         }
         for (double v : p.points)
             put<double>(payload, v);
+        const bool shaped = patched && p.patchShape != manifold::PatchShape::Gaussian;
+        if (shaped && p.patchShape != manifold::PatchShape::Wendland)
+            throw ProofFileError(path + ": the proof's patch shape " + std::to_string(static_cast<int>(p.patchShape)) +
+                                 " is neither Gaussian nor Wendland");
+        const int version = shaped ? kVersion : patched ? kVersionGaussianPatches : kVersionWithoutPatches;
         std::ostringstream header;
         header << std::setprecision(17) << "ompl_infeas proof\n"
-               << "version " << (patched ? kVersion : kVersionWithoutPatches) << "\n"
+               << "version " << version << "\n"
                << "dimension " << n << "\n"
                << "support_vectors " << p.supportVectors.rows() << "\n"
                << "edges " << p.edges.size() << "\n"
@@ -118,6 +126,8 @@ namespace ompl_infeas::proof
         if (patched)
             header << "patches " << p.patchCentres.rows() << "\n"
                    << "patch_gamma " << p.patchGamma << "\n";
+        if (shaped)
+            header << "patch_shape wendland\n";
         if (!p.heldJoints.empty())
         {
             for (const std::string &name : p.heldJoints)
@@ -220,6 +230,15 @@ namespace ompl_infeas::proof
         const long patches = version >= 3 ? integer("patches", 1, 100000000) : 0;
         if (patches > 0)
             p.patchGamma = real("patch_gamma");
+        if (patches > 0 && version >= 4)
+        {
+            const std::string &shape = field("patch_shape");
+            if (shape == "wendland")
+                p.patchShape = manifold::PatchShape::Wendland;
+            else if (shape != "gaussian")
+                throw ProofFileError(path + ": header field 'patch_shape' is '" + shape.substr(0, 40) +
+                                     "'; expected gaussian or wendland");
+        }
         const long bytes = integer("payload_bytes", 0, 1L << 40);
         const int n = p.dimension;
         const long expected = 8L * (5L * n + static_cast<long>(n) * n + (sv + patches) * (n + 1L)) + 16L * edges +

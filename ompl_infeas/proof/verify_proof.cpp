@@ -18,7 +18,7 @@ namespace ompl_infeas::proof
     manifold::RbfFunction InfeasibilityProof::function() const
     {
         const manifold::RbfFunction learned(supportVectors, coefficients, gamma, bias);
-        return patchCentres.rows() == 0 ? learned : learned.withPatches(patchCentres, patchCoefficients, patchGamma);
+        return patchCentres.rows() == 0 ? learned : learned.withPatches(patchCentres, patchCoefficients, patchGamma, patchShape);
     }
 
     coxeter::CoxeterTriangulation InfeasibilityProof::triangulation() const

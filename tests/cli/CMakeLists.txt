@@ -25,7 +25,7 @@ ompl_infeas_add_cli_test(help ARGS --help EXIT 0
 ompl_infeas_add_cli_test(prove-help ARGS "prove|--help" EXIT 0
   OUTPUT "usage: ompl_infeas prove SCENE.*--set PARAMETER=VALUE.*--refused FILE.*--keep-inert-joints.*exit: 0 path found, 10 proven infeasible")
 ompl_infeas_add_cli_test(certify-help ARGS "certify|-h" EXIT 0
-  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--finer F.*--backend auto\\|cpu\\|cuda.*exit: 0 certified")
+  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--patch-shape gaussian\\|wendland.*--finer F.*--backend auto\\|cpu\\|cuda.*exit: 0 certified")
 ompl_infeas_add_cli_test(verify-help ARGS "verify|--help" EXIT 0 OUTPUT "usage: ompl_infeas verify SCENE PROOF.*exit: 0 valid, 1 invalid")
 ompl_infeas_add_cli_test(info-help ARGS "info|--help" EXIT 0 OUTPUT "usage: ompl_infeas info SCENE")
 ompl_infeas_add_cli_test(render-help ARGS "render|--help" EXIT 0 OUTPUT "usage: ompl_infeas render SCENE.*--view auto")
@@ -103,6 +103,12 @@ ompl_infeas_add_cli_test(certify-bad-patches
 # the function's value there.
 ompl_infeas_add_certify_chain(probed OPTIONS "--levels|0|--patches|3|--patch-target|probe"
   OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices. 122 of 122 facets certified.*certified: written to")
+# Wendland patches (zero beyond their support) mend the same chord; the proof is a version 4 file.
+ompl_infeas_add_certify_chain(wendland OPTIONS "--levels|0|--patches|3|--patch-shape|wendland"
+  OUTPUT "patching from level M = 0\n.*patch round 1 \\(1 patches\\): [0-9]+ edges, 0 free vertices. 116 of 116 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(certify-bad-patch-shape
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-shape|box"
+  EXIT 2 OUTPUT "--patch-shape must be 'gaussian' or 'wendland', got 'box'")
 ompl_infeas_add_cli_test(certify-bad-patch-target
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--patches|2|--patch-target|far"
   EXIT 2 OUTPUT "--patch-target must be 'value' or 'probe', got 'far'")

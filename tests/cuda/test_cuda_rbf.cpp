@@ -8,6 +8,7 @@
 #include <vector>
 
 #include <catch2/catch_test_macros.hpp>
+#include <catch2/generators/catch_generators.hpp>
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
@@ -86,9 +87,12 @@ TEST_CASE("the GPU's values of an RBF manifold equal the CPU's bit for bit", "[c
 TEST_CASE("with local patches the GPU's values still equal the CPU's bit for bit", "[cuda][rbf][subdivide][patches]")
 {
     // Patches ride in the same arrays after the support vectors (proof/level_patches.h): the
-    // device copies must take every row, and the patches' own width.
+    // device copies must take every row, and the patches' own width and shape. Wendland's bumps
+    // are wide here (radius 0.5), so that most points fall inside some of them.
     if (!cuda::available())
         SKIP("no usable CUDA device: " << cuda::queryDevices().whyNone);
+    const auto shape = GENERATE(manifold::PatchShape::Gaussian, manifold::PatchShape::Wendland);
+    const double patchGamma = shape == manifold::PatchShape::Gaussian ? 250.0 : 4.0;
     for (const int n : {2, 5, 6})
     {
         std::mt19937 rng(31u + n);
@@ -101,10 +105,10 @@ TEST_CASE("with local patches the GPU's values still equal the CPU's bit for bit
                 centres(r, i) = u(rng);
             coefficients(r) = weight(rng);
         }
-        const manifold::RbfFunction f = randomRbf(n, 300, 17u + n).withPatches(centres, coefficients, 250.0);
+        const manifold::RbfFunction f = randomRbf(n, 300, 17u + n).withPatches(centres, coefficients, patchGamma, shape);
         cuda::DeviceRbfEvaluator gpu(f.view());
         const ValueComparison c = compareValues(f, gpu, 100003, 0.0, 1.0, rng);
-        INFO("n = " << n << ": " << c.mismatches << " values differ");
+        INFO("shape " << static_cast<int>(shape) << ", n = " << n << ": " << c.mismatches << " values differ");
         CHECK(c.mismatches == 0);
     }
 }

@@ -80,6 +80,43 @@ TEST_CASE("a patch changes the function at its site by step times the value ther
     CHECK(proof::addPatches(f, flat, options).patchCount() == 0);
 }
 
+TEST_CASE("a Wendland patch makes the same change at its site and none at all beyond its support", "[proof][patches]")
+{
+    // Its width: 1/2 at the half-width in every dimension the lattice has.
+    for (int n = 2; n <= 8; ++n)
+    {
+        const double g = proof::patchGammaFor(manifold::PatchShape::Wendland, n, 0.04);
+        INFO("n = " << n);
+        CHECK(std::abs(manifold::wendlandBump(g * 0.04 * 0.04, n, nullptr) - 0.5) < 1e-12);
+        CHECK(manifold::wendlandBump(g * 0.2 * 0.2, n, nullptr) == 0.0);
+    }
+    const manifold::RbfFunction f = plainBowl();
+    proof::PatchSites sites;
+    sites.points = {Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.8, 0.5), Eigen::Vector2d(0.83, 0.52)};
+    sites.values = {0.01, -0.02, -0.01};
+    proof::PatchOptions options;
+    options.halfWidth = 0.03;
+    options.shape = manifold::PatchShape::Wendland;
+    const manifold::RbfFunction patched = proof::addPatches(f, sites, options);
+    REQUIRE(patched.patchCount() == 3);  // the third is 1.2 half-widths from the second: its own patch
+    CHECK(patched.patchShape() == manifold::PatchShape::Wendland);
+    const auto changeAt = [&](const Eigen::Vector2d &q) { return patched.value(q) - f.value(q); };
+    // The bumps overlap near 0.8: their coefficients solve for every site's change at once.
+    for (std::size_t s = 0; s < sites.points.size(); ++s)
+        CHECK(std::abs(changeAt(sites.points[s]) - 1.5 * sites.values[s]) < 1e-12);
+    CHECK(std::abs(changeAt(Eigen::Vector2d(0.2, 0.53)) - 0.5 * 1.5 * 0.01) < 1e-12);
+    // Beyond the supports (radius 0.03 / t_half, under 0.12 in 2-D) the function is f's, bit for bit.
+    const double radius = 1.0 / std::sqrt(patched.patchGamma());
+    CHECK(radius < 0.12);
+    for (const Eigen::Vector2d &far : {Eigen::Vector2d(0.2 + radius * 1.0001, 0.5), Eigen::Vector2d(0.5, 0.5),
+                                       Eigen::Vector2d(0.2, 0.5 - radius * 1.0001), Eigen::Vector2d(0.5, 0.9)})
+        CHECK(patched.value(far) == f.value(far));
+    CHECK(changeAt(Eigen::Vector2d(0.2 + radius * 0.9, 0.5)) > 0.0);
+    // A second round must keep the shape.
+    options.shape = manifold::PatchShape::Gaussian;
+    CHECK_THROWS_WITH(proof::addPatches(patched, sites, options), Catch::Matchers::ContainsSubstring("shape differs"));
+}
+
 namespace
 {
     // A refusal with `failed` failed facets of 1,000, all examined, and one failure site that
@@ -522,7 +559,7 @@ TEST_CASE("a level's free vertices become sites that ask for one change each, up
     CHECK(proof::sitesAsking({}, shifted, 0.125).points.empty());
 }
 
-TEST_CASE("a proof with patches is written as version 3 and read back whole; one without stays version 2",
+TEST_CASE("a proof with patches is written as version 3 (4 with Wendland patches) and read back whole; one without stays version 2",
           "[proof][patches]")
 {
     const proof::InfeasibilityProof saved = proof::loadProof(OMPL_INFEAS_CHORD_PROOF);
@@ -558,6 +595,36 @@ TEST_CASE("a proof with patches is written as version 3 and read back whole; one
     noCount.erase(noCount.find(line), line.size());
     std::ofstream(file + ".nocount", std::ios::binary) << noCount;
     CHECK_THROWS_WITH(proof::loadProof(file + ".nocount"), Catch::Matchers::ContainsSubstring("'patches' is missing"));
+
+    // Wendland patches: version 4, with the shape, read back whole; Gaussian ones stay version 3.
+    CHECK_THAT(header(file), !Catch::Matchers::ContainsSubstring("patch_shape"));
+    CHECK(loaded.patchShape == manifold::PatchShape::Gaussian);
+    proof::InfeasibilityProof w = p;
+    w.patchShape = manifold::PatchShape::Wendland;
+    w.patchGamma = 40.0;
+    const std::string wendlandFile = test_support::temporaryFile("patches_wendland.proof");
+    proof::saveProof(w, wendlandFile);
+    CHECK_THAT(header(wendlandFile), Catch::Matchers::ContainsSubstring("version 4\n"));
+    CHECK_THAT(header(wendlandFile), Catch::Matchers::ContainsSubstring("patch_gamma 40\npatch_shape wendland\n"));
+    const proof::InfeasibilityProof wLoaded = proof::loadProof(wendlandFile);
+    CHECK(wLoaded.patchShape == manifold::PatchShape::Wendland);
+    CHECK(wLoaded.function().patchShape() == manifold::PatchShape::Wendland);
+    CHECK(wLoaded.function().value(q) == w.function().value(q));
+    CHECK(w.function().value(q) != p.function().value(q));
+    {
+        std::ifstream win(wendlandFile, std::ios::binary);
+        std::string wb((std::istreambuf_iterator<char>(win)), {});
+        std::string badShape = wb;
+        badShape.replace(badShape.find("patch_shape wendland"), 20, "patch_shape triangle");
+        std::ofstream(wendlandFile + ".badshape", std::ios::binary) << badShape;
+        CHECK_THROWS_WITH(proof::loadProof(wendlandFile + ".badshape"),
+                          Catch::Matchers::ContainsSubstring("'patch_shape' is 'triangle'; expected gaussian or wendland"));
+        std::string noShape = wb;
+        noShape.erase(noShape.find("patch_shape wendland\n"), 21);
+        std::ofstream(wendlandFile + ".noshape", std::ios::binary) << noShape;
+        CHECK_THROWS_WITH(proof::loadProof(wendlandFile + ".noshape"),
+                          Catch::Matchers::ContainsSubstring("'patch_shape' is missing"));
+    }
 
     // A malformed patch width makes the proof invalid, with the reason, rather than a crash.
     proof::InfeasibilityProof bad = p;
@@ -674,7 +741,7 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     CHECK(patchedProofs == 1);
 }
 
-TEST_CASE("patch_rounds, patch_width and patch_target are settable by name and refuse bad values", "[planner][patches]")
+TEST_CASE("patch_rounds, patch_width, patch_target and patch_shape are settable by name and refuse bad values", "[planner][patches]")
 {
     auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
     auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
@@ -690,4 +757,9 @@ TEST_CASE("patch_rounds, patch_width and patch_target are settable by name and r
     CHECK(planner->getPatchTarget() == "probe");
     CHECK_THROWS_AS(planner->setPatchTarget("gradient"), ompl::Exception);
     CHECK(planner->getPatchTarget() == "probe");
+    CHECK(planner->getPatchShape() == "gaussian");
+    CHECK(planner->params().setParam("patch_shape", "wendland"));
+    CHECK(planner->getPatchShape() == "wendland");
+    CHECK_THROWS_AS(planner->setPatchShape("box"), ompl::Exception);
+    CHECK(planner->getPatchShape() == "wendland");
 }

@@ -67,6 +67,58 @@ TEST_CASE("implicit functions reject malformed parameters", "[manifold]")
     CHECK_THROWS_WITH(sphere.value(Eigen::Vector3d(0, 0, 0)), ContainsSubstring("expected 2"));
 }
 
+TEST_CASE("Wendland patches are bumps of compact support: beyond it the function is exactly unchanged", "[manifold]")
+{
+    Eigen::MatrixXd x(2, 3);
+    x << 0.2, 0.3, 0.4, 0.7, 0.6, 0.5;
+    const RbfFunction learned(x, Eigen::Vector2d(1.0, -0.8), 1.5, 0.1);
+    Eigen::MatrixXd centres(2, 3);
+    centres << 0.5, 0.5, 0.5, 0.1, 0.9, 0.2;
+    const double patchGamma = 25.0;  // support radius 0.2
+    const RbfFunction patched =
+        learned.withPatches(centres, Eigen::Vector2d(0.3, -0.2), patchGamma, PatchShape::Wendland);
+    CHECK(patched.patchShape() == PatchShape::Wendland);
+    CHECK(learned.patchShape() == PatchShape::Gaussian);
+    // In 3 dimensions the exponent is l = 3: phi(t) = (1 - t)^4 (4 t + 1).
+    const Eigen::Vector3d q(0.45, 0.52, 0.47);
+    const double t = std::sqrt(patchGamma * (q - Eigen::Vector3d(0.5, 0.5, 0.5)).squaredNorm());
+    const double phi = std::pow(1.0 - t, 4) * (4.0 * t + 1.0);
+    CHECK(std::abs(patched.value(q) - (learned.value(q) + 0.3 * phi)) < 1e-15);
+    CHECK(patched.value(Eigen::Vector3d(0.5, 0.5, 0.5)) == learned.value(Eigen::Vector3d(0.5, 0.5, 0.5)) + 0.3);
+    // Just beyond both radii the value is the learned function's, bit for bit.
+    for (const Eigen::Vector3d &far : {Eigen::Vector3d(0.71, 0.5, 0.5), Eigen::Vector3d(0.5, 0.5, 0.29),
+                                       Eigen::Vector3d(0.9, 0.1, 0.9), Eigen::Vector3d(0.1, 0.9, 0.41)})
+        CHECK(patched.value(far) == learned.value(far));
+    // Gradients by central differences, at points inside the first bump's support.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> near(-0.11, 0.11);
+    for (int k = 0; k < 40; ++k)
+    {
+        const Eigen::Vector3d p = Eigen::Vector3d(0.5, 0.5, 0.5) + Eigen::Vector3d(near(rng), near(rng), near(rng));
+        double value = 0.0, gradient[3];
+        patched.valuesAndGradients(p.data(), 1, &value, gradient);
+        CHECK(value == patched.value(p));
+        for (int i = 0; i < 3; ++i)
+        {
+            Eigen::Vector3d a = p, b = p;
+            a(i) += 1e-6;
+            b(i) -= 1e-6;
+            CHECK(std::abs((patched.value(a) - patched.value(b)) / 2e-6 - gradient[i]) < 1e-6 * (1 + std::abs(gradient[i])));
+        }
+    }
+    // The bump's gradient goes to 0 at its support's edge: inside it, the learned gradient.
+    const Eigen::Vector3d edge(0.5 + 0.2 - 1e-9, 0.5, 0.5);
+    double value = 0.0, g[3], l[3];
+    patched.valuesAndGradients(edge.data(), 1, &value, g);
+    learned.valuesAndGradients(edge.data(), 1, &value, l);
+    for (int i = 0; i < 3; ++i)
+        CHECK(std::abs(g[i] - l[i]) < 1e-12);
+    CHECK_THROWS_WITH(patched.withPatches(centres, Eigen::Vector2d(0.1, 0.1), patchGamma, PatchShape::Gaussian),
+                      ContainsSubstring("shape differs"));
+    CHECK_THROWS_WITH(learned.withPatches(centres, Eigen::Vector2d(0.1, 0.1), patchGamma, static_cast<PatchShape>(7)),
+                      ContainsSubstring("neither Gaussian (0) nor Wendland (1)"));
+}
+
 TEST_CASE("patches add narrow bumps of their own width; the function without them is unchanged", "[manifold]")
 {
     Eigen::MatrixXd x(2, 2);
