@@ -678,6 +678,39 @@ TEST_CASE("the enclosed room's refused proof is mended by a patch at its free fa
     }
     CHECK(same >= mended.edges.size() * 3 / 4);
 
+    // With Wendland's bump the surface beyond the patch's support has not moved at all: every
+    // intersection point farther than its radius and a fine simplex from every centre is the
+    // old one, bit for bit, on the same edge.
+    proof::PatchOptions compact = options;
+    compact.shape = manifold::PatchShape::Wendland;
+    const manifold::RbfFunction bumped = proof::addPatches(saved.function(), sites, compact);
+    REQUIRE(bumped.patchCount() >= 1);
+    const proof::InfeasibilityProof still = proof::traceFunction(saved, bumped);
+    const double reach = 1.0 / std::sqrt(bumped.patchGamma()) + 2.0 * saved.lambda;
+    const Eigen::MatrixXd centres = bumped.patchCentres();
+    const auto farFromPatches = [&](const double *u) {
+        for (Eigen::Index c = 0; c < centres.rows(); ++c)
+            if ((Eigen::Map<const Eigen::Vector2d>(u) - centres.row(c).transpose()).norm() <= reach)
+                return false;
+        return true;
+    };
+    std::size_t far = 0;
+    for (std::size_t e = 0; e < saved.edges.size(); ++e)
+    {
+        const double *u = saved.points.data() + 2 * e;
+        if (!farFromPatches(u))
+            continue;
+        ++far;
+        const auto at = std::lower_bound(still.edges.begin(), still.edges.end(), saved.edges[e]);
+        REQUIRE(at != still.edges.end());
+        REQUIRE(*at == saved.edges[e]);
+        const double *v = still.points.data() + 2 * static_cast<std::size_t>(at - still.edges.begin());
+        CHECK(v[0] == u[0]);
+        CHECK(v[1] == u[1]);
+    }
+    CHECK(far >= saved.edges.size() / 2);
+    CHECK(proof::certifyFacets(still, model).complete());
+
     // Soundness: on the open twin the mended proof is invalid at every level.
     const auto open = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_open_goal.yaml"));
     const scene::SceneChecker openChecker(open);
@@ -694,20 +727,22 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     // same training (the shifted-level test above does it with a level instead). As there, PRM's
     // time slices make a run differ under load, and some runs are proven with no refusal at
     // all (in a fresh-clone CI run of 2026-12-21, six seeds in a row): one of twelve runs that
-    // patches is asked for, with either target.
+    // patches is asked for, with either target, and with Wendland's bumps.
     ompl::msg::setLogLevel(ompl::msg::LOG_WARN);
     const auto s = std::make_shared<const scene::Scene>(scene::loadScene(kScenes + "/point2d_enclosed_goal.yaml"));
     const scene::SceneChecker checker(s);
     const proof::CertificationModel model = proof::certificationModel(*s);
-    // Both targets: step times the value (the default), and the band probed in the room's walls.
-    const std::string target = GENERATE(as<std::string>{}, "value", "probe");
-    INFO("patch_target " << target);
+    // Both targets: step times the value (the default), and the band probed in the room's walls;
+    // and the value with Wendland's bumps, whose shape the proof must keep.
+    const auto [target, shape] = GENERATE(table<std::string, std::string>(
+        {{"value", "gaussian"}, {"probe", "gaussian"}, {"value", "wendland"}}));
+    INFO("patch_target " << target << ", patch_shape " << shape);
     int patchedProofs = 0;
     for (int seed = 1; seed <= 12 && patchedProofs == 0; ++seed)
     {
-        const test_support::CertifiedRoomRun run =
-            test_support::certifiedRun(kScenes + "/point2d_enclosed_goal.yaml", seed,
-                                       {{"level_retraces", "0"}, {"patch_rounds", "3"}, {"patch_target", target}});
+        const test_support::CertifiedRoomRun run = test_support::certifiedRun(
+            kScenes + "/point2d_enclosed_goal.yaml", seed,
+            {{"level_retraces", "0"}, {"patch_rounds", "3"}, {"patch_target", target}, {"patch_shape", shape}});
         const auto &p = run.proof;
         if (!p)
             continue;  // the time limit, under load
@@ -735,6 +770,7 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
         // The proof holds the patched function: its start and goal values are that function's.
         const manifold::RbfFunction f = p->function();
         CHECK(f.patchCount() == p->patchCentres.rows());
+        CHECK(p->patchShape == (shape == "wendland" ? manifold::PatchShape::Wendland : manifold::PatchShape::Gaussian));
         CHECK(f.value(p->toUnit(p->start)) == p->valueAtStart);
         CHECK(f.value(p->toUnit(p->goal)) == p->valueAtGoal);
     }
