@@ -40,6 +40,19 @@ namespace
         return manifold::RbfFunction(x, Eigen::VectorXd::Constant(1, 1.0), 2.0, -0.5);
     }
 
+    // A copy of \e file, next to it with \e suffix, with its first \e from replaced by \e to.
+    std::string editedCopy(const std::string &file, const std::string &from, const std::string &to,
+                           const std::string &suffix)
+    {
+        std::ifstream in(file, std::ios::binary);
+        std::string bytes((std::istreambuf_iterator<char>(in)), {});
+        const std::size_t at = bytes.find(from);
+        REQUIRE(at != std::string::npos);
+        bytes.replace(at, from.size(), to);
+        std::ofstream(file + suffix, std::ios::binary) << bytes;
+        return file + suffix;
+    }
+
     std::string header(const std::string &file)
     {
         std::ifstream in(file, std::ios::binary);
@@ -588,13 +601,8 @@ TEST_CASE("a proof with patches is written as version 3 (4 with Wendland patches
     CHECK(p.function().value(q) != saved.function().value(q));
 
     // A version 3 file must say how many patches it has; a version 2 file has none.
-    std::ifstream in(file, std::ios::binary);
-    std::string bytes((std::istreambuf_iterator<char>(in)), {});
-    const std::string line = "patches 2\n";
-    std::string noCount = bytes;
-    noCount.erase(noCount.find(line), line.size());
-    std::ofstream(file + ".nocount", std::ios::binary) << noCount;
-    CHECK_THROWS_WITH(proof::loadProof(file + ".nocount"), Catch::Matchers::ContainsSubstring("'patches' is missing"));
+    CHECK_THROWS_WITH(proof::loadProof(editedCopy(file, "patches 2\n", "", ".nocount")),
+                      Catch::Matchers::ContainsSubstring("'patches' is missing"));
 
     // Wendland patches: version 4, with the shape, read back whole; Gaussian ones stay version 3.
     CHECK_THAT(header(file), !Catch::Matchers::ContainsSubstring("patch_shape"));
@@ -611,20 +619,11 @@ TEST_CASE("a proof with patches is written as version 3 (4 with Wendland patches
     CHECK(wLoaded.function().patchShape() == manifold::PatchShape::Wendland);
     CHECK(wLoaded.function().value(q) == w.function().value(q));
     CHECK(w.function().value(q) != p.function().value(q));
-    {
-        std::ifstream win(wendlandFile, std::ios::binary);
-        std::string wb((std::istreambuf_iterator<char>(win)), {});
-        std::string badShape = wb;
-        badShape.replace(badShape.find("patch_shape wendland"), 20, "patch_shape triangle");
-        std::ofstream(wendlandFile + ".badshape", std::ios::binary) << badShape;
-        CHECK_THROWS_WITH(proof::loadProof(wendlandFile + ".badshape"),
-                          Catch::Matchers::ContainsSubstring("'patch_shape' is 'triangle'; expected gaussian or wendland"));
-        std::string noShape = wb;
-        noShape.erase(noShape.find("patch_shape wendland\n"), 21);
-        std::ofstream(wendlandFile + ".noshape", std::ios::binary) << noShape;
-        CHECK_THROWS_WITH(proof::loadProof(wendlandFile + ".noshape"),
-                          Catch::Matchers::ContainsSubstring("'patch_shape' is missing"));
-    }
+    CHECK_THROWS_WITH(
+        proof::loadProof(editedCopy(wendlandFile, "patch_shape wendland", "patch_shape triangle", ".badshape")),
+        Catch::Matchers::ContainsSubstring("'patch_shape' is 'triangle'; expected gaussian or wendland"));
+    CHECK_THROWS_WITH(proof::loadProof(editedCopy(wendlandFile, "patch_shape wendland\n", "", ".noshape")),
+                      Catch::Matchers::ContainsSubstring("'patch_shape' is missing"));
 
     // A malformed patch width makes the proof invalid, with the reason, rather than a crash.
     proof::InfeasibilityProof bad = p;
