@@ -736,8 +736,12 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     const auto [target, shape] = GENERATE(table<std::string, std::string>(
         {{"value", "gaussian"}, {"probe", "gaussian"}, {"value", "wendland"}}));
     INFO("patch_target " << target << ", patch_shape " << shape);
+    // Wendland's rounds mend the room's refusals less often (its middle is wider): under a
+    // parallel ctest run on the 2-core VM (2026-12-24) one such run patched first at seed 9 and
+    // another not within 12; so it gets 24 seeds, the Gaussian ones 12 as before.
+    const int seeds = shape == "wendland" ? 24 : 12;
     int patchedProofs = 0;
-    for (int seed = 1; seed <= 12 && patchedProofs == 0; ++seed)
+    for (int seed = 1; seed <= seeds && patchedProofs == 0; ++seed)
     {
         const test_support::CertifiedRoomRun run = test_support::certifiedRun(
             kScenes + "/point2d_enclosed_goal.yaml", seed,
