@@ -46,13 +46,13 @@ namespace ompl_infeas::cli
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
         double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
-        std::string patchTarget = "value", patchShape = "gaussian", backend = "auto";
+        std::string patchTarget = "value", backend = "auto";
+        manifold::PatchShape patchShape = manifold::PatchShape::Gaussian;
         for (std::size_t a = 0; a < args.size(); ++a)
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
                 args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--patch-shape" ||
-                args[a] == "--finer" ||
-                args[a] == "--backend")
+                args[a] == "--finer" || args[a] == "--backend")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -80,10 +80,11 @@ namespace ompl_infeas::cli
                 }
                 if (option == "--patch-shape")
                 {
-                    if (value != "gaussian" && value != "wendland")
+                    const std::optional<manifold::PatchShape> shape = manifold::patchShapeNamed(value);
+                    if (!shape)
                         return badInput("certify", "--patch-shape must be 'gaussian' or 'wendland', got '" + value + "'",
                                         kCertifyUsage);
-                    patchShape = value;
+                    patchShape = *shape;
                 }
                 if (option == "--backend")
                 {
@@ -239,7 +240,7 @@ namespace ompl_infeas::cli
             proof::PatchOptions patching;
             patching.halfWidth = patchWidth * original.lambda;
             patching.step = patchStep;
-            patching.shape = patchShape == "wendland" ? manifold::PatchShape::Wendland : manifold::PatchShape::Gaussian;
+            patching.shape = patchShape;
             // A patch mends only the failures it is placed at: each round wants all of them.
             options.maxFailures = 2000;
             options.examples = options.maxFailures;

@@ -105,7 +105,7 @@ namespace ompl_infeas::manifold
         return dimension / 2 + 2;
     }
 
-    /// \brief (1 - t)^e by repeated multiplication, in one order on the CPU and the GPU.
+    /// \brief s^e by repeated multiplication, in one order on the CPU and the GPU.
     OMPL_INFEAS_HD inline double powerOf(double s, int e)
     {
         double p = 1.0;

@@ -94,6 +94,26 @@ namespace ompl_infeas::manifold
         return dimension_;
     }
 
+    const char *patchShapeName(PatchShape shape)
+    {
+        switch (shape)
+        {
+            case PatchShape::Gaussian:
+                return "gaussian";
+            case PatchShape::Wendland:
+                return "wendland";
+        }
+        return nullptr;
+    }
+
+    std::optional<PatchShape> patchShapeNamed(const std::string &name)
+    {
+        for (const PatchShape shape : {PatchShape::Gaussian, PatchShape::Wendland})
+            if (name == patchShapeName(shape))
+                return shape;
+        return std::nullopt;
+    }
+
     RbfFunction RbfFunction::withBias(double bias) const
     {
         if (!std::isfinite(bias))
@@ -116,7 +136,7 @@ namespace ompl_infeas::manifold
         if (!(patchGamma > 0.0) || !std::isfinite(patchGamma))
             throw std::invalid_argument("RbfFunction: patchGamma is " + std::to_string(patchGamma) +
                                         "; expected finite > 0");
-        if (shape != PatchShape::Gaussian && shape != PatchShape::Wendland)
+        if (patchShapeName(shape) == nullptr)
             throw std::invalid_argument("RbfFunction: patch shape " + std::to_string(static_cast<int>(shape)) +
                                         " is neither Gaussian (0) nor Wendland (1)");
         if (patchCount_ > 0 && shape != patchShape_)

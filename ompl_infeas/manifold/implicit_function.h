@@ -2,6 +2,8 @@
 #define OMPL_INFEAS_MANIFOLD_IMPLICIT_FUNCTION_H
 
 #include <cstddef>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include <Eigen/Core>
@@ -52,6 +54,13 @@ namespace ompl_infeas::manifold
         std::vector<double> centre_;
         double radius_;
     };
+
+    /// \brief The name of a patch shape as parameters, options and proof files spell it:
+    /// "gaussian" or "wendland" (nullptr for a value that is neither).
+    const char *patchShapeName(PatchShape shape);
+
+    /// \brief The patch shape named \e name ("gaussian" or "wendland"), or nothing.
+    std::optional<PatchShape> patchShapeNamed(const std::string &name);
 
     /// \brief sum_i a_i exp(-gamma |q - x_i|^2) + b, the decision function of an RBF-kernel SVM.
     class RbfFunction : public ImplicitFunction

@@ -634,7 +634,7 @@ namespace ompl_infeas
             return false;
         proof::PatchOptions patching;
         patching.halfWidth = patchWidth_ * level.lambda;
-        patching.shape = patchShape_ == "wendland" ? manifold::PatchShape::Wendland : manifold::PatchShape::Gaussian;
+        patching.shape = manifold::patchShapeNamed(patchShape_).value();  // checked by setPatchShape
         level.retracesLeft = false;
         level.chooseLambda = false;  // the patched surface keeps the scale its patches were sized for
         const auto traceRound = [&](const manifold::RbfFunction &patched, int round) -> proof::PatchRoundResult {

@@ -82,14 +82,14 @@ namespace ompl_infeas::proof
     PatchSites stepBackSites(PatchSites sites, const manifold::RbfFunction &before, const manifold::RbfFunction &patched,
                              double share);
 
-    /// \brief \e function plus one round of patches at \e sites (sites whose change, step times
-    /// the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are
-    /// the deepest sites at least spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
-    /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
     /// \brief The width (RbfView::patchGamma) of a bump of \e shape in \e dimension that is 1/2
     /// at distance \e halfWidth from its centre.
     double patchGammaFor(manifold::PatchShape shape, int dimension, double halfWidth);
 
+    /// \brief \e function plus one round of patches at \e sites (sites whose change, step times
+    /// the value or sites.changes, is exactly 0 give no direction and are skipped). Centres are
+    /// the deepest sites at least spacing * halfWidth apart; their coefficients solve for the chosen change at every centre
+    /// at once (the bumps overlap). Returns \e function unchanged when no site qualifies.
     manifold::RbfFunction addPatches(const manifold::RbfFunction &function, const PatchSites &sites,
                                      const PatchOptions &options);
 }  // namespace ompl_infeas::proof

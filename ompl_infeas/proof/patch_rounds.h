@@ -62,8 +62,10 @@ namespace ompl_infeas::proof
     ///
     /// Why all of it after a step back that met no fewer: on the Schunk key (seed-1 CPU proof,
     /// 2026-12-24) the halves took the free vertices from 59 to 1 and from 102 to 1, and then a
-    /// half at the last left its vertex free (the same edge count): the round had moved it by
-    /// its patches' far tails only, so half of that change moved it by almost nothing.
+    /// half at the last left its vertex free (the same edge count): half of the round's change
+    /// there moved it by almost nothing. (Not because the Gaussian's far tails had moved it: with
+    /// Wendland patches, zero beyond their support, the last vertex stays free too;
+    /// benchmarks/RESULTS.md, "Wendland patches on the Schunk key".)
     constexpr double stepBackShare = 0.5;
 
     /// \brief A shifted level that met free space at more vertices than this is not pulled back:
@@ -145,8 +147,8 @@ namespace ompl_infeas::proof
                 const std::size_t count = traced->result.freeVertices->points.size();
                 if (count >= leastFree)
                 {
-                    // A vertex the round's far tails moved is not moved back by a part of so
-                    // little: undo all of the change there, once.
+                    // Where the round changed the function by little, a part of that change
+                    // moves the vertex back by less: undo all of the change there, once.
                     if (share >= 1.0)
                         break;
                     share = 1.0;

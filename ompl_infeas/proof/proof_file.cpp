@@ -8,6 +8,7 @@
 #include <fstream>
 #include <iomanip>
 #include <map>
+#include <optional>
 #include <sstream>
 #include <vector>
 
@@ -103,7 +104,7 @@ namespace ompl_infeas::proof
         for (double v : p.points)
             put<double>(payload, v);
         const bool shaped = patched && p.patchShape != manifold::PatchShape::Gaussian;
-        if (shaped && p.patchShape != manifold::PatchShape::Wendland)
+        if (shaped && manifold::patchShapeName(p.patchShape) == nullptr)
             throw ProofFileError(path + ": the proof's patch shape " + std::to_string(static_cast<int>(p.patchShape)) +
                                  " is neither Gaussian nor Wendland");
         const int version = shaped ? kVersion : patched ? kVersionGaussianPatches : kVersionWithoutPatches;
@@ -127,7 +128,7 @@ namespace ompl_infeas::proof
             header << "patches " << p.patchCentres.rows() << "\n"
                    << "patch_gamma " << p.patchGamma << "\n";
         if (shaped)
-            header << "patch_shape wendland\n";
+            header << "patch_shape " << manifold::patchShapeName(p.patchShape) << "\n";
         if (!p.heldJoints.empty())
         {
             for (const std::string &name : p.heldJoints)
@@ -232,12 +233,12 @@ namespace ompl_infeas::proof
             p.patchGamma = real("patch_gamma");
         if (patches > 0 && version >= 4)
         {
-            const std::string &shape = field("patch_shape");
-            if (shape == "wendland")
-                p.patchShape = manifold::PatchShape::Wendland;
-            else if (shape != "gaussian")
-                throw ProofFileError(path + ": header field 'patch_shape' is '" + shape.substr(0, 40) +
+            const std::string &name = field("patch_shape");
+            const std::optional<manifold::PatchShape> shape = manifold::patchShapeNamed(name);
+            if (!shape)
+                throw ProofFileError(path + ": header field 'patch_shape' is '" + name.substr(0, 40) +
                                      "'; expected gaussian or wendland");
+            p.patchShape = *shape;
         }
         const long bytes = integer("payload_bytes", 0, 1L << 40);
         const int n = p.dimension;

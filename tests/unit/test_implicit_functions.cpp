@@ -1,5 +1,6 @@
 #include <cmath>
 #include <random>
+#include <string>
 
 #include <catch2/catch_test_macros.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
@@ -117,6 +118,12 @@ TEST_CASE("Wendland patches are bumps of compact support: beyond it the function
                       ContainsSubstring("shape differs"));
     CHECK_THROWS_WITH(learned.withPatches(centres, Eigen::Vector2d(0.1, 0.1), patchGamma, static_cast<PatchShape>(7)),
                       ContainsSubstring("neither Gaussian (0) nor Wendland (1)"));
+    // The names parameters, options and proof files use, both ways.
+    for (const PatchShape shape : {PatchShape::Gaussian, PatchShape::Wendland})
+        CHECK(patchShapeNamed(patchShapeName(shape)) == shape);
+    CHECK(std::string(patchShapeName(PatchShape::Wendland)) == "wendland");
+    CHECK(patchShapeName(static_cast<PatchShape>(7)) == nullptr);
+    CHECK_FALSE(patchShapeNamed("Wendland").has_value());
 }
 
 TEST_CASE("patches add narrow bumps of their own width; the function without them is unchanged", "[manifold]")
