@@ -46,6 +46,7 @@ add_library(ompl_infeas
   learning/seed_sampler.cpp
   proof/verify_proof.cpp
   proof/proof_file.cpp
+  proof/intersection_points.cpp
   proof/facet_certification.cpp
   proof/level_patches.cpp
   proof/patch_probe.cpp

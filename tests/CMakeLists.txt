@@ -69,7 +69,7 @@ target_compile_definitions(render_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT
 
 ompl_infeas_add_catch_test(planner_tests SOURCES planner/test_infeasibility_prm.cpp planner/test_no_false_proofs.cpp
   planner/test_certified_proofs.cpp planner/test_level_patches.cpp planner/test_finer_lattice.cpp
-  planner/test_termination.cpp
+  planner/test_proof_points.cpp planner/test_termination.cpp
   planner/test_collision_memory.cpp)
 target_compile_definitions(planner_tests PRIVATE OMPL_INFEAS_SCENE_DIR="${PROJECT_SOURCE_DIR}/scenes"
   OMPL_INFEAS_TEST_PROOF="${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof"

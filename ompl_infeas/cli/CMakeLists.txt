@@ -1,4 +1,4 @@
-add_executable(ompl_infeas_cli main.cpp prove_command.cpp verify_command.cpp certify_command.cpp info_command.cpp render_command.cpp
+add_executable(ompl_infeas_cli main.cpp prove_command.cpp verify_command.cpp certify_command.cpp info_command.cpp repack_command.cpp render_command.cpp
   render_output.cpp data_dir.cpp usage.cpp)
 set_target_properties(ompl_infeas_cli PROPERTIES
   OUTPUT_NAME ompl_infeas

@@ -39,6 +39,7 @@ namespace ompl_infeas::cli
     int verify(const std::vector<std::string> &args);
     int certify(const std::vector<std::string> &args);
     int info(const std::vector<std::string> &args);
+    int repack(const std::vector<std::string> &args);
     int render(const std::vector<std::string> &args);
 }  // namespace ompl_infeas::cli
 

@@ -1,6 +1,7 @@
 // ompl_infeas: the command-line tool. prove finds a path or proves none exists; verify re-checks
 // a saved proof; certify brings one to level certified where it can; info describes a scene;
-// render draws it (and a proof); --version reports the build and the GPU it sees.
+// render draws it (and a proof); repack writes a proof with or without its points; --version
+// reports the build and the GPU it sees.
 #include <cstring>
 #include <iostream>
 #include <string>
@@ -46,6 +47,8 @@ int main(int argc, char **argv)
         return ompl_infeas::cli::certify(rest);
     if (command == "info")
         return ompl_infeas::cli::info(rest);
+    if (command == "repack")
+        return ompl_infeas::cli::repack(rest);
     if (command == "render")
         return ompl_infeas::cli::render(rest);
     if (!command.empty())

@@ -45,6 +45,14 @@ namespace ompl_infeas::cli
         "describes SCENE: its robot, joints, obstacles, start and goal, and what it expects\n"
         "exit: 0, 2 bad input\n";
 
+    const char *const kRepackUsage =
+        "usage: ompl_infeas repack PROOF OUT [--points computed|stored]\n"
+        "writes PROOF again as OUT: --points computed (default) leaves its intersection points out, which\n"
+        "every command computes again on reading from its edges and function (a tenth of the size for a\n"
+        "6-DoF proof); --points stored writes them in. The proof is unchanged: a point computed again that\n"
+        "differs from the stored one by more than verify allows (1e-9) is an error, and OUT is not written\n"
+        "exit: 0 written, 1 points differ (OUT not written), 2 bad input\n";
+
     const char *const kRenderUsage =
         "usage: ompl_infeas render SCENE [--proof FILE] [--out FILE.svg|.png|.html] [--view auto|cspace|workspace]\n"
         "  .svg/.png: 2-3 DoF the configuration space, more the workspace from three sides;\n"
@@ -56,6 +64,7 @@ namespace ompl_infeas::cli
         "       ompl_infeas verify SCENE PROOF                 checks a saved proof, and says its level\n"
         "       ompl_infeas certify SCENE PROOF OUT [OPTIONS]  brings a proof to level certified where it can\n"
         "       ompl_infeas info SCENE                         describes a scene\n"
+        "       ompl_infeas repack PROOF OUT [OPTIONS]         writes a proof with its points or without\n"
         "       ompl_infeas render SCENE [OPTIONS]             draws a scene, and a proof\n"
         "       ompl_infeas --version                          this build, its libraries and the CUDA devices it sees\n"
         "       ompl_infeas --help                             this text\n"
@@ -71,6 +80,8 @@ namespace ompl_infeas::cli
             return kCertifyUsage;
         if (command == "info")
             return kInfoUsage;
+        if (command == "repack")
+            return kRepackUsage;
         if (command == "render")
             return kRenderUsage;
         return nullptr;

@@ -11,6 +11,7 @@ namespace ompl_infeas::cli
     extern const char *const kVerifyUsage;
     extern const char *const kCertifyUsage;
     extern const char *const kInfoUsage;
+    extern const char *const kRepackUsage;
     extern const char *const kRenderUsage;
 
     /// \brief The usage text of \e command, or nullptr when there is no such command.

@@ -1,6 +1,7 @@
 #include "ompl_infeas/proof/proof_file.h"
 
 #include "ompl_infeas/core/parse_number.h"
+#include "ompl_infeas/proof/intersection_points.h"
 
 #include <algorithm>
 #include <cstdint>
@@ -21,7 +22,12 @@ namespace ompl_infeas::proof
         // written as version 2, byte for byte as before, so that readers of version 2 read it.
         // Version 4 adds the patches' shape (patch_shape; version 3's are Gaussian). A proof with
         // Gaussian patches is still written as version 3, and one without patches as version 2.
-        constexpr int kVersion = 4;
+        // Version 5 adds the points line: "points computed" leaves the intersection points out
+        // of the payload (proof/intersection_points.h computes them on reading), a tenth of the
+        // size for a 6-DoF proof; it always names patch_shape when there are patches. Proofs
+        // with their points stored are written as before.
+        constexpr int kVersion = 5;
+        constexpr int kVersionShapedPatches = 4;
         constexpr int kVersionGaussianPatches = 3;
         constexpr int kVersionWithoutPatches = 2;
         static_assert(sizeof(double) == 8, "IEEE doubles");
@@ -76,7 +82,7 @@ namespace ompl_infeas::proof
         }
     }  // namespace
 
-    void saveProof(const InfeasibilityProof &p, const std::string &path)
+    void saveProof(const InfeasibilityProof &p, const std::string &path, ProofPoints points)
     {
         const int n = p.dimension;
         std::string payload;
@@ -101,13 +107,18 @@ namespace ompl_infeas::proof
             put<std::uint64_t>(payload, e.hi);
             put<std::uint64_t>(payload, e.lo);
         }
-        for (double v : p.points)
-            put<double>(payload, v);
-        const bool shaped = patched && p.patchShape != manifold::PatchShape::Gaussian;
-        if (shaped && manifold::patchShapeName(p.patchShape) == nullptr)
+        const bool computed = points == ProofPoints::Computed;
+        if (!computed)
+            for (double v : p.points)
+                put<double>(payload, v);
+        const bool shaped = patched && (computed || p.patchShape != manifold::PatchShape::Gaussian);
+        if (patched && manifold::patchShapeName(p.patchShape) == nullptr)
             throw ProofFileError(path + ": the proof's patch shape " + std::to_string(static_cast<int>(p.patchShape)) +
                                  " is neither Gaussian nor Wendland");
-        const int version = shaped ? kVersion : patched ? kVersionGaussianPatches : kVersionWithoutPatches;
+        const int version = computed  ? kVersion
+                            : shaped  ? kVersionShapedPatches
+                            : patched ? kVersionGaussianPatches
+                                      : kVersionWithoutPatches;
         std::ostringstream header;
         header << std::setprecision(17) << "ompl_infeas proof\n"
                << "version " << version << "\n"
@@ -129,6 +140,8 @@ namespace ompl_infeas::proof
                    << "patch_gamma " << p.patchGamma << "\n";
         if (shaped)
             header << "patch_shape " << manifold::patchShapeName(p.patchShape) << "\n";
+        if (computed)
+            header << "points computed\n";
         if (!p.heldJoints.empty())
         {
             for (const std::string &name : p.heldJoints)
@@ -228,7 +241,9 @@ namespace ompl_infeas::proof
             if (p.heldJoints.empty())
                 throw ProofFileError(path + ": header field 'held_joints' is empty; expected joint names");
         }
-        const long patches = version >= 3 ? integer("patches", 1, 100000000) : 0;
+        // Versions 3 and 4 always have patches; version 5 names them only where there are some.
+        const bool patchedVersion = version == 3 || version == 4 || (version >= 5 && fields.count("patches") > 0);
+        const long patches = patchedVersion ? integer("patches", 1, 100000000) : 0;
         if (patches > 0)
             p.patchGamma = real("patch_gamma");
         if (patches > 0 && version >= 4)
@@ -240,10 +255,19 @@ namespace ompl_infeas::proof
                                      "'; expected gaussian or wendland");
             p.patchShape = *shape;
         }
+        bool computed = false;
+        if (version >= 5)
+        {
+            const std::string &points = field("points");
+            if (points != "stored" && points != "computed")
+                throw ProofFileError(path + ": header field 'points' is '" + points.substr(0, 40) +
+                                     "'; expected stored or computed");
+            computed = points == "computed";
+        }
         const long bytes = integer("payload_bytes", 0, 1L << 40);
         const int n = p.dimension;
         const long expected = 8L * (5L * n + static_cast<long>(n) * n + (sv + patches) * (n + 1L)) + 16L * edges +
-                              8L * edges * n;
+                              (computed ? 0L : 8L * edges * n);
         if (bytes != expected)
             throw ProofFileError(path + ": payload_bytes is " + std::to_string(bytes) + " but the header's sizes need " +
                                  std::to_string(expected));
@@ -287,9 +311,21 @@ namespace ompl_infeas::proof
             e.hi = get<std::uint64_t>(payload, at);
             e.lo = get<std::uint64_t>(payload, at);
         }
-        p.points.resize(static_cast<std::size_t>(edges * n));
-        for (double &v : p.points)
-            v = get<double>(payload, at);
+        if (!computed)
+        {
+            p.points.resize(static_cast<std::size_t>(edges * n));
+            for (double &v : p.points)
+                v = get<double>(payload, at);
+            return p;
+        }
+        try
+        {
+            p.points = intersectionPoints(p);
+        }
+        catch (const std::exception &e)
+        {
+            throw ProofFileError(path + ": its intersection points (points computed) cannot be computed: " + e.what());
+        }
         return p;
     }
 }  // namespace ompl_infeas::proof

@@ -17,12 +17,22 @@ namespace ompl_infeas::proof
         }
     };
 
-    /// \brief Writes a proof in format version 1 (docs/proof-format.md): a text header of
-    /// "key value" lines ending with "end_header", then raw little-endian arrays, with the
-    /// payload's length and FNV-1a checksum in the header. Throws ProofFileError on I/O failure.
-    void saveProof(const InfeasibilityProof &proof, const std::string &path);
+    /// \brief Whether a proof file holds its intersection points or leaves them to the reader.
+    enum class ProofPoints
+    {
+        Stored,   ///< in the payload (format versions 1-4, as each proof was always written)
+        Computed  ///< left out; loadProof computes them from the edges and the function (version 5)
+    };
 
-    /// \brief Reads a proof written by saveProof; a truncated, corrupted or foreign file is a
+    /// \brief Writes a proof (docs/proof-format.md): a text header of "key value" lines ending
+    /// with "end_header", then raw little-endian arrays, with the payload's length and FNV-1a
+    /// checksum in the header; the oldest version that holds the proof. With ProofPoints::Computed
+    /// the points are left out (version 5), which makes a 6-DoF proof about a tenth of the size.
+    /// Throws ProofFileError on I/O failure.
+    void saveProof(const InfeasibilityProof &proof, const std::string &path, ProofPoints points = ProofPoints::Stored);
+
+    /// \brief Reads a proof written by saveProof, computing its points where the file left them
+    /// out (proof/intersection_points.h); a truncated, corrupted or foreign file is a
     /// ProofFileError naming the file and the field.
     InfeasibilityProof loadProof(const std::string &path);
 }  // namespace ompl_infeas::proof

@@ -9,6 +9,7 @@
 #include "ompl_infeas/coxeter/queries.h"
 #include "ompl_infeas/proof/infeasibility_proof.h"
 #include "ompl_infeas/proof/facet_certification.h"
+#include "ompl_infeas/proof/intersection_points.h"
 #include "ompl_infeas/proof/vertex_values.h"
 #include "ompl_infeas/tracing/crossing.h"
 #include "ompl_infeas/tracing/separation.h"
@@ -169,7 +170,7 @@ namespace ompl_infeas::proof
                 double off = 0.0;
                 for (int i = 0; i < N; ++i)
                     off = std::max(off, std::abs(point[i] - expected[i]));
-                if (!(off <= 1e-9))
+                if (!(off <= kPointTolerance))
                     r.add("an intersection point is not on its edge", where(N, point));
                 const Eigen::VectorXd q = p.toConfiguration(point);
                 if (isValid(q.data()))

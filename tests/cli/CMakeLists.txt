@@ -20,7 +20,7 @@ endfunction()
 ompl_infeas_add_cli_test(version ARGS --version EXIT 0
   OUTPUT "ompl_infeas ${PROJECT_VERSION}\nOMPL 1\\.([6-9]|[1-9][0-9])\\.[0-9]+ .*CUDA backend: ")
 ompl_infeas_add_cli_test(help ARGS --help EXIT 0
-  OUTPUT "usage: ompl_infeas prove.*ompl_infeas certify SCENE PROOF OUT.*ompl_infeas COMMAND --help")
+  OUTPUT "usage: ompl_infeas prove.*ompl_infeas certify SCENE PROOF OUT.*ompl_infeas repack PROOF OUT.*ompl_infeas COMMAND --help")
 # Each command's --help is its full usage on stdout, exit 0: every option the command parses.
 ompl_infeas_add_cli_test(prove-help ARGS "prove|--help" EXIT 0
   OUTPUT "usage: ompl_infeas prove SCENE.*--set PARAMETER=VALUE.*--refused FILE.*--keep-inert-joints.*exit: 0 path found, 10 proven infeasible")
@@ -59,9 +59,10 @@ set_tests_properties("cli: verify-certified" PROPERTIES DEPENDS "cli: prove-cert
 # certify-NAME certifies the room's saved chord proof with OPTIONS (a |-list), its output matching
 # OUTPUT; verify-NAME then checks the written proof at level certified, and
 # verify-NAME-open-twin rejects it on the open twin, whose room has a door. SCENE and TWIN name
-# other scene files for the same proof (default: the room and its open twin).
+# other scene files for the same proof (default: the room and its open twin); PROOF another
+# proof file to certify (default: the chord proof).
 function(ompl_infeas_add_certify_chain name)
-  cmake_parse_arguments(arg "" "OPTIONS;OUTPUT;SCENE;TWIN" "" ${ARGN})
+  cmake_parse_arguments(arg "" "OPTIONS;OUTPUT;SCENE;TWIN;PROOF" "" ${ARGN})
   if(arg_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "certify chain '${name}': unexpected arguments '${arg_UNPARSED_ARGUMENTS}' (a ';' in a regex? write '.')")
   endif()
@@ -69,8 +70,11 @@ function(ompl_infeas_add_certify_chain name)
     set(arg_SCENE "${scenes}/point2d_enclosed_goal.yaml")
     set(arg_TWIN "${scenes}/point2d_open_goal.yaml")
   endif()
+  if(NOT arg_PROOF)
+    set(arg_PROOF "${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof")
+  endif()
   set(written "${CMAKE_CURRENT_BINARY_DIR}/${name}.proof")
-  set(args "certify|${arg_SCENE}|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${written}")
+  set(args "certify|${arg_SCENE}|${arg_PROOF}|${written}")
   if(arg_OPTIONS)
     string(APPEND args "|${arg_OPTIONS}")
   endif()
@@ -190,6 +194,34 @@ ompl_infeas_add_cli_test(prove-bad-option ARGS "prove|${scenes}/point2d_open_goa
   OUTPUT "--time expects a positive number")
 ompl_infeas_add_cli_test(verify-bad-file ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${scenes}/point2d_open_goal.yaml"
   EXIT 2 OUTPUT "not an ompl_infeas proof file")
+
+# repack: the chord proof without its points (format version 5) is read with the same points,
+# certified along the same chain, and written back with them byte for byte; the old version 1
+# proof's points, from the crossing rule of its day, are within verify's tolerance.
+set(chord "${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof")
+ompl_infeas_add_cli_test(repack-help ARGS "repack|--help" EXIT 0
+  OUTPUT "usage: ompl_infeas repack PROOF OUT \\[--points computed\\|stored\\].*exit: 0 written, 1 points differ")
+ompl_infeas_add_cli_test(repack-computed ARGS "repack|${chord}|${CMAKE_CURRENT_BINARY_DIR}/chord_computed.proof" EXIT 0
+  OUTPUT "116 edges. 116 of their points computed again bit for bit, 0 more than 1e-09 off \\(at most 0\\)
+wrote .*chord_computed\\.proof \\(points computed, 13850 bytes\\)")
+ompl_infeas_add_certify_chain(repacked PROOF "${CMAKE_CURRENT_BINARY_DIR}/chord_computed.proof"
+  OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
+ompl_infeas_add_cli_test(repack-stored
+  ARGS "repack|${CMAKE_CURRENT_BINARY_DIR}/chord_computed.proof|${CMAKE_CURRENT_BINARY_DIR}/chord_stored.proof|--points|stored"
+  EXIT 0 OUTPUT "wrote .*chord_stored\\.proof \\(points stored, 15689 bytes\\)")
+add_test(NAME "cli: repack-round-trip"
+  COMMAND ${CMAKE_COMMAND} -E compare_files "${chord}" "${CMAKE_CURRENT_BINARY_DIR}/chord_stored.proof")
+set_tests_properties("cli: repack-round-trip" PROPERTIES LABELS cli DEPENDS "cli: repack-stored")
+set_tests_properties("cli: certify-repacked" "cli: repack-stored" PROPERTIES DEPENDS "cli: repack-computed")
+ompl_infeas_add_cli_test(repack-old-proof
+  ARGS "repack|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|${CMAKE_CURRENT_BINARY_DIR}/old_computed.proof"
+  EXIT 0 OUTPUT "118 edges. 12 of their points computed again bit for bit, 0 more than 1e-09 off \\(at most 5\\.[0-9]+e-12\\)")
+ompl_infeas_add_cli_test(repack-same-file ARGS "repack|${chord}|${chord}" EXIT 2 OUTPUT "OUT is PROOF")
+ompl_infeas_add_cli_test(repack-bad-points ARGS "repack|${chord}|x.proof|--points|both" EXIT 2
+  OUTPUT "--points must be computed or stored, got 'both'")
+ompl_infeas_add_cli_test(repack-bad-file ARGS "repack|${scenes}/point2d_open_goal.yaml|x.proof" EXIT 2
+  OUTPUT "point2d_open_goal\\.yaml: not an ompl_infeas proof file")
+ompl_infeas_add_cli_test(repack-one-file ARGS "repack|${chord}" EXIT 2 OUTPUT "expected PROOF and OUT")
 
 # render: pictures and the viewer, and its errors.
 ompl_infeas_add_cli_test(render-svg ARGS "render|${scenes}/planar3_post.yaml|--out|${CMAKE_CURRENT_BINARY_DIR}/planar3.svg"
