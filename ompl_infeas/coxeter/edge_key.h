@@ -66,6 +66,18 @@ namespace ompl_infeas::coxeter
         return -(std::int64_t{1} << (edgeKeyCoordinateBits<N>() - 1));
     }
 
+    /// \brief Whether every base coordinate of \e e lies strictly inside what a key holds: then
+    /// the vertices of its cofaces, within one step of the base in every coordinate, pack too.
+    /// A traced surface never gets near the limits; an edge read from a file may.
+    template <int N>
+    OMPL_INFEAS_HD bool edgeClearOfKeyLimits(const Edge<N> &e)
+    {
+        for (int i = 0; i < N; ++i)
+            if (!(e.base.c[i] > edgeKeyMinCoordinate<N>() && e.base.c[i] < edgeKeyMaxCoordinate<N>()))
+                return false;
+        return true;
+    }
+
     namespace detail
     {
         OMPL_INFEAS_HD inline void putBits(EdgeKey &k, int at, std::uint64_t value, int bits)

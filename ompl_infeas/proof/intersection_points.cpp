@@ -31,11 +31,7 @@ namespace ompl_infeas::proof
                     {
                         double *point = points.data() + e * N;
                         const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(p.edges[e]);
-                        bool inRange = true;
-                        for (int i = 0; i < N; ++i)
-                            inRange = inRange && edge.base.c[i] > coxeter::edgeKeyMinCoordinate<N>() &&
-                                      edge.base.c[i] < coxeter::edgeKeyMaxCoordinate<N>();
-                        if (!inRange)
+                        if (!coxeter::edgeClearOfKeyLimits<N>(edge))
                         {
                             for (int i = 0; i < N; ++i)
                                 point[i] = std::numeric_limits<double>::quiet_NaN();

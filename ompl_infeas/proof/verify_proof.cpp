@@ -141,14 +141,7 @@ namespace ompl_infeas::proof
             for (std::size_t e = 0; e < p.edges.size(); ++e)
             {
                 const coxeter::Edge<N> edge = coxeter::unpackEdgeKey<N>(p.edges[e]);
-                // The vertices of the edge's cofaces are within one step of its base in every
-                // coordinate; a base at the key's limits (no traced surface gets there) would
-                // take them past what a key, or an int, holds.
-                bool inRange = true;
-                for (int i = 0; i < N; ++i)
-                    inRange = inRange && edge.base.c[i] > coxeter::edgeKeyMinCoordinate<N>() &&
-                              edge.base.c[i] < coxeter::edgeKeyMaxCoordinate<N>();
-                if (!inRange)
+                if (!coxeter::edgeClearOfKeyLimits<N>(edge))
                 {
                     r.add("a traced edge's lattice coordinates are at the edge key's limits",
                           where(N, p.points.data() + e * N));

@@ -12,6 +12,7 @@
 #include <catch2/generators/catch_generators.hpp>
 #include <catch2/matchers/catch_matchers_string.hpp>
 
+#include "ompl_infeas/coxeter/edge_key.h"
 #include "ompl_infeas/proof/facet_certification.h"
 #include "ompl_infeas/proof/intersection_points.h"
 #include "ompl_infeas/proof/proof_file.h"
@@ -155,6 +156,16 @@ TEST_CASE("a point that is not where its edge and the function put it is counted
     CHECK(agreement.beyondTolerance == 2);
     CHECK(std::isinf(agreement.largest));
     CHECK_THROWS(proof::comparePoints(p, std::vector<double>(3)));
+
+    // An edge at the key's limits (the largest key, so the edges stay sorted) gets no point:
+    // verify refuses it by name before it looks at one.
+    proof::InfeasibilityProof far = proof::loadProof(OMPL_INFEAS_CHORD_PROOF);
+    const auto most = static_cast<std::int32_t>(coxeter::edgeKeyMaxCoordinate<2>());
+    REQUIRE(coxeter::packEdgeKey<2>(coxeter::Edge<2>{coxeter::Vertex<2>{{most, most}}, 1}, far.edges.back()));
+    const std::vector<double> farPoints = proof::intersectionPoints(far);
+    CHECK(std::isnan(farPoints[farPoints.size() - 1]));
+    CHECK(std::isnan(farPoints[farPoints.size() - 2]));
+    CHECK_FALSE(std::isnan(farPoints[farPoints.size() - 3]));
 
     const std::string file = test_support::temporaryFile("points_damaged.proof");
     proof::saveProof(proof::loadProof(OMPL_INFEAS_CHORD_PROOF), file, proof::ProofPoints::Computed);

@@ -55,6 +55,28 @@ TEMPLATE_TEST_CASE("edge keys round-trip up to the documented coordinate bound",
     }
 }
 
+TEMPLATE_TEST_CASE("an edge is clear of the key's limits only with every base coordinate strictly inside them",
+                   "[coxeter][key]", (std::integral_constant<int, 2>), (std::integral_constant<int, 6>),
+                   (std::integral_constant<int, 8>))
+{
+    constexpr int N = TestType::value;
+    Edge<N> e{};
+    e.mask = 1;
+    CHECK(edgeClearOfKeyLimits<N>(e));
+    for (int i = 0; i < N; ++i)
+    {
+        Edge<N> at = e;
+        at.base.c[i] = static_cast<std::int32_t>(edgeKeyMaxCoordinate<N>());
+        CHECK_FALSE(edgeClearOfKeyLimits<N>(at));
+        at.base.c[i] = static_cast<std::int32_t>(edgeKeyMaxCoordinate<N>() - 1);
+        CHECK(edgeClearOfKeyLimits<N>(at));
+        at.base.c[i] = static_cast<std::int32_t>(edgeKeyMinCoordinate<N>());
+        CHECK_FALSE(edgeClearOfKeyLimits<N>(at));
+        at.base.c[i] = static_cast<std::int32_t>(edgeKeyMinCoordinate<N>() + 1);
+        CHECK(edgeClearOfKeyLimits<N>(at));
+    }
+}
+
 TEST_CASE("edge keys of neighbouring edges differ and hash apart", "[coxeter][key]")
 {
     std::mt19937 rng(77);
