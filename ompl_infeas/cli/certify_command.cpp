@@ -45,6 +45,7 @@ namespace ompl_infeas::cli
     {
         std::vector<std::string> files;
         int levels = 3, patchRounds = 0;
+        int retryFacets = static_cast<int>(proof::CertificationOptions{}.retryFacets);
         double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
         std::string patchTarget = "value", backend = "auto";
         manifold::PatchShape patchShape = manifold::PatchShape::Gaussian;
@@ -52,7 +53,7 @@ namespace ompl_infeas::cli
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
                 args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--patch-shape" ||
-                args[a] == "--finer" || args[a] == "--backend")
+                args[a] == "--finer" || args[a] == "--backend" || args[a] == "--retry-facets")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -93,6 +94,9 @@ namespace ompl_infeas::cli
                                         kCertifyUsage);
                     backend = value;
                 }
+                if (option == "--retry-facets" && !countOption(value, 100000, retryFacets))
+                    return badInput("certify", "--retry-facets must be an integer 0-100000, got '" + value + "'",
+                                    kCertifyUsage);
                 if (option == "--finer" && (!parseWhole(value, finer) || !(finer >= 1.0) || !(finer <= 4.0)))
                     return badInput("certify", "--finer must be a number 1-4, got '" + value + "'", kCertifyUsage);
             }
@@ -145,6 +149,7 @@ namespace ompl_infeas::cli
             // Enough failures to say which side they are on; more only cost time.
             options.maxFailures = 256;
             options.examples = options.maxFailures;
+            options.retryFacets = static_cast<std::size_t>(retryFacets);
             // A refused surface: its function, certification's failures (the function's value at
             // each) and the certification. Patches start from these.
             struct Refusal

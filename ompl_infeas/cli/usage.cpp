@@ -24,7 +24,7 @@ namespace ompl_infeas::cli
     const char *const kCertifyUsage =
         "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
         "                              [--patch-target value|probe] [--patch-shape gaussian|wendland] [--finer F]\n"
-        "                              [--backend auto|cpu|cuda]\n"
+        "                              [--backend auto|cpu|cuda] [--retry-facets T]\n"
         "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
         "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
         "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
@@ -37,7 +37,8 @@ namespace ompl_infeas::cli
         "back toward M = 0 there; --patch-shape wendland makes each patch a bump that is zero beyond about four\n"
         "and a half widths (default gaussian), so that it leaves the rest of the surface where it was;\n"
         "writes the first proof certified to OUT; --backend cuda (auto: where a device is usable) examines the\n"
-        "facets on the GPU first, with the same verdicts\n"
+        "facets on the GPU first, with the same verdicts; where a surface's only failures are at most T facets\n"
+        "without a witness (default 64), each is examined again in up to 65536 pieces\n"
         "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
     const char *const kInfoUsage =

@@ -25,7 +25,7 @@ ompl_infeas_add_cli_test(help ARGS --help EXIT 0
 ompl_infeas_add_cli_test(prove-help ARGS "prove|--help" EXIT 0
   OUTPUT "usage: ompl_infeas prove SCENE.*--set PARAMETER=VALUE.*--refused FILE.*--keep-inert-joints.*exit: 0 path found, 10 proven infeasible")
 ompl_infeas_add_cli_test(certify-help ARGS "certify|-h" EXIT 0
-  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--patch-shape gaussian\\|wendland.*--finer F.*--backend auto\\|cpu\\|cuda.*exit: 0 certified")
+  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--patch-shape gaussian\\|wendland.*--finer F.*--backend auto\\|cpu\\|cuda.*--retry-facets T.*exit: 0 certified")
 ompl_infeas_add_cli_test(verify-help ARGS "verify|--help" EXIT 0 OUTPUT "usage: ompl_infeas verify SCENE PROOF.*exit: 0 valid, 1 invalid")
 ompl_infeas_add_cli_test(info-help ARGS "info|--help" EXIT 0 OUTPUT "usage: ompl_infeas info SCENE")
 ompl_infeas_add_cli_test(render-help ARGS "render|--help" EXIT 0 OUTPUT "usage: ompl_infeas render SCENE.*--view auto")
@@ -152,6 +152,9 @@ ompl_infeas_add_certify_chain(shifted-cpu OPTIONS "--backend|cpu"
 ompl_infeas_add_cli_test(certify-bad-backend
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--backend|gpu"
   EXIT 2 OUTPUT "--backend must be auto, cpu or cuda, got 'gpu'")
+ompl_infeas_add_cli_test(certify-bad-retry-facets
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--retry-facets|-1"
+  EXIT 2 OUTPUT "--retry-facets must be an integer 0-100000, got '-1'")
 ompl_infeas_add_cli_test(certify-bad-levels
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
   EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")
