@@ -49,9 +49,10 @@ namespace ompl_infeas::cli
     const char *const kRepackUsage =
         "usage: ompl_infeas repack PROOF OUT [--points computed|stored]\n"
         "writes PROOF again as OUT: --points computed (default) leaves its intersection points out, which\n"
-        "every command computes again on reading from its edges and function (a tenth of the size for a\n"
-        "6-DoF proof); --points stored writes them in. The proof is unchanged: a point computed again that\n"
-        "differs from the stored one by more than verify allows (1e-9) is an error, and OUT is not written\n"
+        "every command computes again on reading from its edges and function (a quarter of the size for a\n"
+        "6-DoF proof); --points stored writes them in. Its edges and function are unchanged: a point computed\n"
+        "again that differs from the stored one by more than verify allows (1e-9) is an error, and OUT is not\n"
+        "written\n"
         "exit: 0 written, 1 points differ (OUT not written), 2 bad input\n";
 
     const char *const kRenderUsage =

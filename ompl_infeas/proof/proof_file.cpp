@@ -23,8 +23,8 @@ namespace ompl_infeas::proof
         // Version 4 adds the patches' shape (patch_shape; version 3's are Gaussian). A proof with
         // Gaussian patches is still written as version 3, and one without patches as version 2.
         // Version 5 adds the points line: "points computed" leaves the intersection points out
-        // of the payload (proof/intersection_points.h computes them on reading), a tenth of the
-        // size for a 6-DoF proof; it always names patch_shape when there are patches. Proofs
+        // of the payload (proof/intersection_points.h computes them on reading), a quarter of
+        // the size for a 6-DoF proof; it always names patch_shape when there are patches. Proofs
         // with their points stored are written as before.
         constexpr int kVersion = 5;
         constexpr int kVersionShapedPatches = 4;

@@ -27,7 +27,7 @@ namespace ompl_infeas::proof
     /// \brief Writes a proof (docs/proof-format.md): a text header of "key value" lines ending
     /// with "end_header", then raw little-endian arrays, with the payload's length and FNV-1a
     /// checksum in the header; the oldest version that holds the proof. With ProofPoints::Computed
-    /// the points are left out (version 5), which makes a 6-DoF proof about a tenth of the size.
+    /// the points are left out (version 5), which makes a 6-DoF proof about a quarter of the size.
     /// Throws ProofFileError on I/O failure.
     void saveProof(const InfeasibilityProof &proof, const std::string &path, ProofPoints points = ProofPoints::Stored);
 
