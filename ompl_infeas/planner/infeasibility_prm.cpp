@@ -179,6 +179,8 @@ namespace ompl_infeas
                           &InfeasibilityPRM::getLevelRetraces, "0:1:16");
         declareParam<int>("patch_rounds", this, &InfeasibilityPRM::setPatchRounds, &InfeasibilityPRM::getPatchRounds,
                           "0:1:64");
+        declareParam<int>("retry_facets", this, &InfeasibilityPRM::setRetryFacets,
+                          &InfeasibilityPRM::getRetryFacets, "0:64:100000");
         declareParam<double>("patch_width", this, &InfeasibilityPRM::setPatchWidth, &InfeasibilityPRM::getPatchWidth,
                              "0.5:0.5:100.");
         declareParam<std::string>("patch_target", this, &InfeasibilityPRM::setPatchTarget,
@@ -1032,6 +1034,7 @@ namespace ompl_infeas
         // failures is enough to say which way the level should move.
         options.maxFailures = level.retracesLeft ? levelProbeFailures : maxFreeMilestones;
         options.examples = options.maxFailures;
+        options.retryFacets = static_cast<std::size_t>(retryFacets_);
         options.shouldStop = [&ptc] { return ptc(); };
         // With the CUDA backend the traced edges and their facets are examined on the first device
         // first; the verdicts are the CPU's (proof/piece_certifier.h, edge_precheck.h), and where
@@ -1258,6 +1261,16 @@ namespace ompl_infeas
     int InfeasibilityPRM::getPatchRounds() const
     {
         return patchRounds_;
+    }
+
+    void InfeasibilityPRM::setRetryFacets(int facets)
+    {
+        retryFacets_ = detail::checkedAtLeast(getName(), "retry_facets", facets, 0);
+    }
+
+    int InfeasibilityPRM::getRetryFacets() const
+    {
+        return retryFacets_;
     }
 
     void InfeasibilityPRM::setPatchWidth(double width)

@@ -202,6 +202,12 @@ namespace ompl_infeas
         /// See docs/planner.md, "Local patches", "Step backs" and "Pull-back rounds".
         void setPatchRounds(int rounds);
         int getPatchRounds() const;
+        /// \brief proof_level certified: a certification whose only failures are at most this many
+        /// facets without a witness examines them again in up to 65,536 pieces each, not 4,096
+        /// (default 64, as certify's --retry-facets; 0: never). The verdicts are as sound either way; more
+        /// retries cost time only where that few are left.
+        void setRetryFacets(int facets);
+        int getRetryFacets() const;
         /// \brief The half-value width of a patch, in fine simplices (lambda): > 0.
         void setPatchWidth(double width);
         double getPatchWidth() const;
@@ -319,6 +325,7 @@ namespace ompl_infeas
         int freePointSamples_{0};
         int levelRetraces_{3};
         int patchRounds_{0};
+        int retryFacets_{static_cast<int>(proof::CertificationOptions{}.retryFacets)};
         double patchWidth_{3.0};
         std::string patchTarget_{"value"};
         std::string patchShape_{"gaussian"};

@@ -780,12 +780,17 @@ TEST_CASE("the planner patches a refused proof of the enclosed room instead of s
     CHECK(patchedProofs == 1);
 }
 
-TEST_CASE("patch_rounds, patch_width, patch_target and patch_shape are settable by name and refuse bad values", "[planner][patches]")
+TEST_CASE("patch_rounds, retry_facets, patch_width, patch_target and patch_shape are settable by name and refuse bad values", "[planner][patches]")
 {
     auto setup = scene::makeSimpleSetup(kScenes + "/point2d_enclosed_goal.yaml");
     auto planner = std::make_shared<InfeasibilityPRM>(setup->getSpaceInformation());
     CHECK(planner->params().setParam("patch_rounds", "5"));
     CHECK(planner->getPatchRounds() == 5);
+    CHECK(planner->getRetryFacets() == 64);
+    CHECK(planner->params().setParam("retry_facets", "1024"));
+    CHECK(planner->getRetryFacets() == 1024);
+    CHECK_THROWS_AS(planner->setRetryFacets(-1), ompl::Exception);
+    CHECK(planner->getRetryFacets() == 1024);
     CHECK(planner->params().setParam("patch_width", "2.5"));
     CHECK(planner->getPatchWidth() == 2.5);
     CHECK_THROWS_AS(planner->setPatchRounds(-1), ompl::Exception);
