@@ -35,19 +35,27 @@ namespace ompl_infeas::cli
         {
             if (std::filesystem::exists(files[1]) && std::filesystem::equivalent(files[0], files[1]))
                 return badInput("repack", "OUT is PROOF: write the repacked proof to another file", kRepackUsage);
-            const proof::InfeasibilityProof p = proof::loadProof(files[0]);
-            // A file that leaves its points out is read with the points computed again; one that
-            // stores them must agree with that computation, or the repacked proof would be another.
-            const proof::PointsAgreement agreement = proof::comparePoints(p, proof::intersectionPoints(p));
-            std::printf("%s: %zu edges; %zu of their points computed again bit for bit, %zu more than %.0e off "
-                        "(at most %.3g)\n",
-                        files[0].c_str(), p.edges.size(), agreement.identical, agreement.beyondTolerance,
-                        proof::kPointTolerance, agreement.largest);
-            if (agreement.beyondTolerance > 0)
+            proof::ProofPoints held = proof::ProofPoints::Stored;
+            const proof::InfeasibilityProof p = proof::loadProof(files[0], &held);
+            if (held == proof::ProofPoints::Computed)
+                std::printf("%s: %zu edges; their points computed as it was read (it stores none)\n", files[0].c_str(),
+                            p.edges.size());
+            else
             {
-                std::printf("not written: %zu stored points are not where the proof's edges and function put them\n",
-                            agreement.beyondTolerance);
-                return 1;
+                // Stored points must agree with those the edges and function give, or the
+                // repacked proof would be another.
+                const proof::PointsAgreement agreement = proof::comparePoints(p, proof::intersectionPoints(p));
+                std::printf("%s: %zu edges; %zu of their points computed again bit for bit, %zu more than %.0e off "
+                            "(at most %.3g)\n",
+                            files[0].c_str(), p.edges.size(), agreement.identical, agreement.beyondTolerance,
+                            proof::kPointTolerance, agreement.largest);
+                if (agreement.beyondTolerance > 0)
+                {
+                    std::printf("not written: %zu stored points are not where the proof's edges and function put "
+                                "them\n",
+                                agreement.beyondTolerance);
+                    return 1;
+                }
             }
             proof::saveProof(p, files[1], points);
             std::printf("wrote %s (points %s, %ju bytes)\n", files[1].c_str(),

@@ -164,7 +164,7 @@ namespace ompl_infeas::proof
             throw ProofFileError(path + ": could not write the proof file");
     }
 
-    InfeasibilityProof loadProof(const std::string &path)
+    InfeasibilityProof loadProof(const std::string &path, ProofPoints *held)
     {
         std::ifstream in(path, std::ios::binary);
         if (!in)
@@ -311,6 +311,8 @@ namespace ompl_infeas::proof
             e.hi = get<std::uint64_t>(payload, at);
             e.lo = get<std::uint64_t>(payload, at);
         }
+        if (held != nullptr)
+            *held = computed ? ProofPoints::Computed : ProofPoints::Stored;
         if (!computed)
         {
             p.points.resize(static_cast<std::size_t>(edges * n));

@@ -33,8 +33,9 @@ namespace ompl_infeas::proof
 
     /// \brief Reads a proof written by saveProof, computing its points where the file left them
     /// out (proof/intersection_points.h); a truncated, corrupted or foreign file is a
-    /// ProofFileError naming the file and the field.
-    InfeasibilityProof loadProof(const std::string &path);
+    /// ProofFileError naming the file and the field. Where \e held is given, it says whether the
+    /// file stored the points or they were computed.
+    InfeasibilityProof loadProof(const std::string &path, ProofPoints *held = nullptr);
 }  // namespace ompl_infeas::proof
 
 #endif

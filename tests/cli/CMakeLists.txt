@@ -211,7 +211,8 @@ ompl_infeas_add_certify_chain(repacked PROOF "${CMAKE_CURRENT_BINARY_DIR}/chord_
   OUTPUT "level M = 0: 116 edges.*1 with a collision-free point.*level M = -0\\.0[0-9]+: .*120 of 120 facets certified.*certified: written to")
 ompl_infeas_add_cli_test(repack-stored
   ARGS "repack|${CMAKE_CURRENT_BINARY_DIR}/chord_computed.proof|${CMAKE_CURRENT_BINARY_DIR}/chord_stored.proof|--points|stored"
-  EXIT 0 OUTPUT "wrote .*chord_stored\\.proof \\(points stored, 15689 bytes\\)")
+  EXIT 0 OUTPUT "chord_computed\\.proof: 116 edges. their points computed as it was read \\(it stores none\\)
+wrote .*chord_stored\\.proof \\(points stored, 15689 bytes\\)")
 add_test(NAME "cli: repack-round-trip"
   COMMAND ${CMAKE_COMMAND} -E compare_files "${chord}" "${CMAKE_CURRENT_BINARY_DIR}/chord_stored.proof")
 set_tests_properties("cli: repack-round-trip" PROPERTIES LABELS cli DEPENDS "cli: repack-stored")

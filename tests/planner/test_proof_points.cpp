@@ -103,7 +103,11 @@ TEST_CASE("the chord proof's points are computed again bit for bit, and a file w
     CHECK_THAT(headerOf(stored), Catch::Matchers::ContainsSubstring("version 2\n"));
     CHECK_THAT(headerOf(stored), !Catch::Matchers::ContainsSubstring("points"));
 
-    const proof::InfeasibilityProof loaded = proof::loadProof(compact);
+    proof::ProofPoints held = proof::ProofPoints::Stored;
+    const proof::InfeasibilityProof loaded = proof::loadProof(compact, &held);
+    CHECK(held == proof::ProofPoints::Computed);
+    proof::loadProof(stored, &held);
+    CHECK(held == proof::ProofPoints::Stored);
     checkSameButPoints(loaded, saved);
     CHECK(loaded.points == saved.points);
     // Written again with its points, it is the stored file byte for byte.
