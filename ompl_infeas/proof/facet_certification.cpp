@@ -12,6 +12,7 @@
 #include "ompl_infeas/core/parallel_for.h"
 #include "ompl_infeas/coxeter/dimension_dispatch.h"
 #include "ompl_infeas/proof/edge_runs.h"
+#include "ompl_infeas/proof/failure_bound.h"
 #include "ompl_infeas/proof/surface_facets.h"
 #include "ompl_infeas/scene/sphere_speed.h"
 
@@ -27,15 +28,60 @@ namespace ompl_infeas::proof
             std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
         };
 
+        /// A run's counts as they stood after one of its edges: where the run is cut back to when
+        /// that edge is the last one certification needed (detail::FailureBound).
+        struct RunMark
+        {
+            std::size_t edge{0}, facets{0}, onDevice{0}, certified{0}, freeFacets{0}, uncertified{0}, pieces{0},
+                outside{0};
+            int deepest{0};
+            std::size_t freeExamples{0}, uncertifiedExamples{0}, kept{0};
+        };
+
         /// What one run of consecutive edges (detail::EdgeRuns) gave, whichever worker took it.
         template <int N>
         struct RunTally
         {
-            std::size_t begin{0}, end{0};  // the edges [begin, end), end set once all were examined
+            std::size_t begin{0}, end{0};  // the edges [begin, end) examined
             std::size_t facets{0};
             std::size_t onDevice{0};  // facets certified by the device's examination
             Tally tally;
             std::vector<SimplexValues<N>> uncertified;  // kept for the retry
+            std::size_t edgeFailures{0};  // failed facets of the edge being examined
+            std::vector<RunMark> marks;   // after each edge with failures, in edge order
+
+            RunMark markAfter(std::size_t edge) const
+            {
+                return RunMark{edge,
+                               facets,
+                               onDevice,
+                               tally.certified,
+                               tally.freeFacets,
+                               tally.uncertified,
+                               tally.pieces,
+                               tally.outside,
+                               tally.deepest,
+                               tally.freeExamples.size(),
+                               tally.uncertifiedExamples.size(),
+                               uncertified.size()};
+            }
+
+            /// Back to how the run stood after the marked edge, as if it had stopped there.
+            void cutBackTo(const RunMark &m)
+            {
+                end = m.edge + 1;
+                facets = m.facets;
+                onDevice = m.onDevice;
+                tally.certified = m.certified;
+                tally.freeFacets = m.freeFacets;
+                tally.uncertified = m.uncertified;
+                tally.pieces = m.pieces;
+                tally.outside = m.outside;
+                tally.deepest = m.deepest;
+                tally.freeExamples.resize(m.freeExamples);
+                tally.uncertifiedExamples.resize(m.uncertifiedExamples);
+                uncertified.resize(m.kept);
+            }
 
             /// Facets the device certified, with its walks' counts (a facet's or an edge's).
             void creditDevice(std::size_t count, std::size_t pieces, std::size_t outside, int deepest)
@@ -175,8 +221,9 @@ namespace ompl_infeas::proof
             const std::size_t cpuRun = std::clamp<std::size_t>(edgeCount / (workers * 8), 1, std::size_t{1} << 16);
             detail::EdgeRuns schedule(edgeCount, workers, cpuRun, std::max<std::size_t>(1, options.batchEdges));
             std::vector<std::vector<RunTally<N>>> runs(workers);
-            std::atomic<bool> stopped{false};
-            std::atomic<std::size_t> failures{0};
+            std::atomic<bool> stopped{false};  // by shouldStop: the rest unexamined
+            // After maxFailures failed facets, the first that many in edge order (failure_bound.h).
+            detail::FailureBound bound(options.maxFailures);
             const std::size_t stride = std::max<std::size_t>(1, options.edgeStride);
             const std::size_t batchFacets = std::max<std::size_t>(1, options.batchFacets);
             using Clock = std::chrono::steady_clock;
@@ -188,12 +235,22 @@ namespace ompl_infeas::proof
                 [&](std::size_t, std::size_t, std::size_t worker) {
                     SurfaceFacets<N> facetsOf(proof, f, map);
                     std::size_t polled = 0;  // edges since worker 0 last polled shouldStop
-                    // Whether to go on to the next edge: the termination condition is polled by
-                    // one worker only, every 256 of its edges.
-                    auto goOn = [&]() {
+                    // Whether to go on to edge e: not beyond the failures' bound, and the
+                    // termination condition, polled by one worker only, every 256 of its edges.
+                    auto goOn = [&](std::size_t e) {
+                        if (e > bound.edge())
+                            return false;
                         if (worker == 0 && options.shouldStop && polled++ % 256 == 0 && options.shouldStop())
                             stopped = true;
                         return !stopped;
+                    };
+                    // Edge e's facets are all settled: its failures count toward the bound.
+                    auto endEdge = [&](RunTally<N> &run, std::size_t e) {
+                        if (run.edgeFailures == 0)
+                            return;
+                        run.marks.push_back(run.markAfter(e));
+                        bound.add(e, run.edgeFailures);
+                        run.edgeFailures = 0;
                     };
                     // One facet's verdict; precheck: the device's, if it certified the facet.
                     auto settle = [&](RunTally<N> &run, const SimplexValues<N> &simplex, const FacetPrecheck *precheck) {
@@ -214,14 +271,20 @@ namespace ompl_infeas::proof
                         }
                         if (options.onFacet)
                             options.onFacet(&simplex.x[0][0], simplex.f, N, certified);
-                        if (!certified && options.maxFailures > 0 && ++failures >= options.maxFailures)
-                            stopped = true;  // the proof cannot reach certified: enough said
+                        if (!certified)
+                            ++run.edgeFailures;
                     };
-                    // A run walked here, edge by edge, without the device.
+                    // A run walked here, edge by edge, without the device; returns the first edge
+                    // it did not examine.
                     auto walk = [&](RunTally<N> &run, std::size_t begin, std::size_t end) {
-                        for (std::size_t e = begin; e < end && goOn(); ++e)
+                        std::size_t e = begin;
+                        for (; e < end && goOn(e); ++e)
                             if (e % stride == 0)
+                            {
                                 facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) { settle(run, s, nullptr); });
+                                endEdge(run, e);
+                            }
+                        return e;
                     };
                     // A run's whole edges examined there (the device's turn held), then the facets
                     // of those it did not certify walked here, edge by edge in order.
@@ -242,7 +305,8 @@ namespace ompl_infeas::proof
                         schedule.releaseDevice();
                         if (examined)
                             schedule.recordDevice(end - begin, secondsSince(t));
-                        for (std::size_t e = begin; e < end && goOn(); ++e)
+                        std::size_t e = begin;
+                        for (; e < end && goOn(e); ++e)
                         {
                             if (e % stride != 0)
                                 continue;
@@ -253,7 +317,9 @@ namespace ompl_infeas::proof
                                 continue;
                             }
                             facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) { settle(run, s, nullptr); });
+                            endEdge(run, e);
                         }
+                        return e;
                     };
                     // A run's facets gathered in batches, examined there (the device's turn held
                     // until the last), and settled in the same order, edge by edge.
@@ -263,6 +329,9 @@ namespace ompl_infeas::proof
                     auto byFacets = [&](RunTally<N> &run, std::size_t begin, std::size_t end) {
                         const Clock::time_point t = Clock::now();
                         double examining = 0.0;
+                        std::size_t gathered = begin;  // edges [begin, gathered) are in batches
+                        std::size_t examinedTo = begin;
+                        bool halted = false;
                         auto settleBatch = [&]() {
                             bool examined = !examinerFailed;
                             if (examined)
@@ -282,15 +351,31 @@ namespace ompl_infeas::proof
                             }
                             for (std::size_t i = 0; i < batch.size(); ++i)
                             {
-                                if ((i == 0 || edgeOf[i] != edgeOf[i - 1]) && !goOn())
-                                    break;
+                                if (i == 0 || edgeOf[i] != edgeOf[i - 1])
+                                {
+                                    if (i > 0)
+                                        endEdge(run, edgeOf[i - 1]);
+                                    if (!goOn(edgeOf[i]))
+                                    {
+                                        examinedTo = edgeOf[i];
+                                        halted = true;
+                                        break;
+                                    }
+                                }
                                 settle(run, batch[i], examined ? &prechecks[i] : nullptr);
+                            }
+                            if (!halted)
+                            {
+                                if (!batch.empty())
+                                    endEdge(run, edgeOf.back());
+                                examinedTo = gathered;
                             }
                             batch.clear();
                             edgeOf.clear();
                         };
-                        for (std::size_t e = begin; e < end && !stopped; ++e)
+                        for (std::size_t e = begin; e < end && !halted && !stopped && e <= bound.edge(); ++e)
                         {
+                            gathered = e + 1;
                             if (e % stride != 0)
                                 continue;
                             facetsOf.forEachOwned(e, [&](const SimplexValues<N> &s) {
@@ -300,19 +385,24 @@ namespace ompl_infeas::proof
                             if (batch.size() >= batchFacets)
                                 settleBatch();
                         }
-                        if (!batch.empty())
+                        if (!halted && !batch.empty())
                             settleBatch();
+                        else if (!halted)
+                            examinedTo = gathered;
                         schedule.releaseDevice();
                         // The gathering is the device's cost too: the CPU walks those edges anyway.
                         if (!examinerFailed && examining > 0.0)
                             schedule.recordDevice(end - begin, secondsSince(t));
+                        return examinedTo;
                     };
                     while (!stopped)
                     {
                         const bool usable = edgeExaminer ? !edgeExaminerFailed : examiner && !examinerFailed;
                         const bool device = usable && schedule.takeDevice();
                         std::size_t begin = 0, end = 0;
-                        if (!schedule.claim(device ? schedule.deviceRun() : schedule.cpuRun(), begin, end))
+                        // Runs are claimed in edge order: once one begins beyond the bound, all do.
+                        if (!schedule.claim(device ? schedule.deviceRun() : schedule.cpuRun(), begin, end) ||
+                            begin > bound.edge())
                         {
                             if (device)
                                 schedule.releaseDevice();
@@ -322,30 +412,31 @@ namespace ompl_infeas::proof
                         RunTally<N> &run = runs[worker].back();
                         run.begin = begin;
                         if (device && edgeExaminer)
-                            byEdges(run, begin, end);
+                            run.end = byEdges(run, begin, end);
                         else if (device)
-                            byFacets(run, begin, end);
+                            run.end = byFacets(run, begin, end);
                         else
                         {
                             const Clock::time_point t = Clock::now();
-                            walk(run, begin, end);
-                            schedule.recordCpu(end - begin, secondsSince(t));
+                            run.end = walk(run, begin, end);
+                            schedule.recordCpu(run.end - begin, secondsSince(t));
                         }
-                        if (!stopped)
-                            run.end = end;
                     }
                 },
                 1);
             // The runs in edge order: the counts, the first examples and the facets kept for
-            // the retry are those of one worker walking every edge in order.
+            // the retry are those of one worker walking every edge in order, up to the failures'
+            // bound where there is one.
             std::vector<RunTally<N>> ordered;
             for (std::vector<RunTally<N>> &mine : runs)
                 for (RunTally<N> &run : mine)
                     ordered.push_back(std::move(run));
             std::sort(ordered.begin(), ordered.end(),
                       [](const RunTally<N> &a, const RunTally<N> &b) { return a.begin < b.begin; });
-            // Every edge examined, or the certification says it stopped: a facet never examined
-            // must never count toward "certified" (complete() compares certified with facets).
+            const std::size_t last = bound.edge();  // the last edge needed
+            const bool bounded = last != detail::FailureBound::none();
+            // Every edge needed examined, or the certification says it stopped: a facet never
+            // examined must never count toward "certified" (complete() compares certified with facets).
             if (!stopped)
             {
                 std::size_t covered = 0;  // edges [0, covered) examined
@@ -355,16 +446,29 @@ namespace ompl_infeas::proof
                         break;
                     covered = run.end;
                 }
-                if (covered != edgeCount)
+                if (covered < (bounded ? last + 1 : edgeCount))
                     throw std::logic_error("certifyFacets: edge " + std::to_string(covered) + " of " +
                                            std::to_string(edgeCount) + " was not examined");
             }
             FacetCertification out;
-            out.stopped = stopped;
+            out.stopped = stopped || (bounded && last + 1 < edgeCount);
             out.sampled = stride > 1;
             std::vector<std::vector<SimplexValues<N>>> uncertified;  // kept for the retry
             for (RunTally<N> &run : ordered)
             {
+                if (bounded && run.begin > last)
+                    break;
+                if (bounded && run.end > last + 1)
+                {
+                    // The run that holds the last edge needed went on past it before the bound
+                    // came down there: back to where it stood after that edge.
+                    const auto mark = std::find_if(run.marks.begin(), run.marks.end(),
+                                                   [last](const RunMark &m) { return m.edge == last; });
+                    if (mark == run.marks.end())
+                        throw std::logic_error("certifyFacets: the failures' last edge " + std::to_string(last) +
+                                               " has no mark in its run");
+                    run.cutBackTo(*mark);
+                }
                 Tally &t = run.tally;
                 out.facets += run.facets;
                 out.facetsOnDevice += run.onDevice;

@@ -56,7 +56,11 @@ namespace ompl_infeas::proof
         /// by its smallest traced crossing edge): a sample of the surface, for benchmarks. A
         /// sampled certification is never complete().
         std::size_t edgeStride{1};
-        /// Failed facets (free or uncertified) after which certification stops (0: examine all).
+        /// Failed facets (free or uncertified) after which certification stops (0: examine all):
+        /// it examines every edge up to the one that owns the maxFailures-th failure in edge
+        /// order and none beyond, so the counts and examples are those of one worker walking
+        /// the edges in order and stopping there, whatever the threads and the device
+        /// (proof/failure_bound.h). onFacet may also hear of facets beyond that edge.
         std::size_t maxFailures{0};
         /// Also bound the spheres' motion from each witness by their speeds there
         /// (scene/sphere_local_speed.h), taking the smaller of that and the

@@ -606,9 +606,8 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                     };
                     const proof::FacetCertification c = proof::certifyFacets(saved, model, examined);
                     CHECK(calls > 0);
-                    // A stopped certification's count depends on the threads' race, not on batches.
-                    if (threads == 1 || !alone.stopped)
-                        requireSameCertification(c, alone, true);
+                    // A stopped one too: it stops at the first maxFailures failures in edge order.
+                    requireSameCertification(c, alone, true);
                     // Whole edges examined there (enumeration included), the facets of the rest walked here.
                     proof::CertificationOptions edges = examined;
                     edges.batchEdges = batch;
@@ -626,8 +625,7 @@ TEST_CASE("examined in batches first, the facets are certified exactly as by the
                     const proof::FacetCertification byEdges = proof::certifyFacets(saved, model, edges);
                     CHECK(edgeCalls > 0);
                     CHECK(calls == facetCallsBefore);  // the facet examiner is not made beside it
-                    if (threads == 1 || !alone.stopped)
-                        requireSameCertification(byEdges, alone, true);
+                    requireSameCertification(byEdges, alone, true);
                     ++batched;
                 }
             }
@@ -654,50 +652,70 @@ TEST_CASE("a device busy with one run of edges leaves the next to the CPU's work
     REQUIRE(alone.facetsOnDevice == 0);
     REQUIRE(alone.certified > 0);
     REQUIRE(alone.certified < alone.facets);
+    // Stopped after half of the failures: the first half in edge order, however the edges were
+    // shared (before 2026-12-24 the threads' race chose which).
+    const std::size_t failures = alone.freeFacets + alone.uncertified;
+    INFO(failures << " failures of " << alone.facets << " facets");
+    REQUIRE(failures >= 3);
+    proof::CertificationOptions oneStopping = one;
+    oneStopping.maxFailures = failures / 2;
+    const proof::FacetCertification aloneStopped = proof::certifyFacets(finer, model, oneStopping);
+    REQUIRE(aloneStopped.stopped);
+    REQUIRE(aloneStopped.facets < alone.facets);
+    CHECK(aloneStopped.freeFacets + aloneStopped.uncertified >= oneStopping.maxFailures);
+    for (const unsigned threads : {2u, 4u})
+    {
+        INFO(threads << " threads on the CPU alone, stopped");
+        proof::CertificationOptions cpu = oneStopping;
+        cpu.threads = threads;
+        requireSameCertification(proof::certifyFacets(finer, model, cpu), aloneStopped, true);
+    }
     for (const unsigned threads : {2u, 4u})
         for (const bool byEdges : {true, false})
-        {
-            INFO(threads << " threads, " << (byEdges ? "edges" : "facets") << " examined on the slow device");
-            proof::CertificationOptions shared = one;
-            shared.threads = threads;
-            shared.batchEdges = 16;
-            shared.batchFacets = 8;
-            std::atomic<int> busy{0}, overlapping{0};
-            std::atomic<std::size_t> given{0};  // edges or facets handed to the device
-            // A device slower than the CPU: each call sleeps, and two never overlap.
-            const auto slowly = [&busy, &overlapping, &given](std::size_t count, auto &&examine) {
-                if (++busy > 1)
-                    ++overlapping;
-                given += count;
-                std::this_thread::sleep_for(std::chrono::milliseconds(5));
-                examine();
-                --busy;
-            };
-            if (byEdges)
-                shared.edgeExaminer = [&slowly](const proof::CertificationTables &tables,
-                                                const proof::SurfaceTables &surface) {
-                    const proof::EdgeBatchExaminer host = proof::hostEdgeExaminer(tables, surface, 1);
-                    return [host, &slowly](std::size_t first, std::size_t count, std::size_t stride,
-                                           proof::EdgePrecheck *out) {
-                        slowly(count, [&] { host(first, count, stride, out); });
-                    };
+            for (const bool stopping : {false, true})
+            {
+                INFO(threads << " threads, " << (byEdges ? "edges" : "facets") << " examined on the slow device"
+                             << (stopping ? ", stopped" : ""));
+                proof::CertificationOptions shared = stopping ? oneStopping : one;
+                shared.threads = threads;
+                shared.batchEdges = 16;
+                shared.batchFacets = 8;
+                std::atomic<int> busy{0}, overlapping{0};
+                std::atomic<std::size_t> given{0};  // edges or facets handed to the device
+                // A device slower than the CPU: each call sleeps, and two never overlap.
+                const auto slowly = [&busy, &overlapping, &given](std::size_t count, auto &&examine) {
+                    if (++busy > 1)
+                        ++overlapping;
+                    given += count;
+                    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+                    examine();
+                    --busy;
                 };
-            else
-                shared.batchExaminer = [&slowly](const proof::CertificationTables &tables) {
-                    const proof::FacetBatchExaminer host = proof::hostFacetExaminer(tables, 1);
-                    return [host, &slowly](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
-                        slowly(count, [&] { host(simplices, count, out); });
+                if (byEdges)
+                    shared.edgeExaminer = [&slowly](const proof::CertificationTables &tables,
+                                                    const proof::SurfaceTables &surface) {
+                        const proof::EdgeBatchExaminer host = proof::hostEdgeExaminer(tables, surface, 1);
+                        return [host, &slowly](std::size_t first, std::size_t count, std::size_t stride,
+                                               proof::EdgePrecheck *out) {
+                            slowly(count, [&] { host(first, count, stride, out); });
+                        };
                     };
-                };
-            const proof::FacetCertification c = proof::certifyFacets(finer, model, shared);
-            requireSameCertification(c, alone, true);
-            CHECK(overlapping == 0);
-            // Both did some: the device certified facets, and while it slept the CPU's workers
-            // took runs of their own, never handed to it.
-            CHECK(c.facetsOnDevice > 0);
-            CHECK(given > 0);
-            CHECK(given < (byEdges ? finer.edges.size() : alone.facets));
-        }
+                else
+                    shared.batchExaminer = [&slowly](const proof::CertificationTables &tables) {
+                        const proof::FacetBatchExaminer host = proof::hostFacetExaminer(tables, 1);
+                        return [host, &slowly](const double *simplices, std::size_t count, proof::FacetPrecheck *out) {
+                            slowly(count, [&] { host(simplices, count, out); });
+                        };
+                    };
+                const proof::FacetCertification c = proof::certifyFacets(finer, model, shared);
+                requireSameCertification(c, stopping ? aloneStopped : alone, true);
+                CHECK(overlapping == 0);
+                // Both did some: the device certified facets, and while it slept the CPU's workers
+                // took runs of their own, never handed to it.
+                CHECK(c.facetsOnDevice > 0);
+                CHECK(given > 0);
+                CHECK(given < (byEdges ? finer.edges.size() : alone.facets));
+            }
 }
 
 TEST_CASE("a fixed stack too shallow hands a facet back: never a verdict or count unlike the CPU's",
