@@ -6,7 +6,7 @@
 /// `ompl_infeas certify`: each round patches the refused surface that left the least to mend so
 /// far, and the rounds end at the first one that is certified, that is not refused (the caller
 /// stopped, or its vertices met free space at too many), or that leaves no fewer failures than
-/// the best before. A round whose vertices met free space at a few steps back there, halfway
+/// the best before, tried once more with half of its change. A round whose vertices met free space at a few steps back there, halfway
 /// toward the surface it patched, and all the way once a half meets no fewer (stepBackSites). Pull-back rounds do the same from a shifted
 /// level that met free space at a few vertices.
 ///
@@ -122,9 +122,23 @@ namespace ompl_infeas::proof
         }
     }  // namespace detail
 
+    /// \brief \e sites asking for half the change each asked for (step times its value, or its
+    /// change): the same centres, since the deepest stay the deepest.
+    inline PatchSites halvedSites(PatchSites sites)
+    {
+        for (double &v : sites.values)
+            v *= 0.5;
+        for (double &c : sites.changes)
+            c *= 0.5;
+        return sites;
+    }
+
     /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
     /// best surface's failures (addPatches with \e options) and calls
     /// traceRound(const manifold::RbfFunction &patched, int round) -> PatchRoundResult.
+    /// A round refused with no fewer failures than the best surface (without step backs) is
+    /// tried once more from that surface with half of its change (halvedSites); if that leaves
+    /// no fewer either, the rounds end.
     /// A round whose vertices met free space at a few steps back there (stepBackSites, from the
     /// best surface, stepBackShare), again while each step back meets fewer; one that meets no
     /// fewer is followed by one step back that undoes all of the change at its free vertices, and
@@ -134,6 +148,7 @@ namespace ompl_infeas::proof
     template <class TraceRound>
     bool runPatchRounds(PatchStart from, int rounds, const PatchOptions &options, TraceRound &&traceRound)
     {
+        bool halved = false;  // from.sites already ask for half of their change
         for (int round = 1; round <= rounds; ++round)
         {
             std::optional<detail::TracedRound> traced =
@@ -142,8 +157,10 @@ namespace ompl_infeas::proof
                 return traced.has_value();
             std::size_t leastFree = static_cast<std::size_t>(-1);
             double share = stepBackShare;
+            bool steppedBack = false;
             while (!traced->result.refused && traced->result.freeVertices && round < rounds)
             {
+                steppedBack = true;
                 const std::size_t count = traced->result.freeVertices->points.size();
                 if (count >= leastFree)
                 {
@@ -163,9 +180,21 @@ namespace ompl_infeas::proof
                 traced = std::move(stepped);
             }
             std::optional<PatchStart> &refused = traced->result.refused;
-            if (!refused || !fewerFailures(refused->certification, from.certification))
+            if (!refused)
                 return false;
-            from = std::move(*refused);
+            if (fewerFailures(refused->certification, from.certification))
+            {
+                from = std::move(*refused);
+                halved = false;
+                continue;
+            }
+            // Why half: on the Schunk key (2026-12-24) round 2 left 6 facets without a witness
+            // of 101 million, and round 3's one patch there made 790 failures, most of them
+            // free on the other side: the band of collision was thinner than the change.
+            if (steppedBack || halved)
+                return false;
+            from.sites = halvedSites(std::move(from.sites));
+            halved = true;
         }
         return false;
     }

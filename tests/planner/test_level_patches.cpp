@@ -169,10 +169,23 @@ TEST_CASE("patch rounds go on from the best refusal while each leaves fewer fail
         CHECK(proof::runPatchRounds(from, 8, options, falling({20, 5}, true)));
         CHECK(patchCounts == std::vector<int>{1, 2, 3});
     }
-    SECTION("a round that leaves no fewer ends the rounds")
+    SECTION("a round that leaves no fewer is tried again from the same surface, once")
     {
-        CHECK_FALSE(proof::runPatchRounds(from, 8, options, falling({20, 20, 1}, true)));
-        CHECK(patchCounts == std::vector<int>{1, 2});
+        // Round 3 patches round 1's surface again (2 patches), at half the change; it leaves
+        // fewer, so round 4 goes on from it.
+        CHECK(proof::runPatchRounds(from, 8, options, falling({20, 20, 1}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2, 2, 3});
+    }
+    SECTION("a halved round that leaves no fewer either ends the rounds")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, falling({20, 20, 20, 1}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2, 2});
+    }
+    SECTION("a round that improves after a halved one may be halved again")
+    {
+        // 50 -> 20, then 20 (halved: 10), then 10 (halved: 5), then certified.
+        CHECK(proof::runPatchRounds(from, 8, options, falling({20, 20, 10, 10, 5}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2, 2, 3, 3, 4});
     }
     SECTION("a round that is not refused (free vertices, or stopped) ends the rounds")
     {
@@ -183,6 +196,22 @@ TEST_CASE("patch rounds go on from the best refusal while each leaves fewer fail
     {
         CHECK_FALSE(proof::runPatchRounds(from, 2, options, falling({40, 30, 20}, true)));
         CHECK(patchCounts == std::vector<int>{1, 2});
+    }
+    SECTION("the halved round asks for half of the change at the same site")
+    {
+        const Eigen::Vector2d site(0.3, 0.5);  // round 1's failure, patched by rounds 2 and 3
+        std::vector<manifold::RbfFunction> patched;
+        const std::vector<std::size_t> failures{20, 20, 20};
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options,
+                                          [&](const manifold::RbfFunction &f, int round) -> proof::PatchRoundResult {
+                                              patched.push_back(f);
+                                              return {false, refusalWith(f, failures[round - 1], 0.3)};
+                                          }));
+        REQUIRE(patched.size() == 3);
+        const double before = patched[0].value(site);
+        CHECK(std::abs(patched[1].value(site) - (before + 1.5 * 0.01)) < 1e-12);
+        CHECK(std::abs(patched[2].value(site) - (before + 0.75 * 0.01)) < 1e-12);
+        CHECK(proof::halvedSites(from.sites).values == std::vector<double>{0.005});
     }
     SECTION("failures that give no direction add no patch, and no round is traced")
     {
