@@ -47,13 +47,14 @@ namespace ompl_infeas::cli
         int levels = 3, patchRounds = 0;
         int retryFacets = static_cast<int>(proof::CertificationOptions{}.retryFacets);
         double patchWidth = 3.0, patchStep = 1.5, finer = 1.0;
-        std::string patchTarget = "value", backend = "auto";
+        std::string patchTarget = "value", backend = "auto", refusedFile;
         manifold::PatchShape patchShape = manifold::PatchShape::Gaussian;
         for (std::size_t a = 0; a < args.size(); ++a)
         {
             if (args[a] == "--levels" || args[a] == "--patches" || args[a] == "--patch-width" ||
                 args[a] == "--patch-step" || args[a] == "--patch-target" || args[a] == "--patch-shape" ||
-                args[a] == "--finer" || args[a] == "--backend" || args[a] == "--retry-facets")
+                args[a] == "--finer" || args[a] == "--backend" || args[a] == "--retry-facets" ||
+                args[a] == "--refused")
             {
                 const std::string option = args[a];
                 if (a + 1 >= args.size())
@@ -93,6 +94,12 @@ namespace ompl_infeas::cli
                         return badInput("certify", "--backend must be auto, cpu or cuda, got '" + value + "'",
                                         kCertifyUsage);
                     backend = value;
+                }
+                if (option == "--refused")
+                {
+                    if (value.empty())
+                        return badInput("certify", "--refused needs a file name", kCertifyUsage);
+                    refusedFile = value;
                 }
                 if (option == "--retry-facets" && !countOption(value, 100000, retryFacets))
                     return badInput("certify", "--retry-facets must be an integer 0-100000, got '" + value + "'",
@@ -166,6 +173,26 @@ namespace ompl_infeas::cli
                 stepStart = now;
                 return seconds;
             };
+            // With --refused, the refused surface that left the least to mend (proof::fewerFailures),
+            // written where nothing is certified: a later run starts from it instead of tracing
+            // and certifying its way there again (on the Schunk key, most of an hour of the CPU).
+            struct BestRefusal
+            {
+                std::string what;
+                proof::InfeasibilityProof proof;
+                proof::FacetCertification certification;
+            };
+            std::optional<BestRefusal> best;
+            const auto notCertified = [&]() {
+                std::printf("not certified\n");
+                if (!refusedFile.empty() && best)
+                {
+                    proof::saveProof(best->proof, refusedFile);
+                    std::printf("refused surface (%s: %s) written to %s\n", best->what.c_str(),
+                                proof::describe(best->certification).c_str(), refusedFile.c_str());
+                }
+                return 1;
+            };
             // The vertices first (and closure, parity, the start and goal): a level that meets
             // free space went too far, and an invalid proof is not certified at any level.
             // Returns the certification when the vertices hold.
@@ -183,6 +210,8 @@ namespace ompl_infeas::cli
                 proof::FacetCertification c = proof::certifyFacets(p, model, options);
                 std::printf("; %s [%.1f s]\n", proof::describe(c).c_str(), stepSeconds());
                 std::fflush(stdout);
+                if (!refusedFile.empty() && !c.complete() && (!best || proof::fewerFailures(c, best->certification)))
+                    best = BestRefusal{what, p, c};
                 return c;
             };
             auto save = [&](proof::InfeasibilityProof p) {
@@ -226,7 +255,7 @@ namespace ompl_infeas::cli
                 if (c && c->complete())
                     return save(p);
                 if (!c && level == 0)
-                    return 1;
+                    return notCertified();
                 if (c)
                     refused.push_back(Refusal{what, {p.function(), sitesOf(p, *c), *c}});
                 else if (patchRounds > 0 && search.shift() != 0.0)
@@ -283,8 +312,7 @@ namespace ompl_infeas::cli
             };
             if (proof::pullBackEach(overshot, patchRounds, patching, beginPullBack, traceRound) >= 0)
                 return save(p);
-            std::printf("not certified\n");
-            return 1;
+            return notCertified();
         }
         catch (const std::exception &e)
         {

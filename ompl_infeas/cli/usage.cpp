@@ -24,7 +24,7 @@ namespace ompl_infeas::cli
     const char *const kCertifyUsage =
         "usage: ompl_infeas certify SCENE PROOF OUT [--levels N] [--patches R] [--patch-width W] [--patch-step S]\n"
         "                              [--patch-target value|probe] [--patch-shape gaussian|wendland] [--finer F]\n"
-        "                              [--backend auto|cpu|cuda] [--retry-facets T]\n"
+        "                              [--backend auto|cpu|cuda] [--retry-facets T] [--refused FILE]\n"
         "certifies PROOF's facets (with --finer, of its function traced again on a lattice F times finer,\n"
         "1-4, default 1: as the proof's own); where certification fails on one side of its surface only, traces its\n"
         "function again at up to N shifted levels (default 3); then, from each refused level in turn (the\n"
@@ -39,7 +39,9 @@ namespace ompl_infeas::cli
         "and a half widths (default gaussian), so that it leaves the rest of the surface where it was;\n"
         "writes the first proof certified to OUT; --backend cuda (auto: where a device is usable) examines the\n"
         "facets on the GPU first, with the same verdicts; where a surface's only failures are at most T facets\n"
-        "without a witness (default 64), each is examined again in up to 65536 pieces\n"
+        "without a witness (default 64), each is examined again in up to 65536 pieces; --refused FILE: where\n"
+        "nothing is certified, writes the refused surface that left the fewest failures to FILE (a proof at\n"
+        "level vertices, its patches included), for a later certify to start from\n"
         "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
     const char *const kInfoUsage =

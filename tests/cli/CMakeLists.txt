@@ -25,7 +25,7 @@ ompl_infeas_add_cli_test(help ARGS --help EXIT 0
 ompl_infeas_add_cli_test(prove-help ARGS "prove|--help" EXIT 0
   OUTPUT "usage: ompl_infeas prove SCENE.*--set PARAMETER=VALUE.*--refused FILE.*--keep-inert-joints.*exit: 0 path found, 10 proven infeasible")
 ompl_infeas_add_cli_test(certify-help ARGS "certify|-h" EXIT 0
-  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--patch-shape gaussian\\|wendland.*--finer F.*--backend auto\\|cpu\\|cuda.*--retry-facets T.*exit: 0 certified")
+  OUTPUT "usage: ompl_infeas certify SCENE PROOF OUT.*--patch-step S.*--patch-target value\\|probe.*--patch-shape gaussian\\|wendland.*--finer F.*--backend auto\\|cpu\\|cuda.*--retry-facets T.*--refused FILE.*exit: 0 certified")
 ompl_infeas_add_cli_test(verify-help ARGS "verify|--help" EXIT 0 OUTPUT "usage: ompl_infeas verify SCENE PROOF.*exit: 0 valid, 1 invalid")
 ompl_infeas_add_cli_test(info-help ARGS "info|--help" EXIT 0 OUTPUT "usage: ompl_infeas info SCENE")
 ompl_infeas_add_cli_test(render-help ARGS "render|--help" EXIT 0 OUTPUT "usage: ompl_infeas render SCENE.*--view auto")
@@ -93,6 +93,19 @@ ompl_infeas_add_certify_chain(shifted
 ompl_infeas_add_cli_test(certify-not
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
   EXIT 1 OUTPUT "2 with a collision-free point.*free vertices. not valid at level vertices.*not certified")
+# With --refused, the best refused surface of that run (M = 0: the proof's own) is written, and
+# verify takes it at level vertices; without a file name the option is refused.
+ompl_infeas_add_cli_test(certify-refused
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof|--refused|${CMAKE_CURRENT_BINARY_DIR}/refused_surface.proof"
+  EXIT 1 OUTPUT "not certified
+refused surface \\(level M = 0: 116 of 118 facets certified, 2 with a collision-free point.*\\) written to .*refused_surface\\.proof")
+ompl_infeas_add_cli_test(verify-refused-surface
+  ARGS "verify|${scenes}/point2d_enclosed_goal.yaml|${CMAKE_CURRENT_BINARY_DIR}/refused_surface.proof"
+  EXIT 0 OUTPUT "verdict: VALID \\(level vertices\\)")
+set_tests_properties("cli: verify-refused-surface" PROPERTIES DEPENDS "cli: certify-refused")
+ompl_infeas_add_cli_test(certify-refused-no-file
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x.proof|--refused"
+  EXIT 2 OUTPUT "--refused needs a value")
 ompl_infeas_add_cli_test(certify-open-twin
   ARGS "certify|${scenes}/point2d_open_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof"
   EXIT 1 OUTPUT "not valid at level vertices")
