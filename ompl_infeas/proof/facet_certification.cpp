@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 #include <string>
@@ -20,11 +21,16 @@ namespace ompl_infeas::proof
 {
     namespace
     {
-        /// What one worker found; merged in slice order.
-        struct Tally
+        /// A tally's counts, which a run's marks keep (RunMark).
+        struct TallyCounts
         {
             std::size_t certified{0}, freeFacets{0}, uncertified{0}, pieces{0}, outside{0};
             int deepest{0};
+        };
+
+        /// What one worker found; merged in slice order.
+        struct Tally : TallyCounts
+        {
             std::vector<Eigen::VectorXd> freeExamples, uncertifiedExamples;
         };
 
@@ -32,9 +38,8 @@ namespace ompl_infeas::proof
         /// that edge is the last one certification needed (detail::FailureBound).
         struct RunMark
         {
-            std::size_t edge{0}, facets{0}, onDevice{0}, certified{0}, freeFacets{0}, uncertified{0}, pieces{0},
-                outside{0};
-            int deepest{0};
+            std::size_t edge{0}, facets{0}, onDevice{0};
+            TallyCounts counts;
             std::size_t freeExamples{0}, uncertifiedExamples{0}, kept{0};
         };
 
@@ -55,12 +60,7 @@ namespace ompl_infeas::proof
                 return RunMark{edge,
                                facets,
                                onDevice,
-                               tally.certified,
-                               tally.freeFacets,
-                               tally.uncertified,
-                               tally.pieces,
-                               tally.outside,
-                               tally.deepest,
+                               tally,
                                tally.freeExamples.size(),
                                tally.uncertifiedExamples.size(),
                                uncertified.size()};
@@ -72,12 +72,7 @@ namespace ompl_infeas::proof
                 end = m.edge + 1;
                 facets = m.facets;
                 onDevice = m.onDevice;
-                tally.certified = m.certified;
-                tally.freeFacets = m.freeFacets;
-                tally.uncertified = m.uncertified;
-                tally.pieces = m.pieces;
-                tally.outside = m.outside;
-                tally.deepest = m.deepest;
+                static_cast<TallyCounts &>(tally) = m.counts;
                 tally.freeExamples.resize(m.freeExamples);
                 tally.uncertifiedExamples.resize(m.uncertifiedExamples);
                 uncertified.resize(m.kept);
@@ -329,9 +324,8 @@ namespace ompl_infeas::proof
                     auto byFacets = [&](RunTally<N> &run, std::size_t begin, std::size_t end) {
                         const Clock::time_point t = Clock::now();
                         double examining = 0.0;
-                        std::size_t gathered = begin;  // edges [begin, gathered) are in batches
-                        std::size_t examinedTo = begin;
-                        bool halted = false;
+                        std::size_t gathered = begin;        // edges [begin, gathered) are in batches
+                        std::optional<std::size_t> haltedAt;  // the first edge goOn turned down
                         auto settleBatch = [&]() {
                             bool examined = !examinerFailed;
                             if (examined)
@@ -357,23 +351,18 @@ namespace ompl_infeas::proof
                                         endEdge(run, edgeOf[i - 1]);
                                     if (!goOn(edgeOf[i]))
                                     {
-                                        examinedTo = edgeOf[i];
-                                        halted = true;
+                                        haltedAt = edgeOf[i];
                                         break;
                                     }
                                 }
                                 settle(run, batch[i], examined ? &prechecks[i] : nullptr);
                             }
-                            if (!halted)
-                            {
-                                if (!batch.empty())
-                                    endEdge(run, edgeOf.back());
-                                examinedTo = gathered;
-                            }
+                            if (!haltedAt && !batch.empty())
+                                endEdge(run, edgeOf.back());
                             batch.clear();
                             edgeOf.clear();
                         };
-                        for (std::size_t e = begin; e < end && !halted && !stopped && e <= bound.edge(); ++e)
+                        for (std::size_t e = begin; e < end && !haltedAt && !stopped && e <= bound.edge(); ++e)
                         {
                             gathered = e + 1;
                             if (e % stride != 0)
@@ -385,15 +374,13 @@ namespace ompl_infeas::proof
                             if (batch.size() >= batchFacets)
                                 settleBatch();
                         }
-                        if (!halted && !batch.empty())
+                        if (!haltedAt && !batch.empty())
                             settleBatch();
-                        else if (!halted)
-                            examinedTo = gathered;
                         schedule.releaseDevice();
                         // The gathering is the device's cost too: the CPU walks those edges anyway.
                         if (!examinerFailed && examining > 0.0)
                             schedule.recordDevice(end - begin, secondsSince(t));
-                        return examinedTo;
+                        return haltedAt ? *haltedAt : gathered;
                     };
                     while (!stopped)
                     {

@@ -6,9 +6,10 @@
 /// `ompl_infeas certify`: each round patches the refused surface that left the least to mend so
 /// far, and the rounds end at the first one that is certified, that is not refused (the caller
 /// stopped, or its vertices met free space at too many), or that leaves no fewer failures than
-/// the best before, tried once more with half of its change. A round whose vertices met free space at a few steps back there, halfway
-/// toward the surface it patched, and all the way once a half meets no fewer (stepBackSites). Pull-back rounds do the same from a shifted
-/// level that met free space at a few vertices.
+/// the best before, tried once more with half of its change. A round whose vertices met free
+/// space at a few steps back there, halfway toward the surface it patched, and all the way once a
+/// half meets no fewer (stepBackSites). Pull-back rounds do the same from a shifted level that
+/// met free space at a few vertices.
 ///
 /// Why one rule: the Schunk shelf's failures fell round after round from the best surface, and
 /// the ball's patches from its level with the fewest failures made things worse at once
