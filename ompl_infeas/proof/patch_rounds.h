@@ -6,7 +6,8 @@
 /// `ompl_infeas certify`: each round patches the refused surface that left the least to mend so
 /// far, and the rounds end at the first one that is certified, that is not refused (the caller
 /// stopped, or its vertices met free space at too many), or that leaves no fewer failures than
-/// the best before, tried once more with half of its change. A round whose vertices met free
+/// the best before, tried again with half of its change while each half leaves fewer than the
+/// try before it (up to mostHalvings times). A round whose vertices met free
 /// space at a few steps back there, halfway toward the surface it patched, and all the way once a
 /// half meets no fewer (stepBackSites). Pull-back rounds do the same from a shifted level that
 /// met free space at a few vertices.
@@ -68,6 +69,14 @@ namespace ompl_infeas::proof
     /// Wendland patches, zero beyond their support, the last vertex stays free too;
     /// benchmarks/RESULTS.md, "Wendland patches on the Schunk key".)
     constexpr double stepBackShare = 0.5;
+
+    /// \brief How many times a round that leaves no fewer failures is halved (runPatchRounds): the
+    /// last try asks for 1/8 of the first one's change.
+    ///
+    /// Why more than once: on the Schunk key (seed-1 CPU proof, 2026-12-24) round 2 left 6 facets
+    /// without a witness, round 3's patch there made 790 failures and its half 264: the failures
+    /// fell with the change, so the change that mends the six may be smaller still.
+    constexpr int mostHalvings = 3;
 
     /// \brief A shifted level that met free space at more vertices than this is not pulled back:
     /// it went too far in too many places for local patches.
@@ -138,8 +147,9 @@ namespace ompl_infeas::proof
     /// best surface's failures (addPatches with \e options) and calls
     /// traceRound(const manifold::RbfFunction &patched, int round) -> PatchRoundResult.
     /// A round refused with no fewer failures than the best surface (without step backs) is
-    /// tried once more from that surface with half of its change (halvedSites); if that leaves
-    /// no fewer either, the rounds end.
+    /// tried once more from that surface with half of its change (halvedSites); while each such
+    /// retry leaves fewer than the try before it, though no fewer than the best, it is halved
+    /// again, up to mostHalvings times; otherwise the rounds end.
     /// A round whose vertices met free space at a few steps back there (stepBackSites, from the
     /// best surface, stepBackShare), again while each step back meets fewer; one that meets no
     /// fewer is followed by one step back that undoes all of the change at its free vertices, and
@@ -149,7 +159,10 @@ namespace ompl_infeas::proof
     template <class TraceRound>
     bool runPatchRounds(PatchStart from, int rounds, const PatchOptions &options, TraceRound &&traceRound)
     {
-        bool halved = false;  // from.sites already ask for half of their change
+        int halvings = 0;  // how often from.sites have been halved since from became the best
+        // The certification of the last try from `from` that did not beat it: a halved try must
+        // beat this to be halved again.
+        std::optional<FacetCertification> lastTry;
         for (int round = 1; round <= rounds; ++round)
         {
             std::optional<detail::TracedRound> traced =
@@ -186,16 +199,19 @@ namespace ompl_infeas::proof
             if (fewerFailures(refused->certification, from.certification))
             {
                 from = std::move(*refused);
-                halved = false;
+                halvings = 0;
+                lastTry.reset();
                 continue;
             }
             // Why half: on the Schunk key (2026-12-24) round 2 left 6 facets without a witness
             // of 101 million, and round 3's one patch there made 790 failures, most of them
             // free on the other side: the band of collision was thinner than the change.
-            if (steppedBack || halved)
+            if (steppedBack || halvings >= mostHalvings ||
+                (lastTry && !fewerFailures(refused->certification, *lastTry)))
                 return false;
+            lastTry = refused->certification;
             from.sites = halvedSites(std::move(from.sites));
-            halved = true;
+            ++halvings;
         }
         return false;
     }

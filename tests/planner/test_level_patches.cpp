@@ -181,6 +181,39 @@ TEST_CASE("patch rounds go on from the best refusal while each leaves fewer fail
         CHECK_FALSE(proof::runPatchRounds(from, 8, options, falling({20, 20, 20, 1}, true)));
         CHECK(patchCounts == std::vector<int>{1, 2, 2});
     }
+    SECTION("halved tries go on halving while each leaves fewer than the try before, up to three")
+    {
+        // Round 1 leaves 20; rounds 2-5 patch its surface at 1, 1/2, 1/4 and 1/8 of the change,
+        // each closer than the last but none below 20; after the third halving the rounds end.
+        const Eigen::Vector2d site(0.3, 0.5);
+        std::vector<double> changes;
+        const std::vector<std::size_t> failures{20, 40, 30, 25, 22, 1};
+        double before = 0.0;
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options,
+                                          [&](const manifold::RbfFunction &f, int round) -> proof::PatchRoundResult {
+                                              if (round == 1)
+                                                  before = f.value(site);
+                                              else
+                                                  changes.push_back(f.value(site) - before);
+                                              return {false, refusalWith(f, failures[round - 1], 0.3)};
+                                          }));
+        REQUIRE(changes.size() == 4);
+        for (std::size_t k = 0; k < changes.size(); ++k)
+            CHECK(std::abs(changes[k] - 1.5 * 0.01 / static_cast<double>(1 << k)) < 1e-12);
+        CHECK(proof::mostHalvings == 3);
+    }
+    SECTION("a halved try no closer than the try before ends the rounds")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, falling({20, 40, 30, 30, 1}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2, 2, 2});
+    }
+    SECTION("a halved try that beats the best goes on from it, with a full change")
+    {
+        // 50 -> 20; 40, then its half 30, then its quarter 10 beats 20: round 5 patches that
+        // surface (3 patches), and leaves 10 again, so its half follows.
+        CHECK(proof::runPatchRounds(from, 8, options, falling({20, 40, 30, 10, 10, 5}, true)));
+        CHECK(patchCounts == std::vector<int>{1, 2, 2, 2, 3, 3, 4});
+    }
     SECTION("a round that improves after a halved one may be halved again")
     {
         // 50 -> 20, then 20 (halved: 10), then 10 (halved: 5), then certified.
