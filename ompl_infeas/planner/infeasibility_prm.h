@@ -195,8 +195,9 @@ namespace ompl_infeas
         /// \brief proof_level certified: after the shifted levels, how many rounds of local
         /// patches one training's surface may get (proof/level_patches.h): narrow bumps at the
         /// failures of a refused level, which move the surface there only, each round traced and
-        /// certified again while it leaves fewer failures (one that leaves no fewer is tried once
-        /// more with half its change), a round that met free space at a few
+        /// certified again while it leaves fewer failures (one that leaves no fewer is tried again
+        /// with half its change, up to three times while each half leaves fewer than the try
+        /// before), a round that met free space at a few
         /// vertices stepping back there by half its change; from each refused level in turn, the
         /// one that left the least to mend first (0: none); then as many pull-back rounds from
         /// each shifted level whose trace met free space at a few vertices (proof/patch_rounds.h).
