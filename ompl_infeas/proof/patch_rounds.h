@@ -146,8 +146,8 @@ namespace ompl_infeas::proof
     /// \brief Up to \e rounds rounds of patches from \e from. Each round adds patches at the
     /// best surface's failures (addPatches with \e options) and calls
     /// traceRound(const manifold::RbfFunction &patched, int round) -> PatchRoundResult.
-    /// A round refused with no fewer failures than the best surface (without step backs) is
-    /// tried once more from that surface with half of its change (halvedSites); while each such
+    /// A round refused with no fewer failures than the best surface (after its step backs, if any)
+    /// is tried once more from that surface with half of its change (halvedSites); while each such
     /// retry leaves fewer than the try before it, though no fewer than the best, it is halved
     /// again, up to mostHalvings times; otherwise the rounds end.
     /// A round whose vertices met free space at a few steps back there (stepBackSites, from the
@@ -171,10 +171,8 @@ namespace ompl_infeas::proof
                 return traced.has_value();
             std::size_t leastFree = static_cast<std::size_t>(-1);
             double share = stepBackShare;
-            bool steppedBack = false;
             while (!traced->result.refused && traced->result.freeVertices && round < rounds)
             {
-                steppedBack = true;
                 const std::size_t count = traced->result.freeVertices->points.size();
                 if (count >= leastFree)
                 {
@@ -206,7 +204,10 @@ namespace ompl_infeas::proof
             // Why half: on the Schunk key (2026-12-24) round 2 left 6 facets without a witness
             // of 101 million, and round 3's one patch there made 790 failures, most of them
             // free on the other side: the band of collision was thinner than the change.
-            if (steppedBack || halvings >= mostHalvings ||
+            // A round whose step backs ended no better is halved too: they undid its change at
+            // its free vertices only (the key's seed-1 GPU run, 2026-12-24: round 2 met free space
+            // at 7, and its step back left 1,416 failures where round 1 had left 729).
+            if (halvings >= mostHalvings ||
                 (lastTry && !fewerFailures(refused->certification, *lastTry)))
                 return false;
             lastTry = refused->certification;

@@ -480,10 +480,18 @@ TEST_CASE("a patch round that met free space at a few vertices steps back halfwa
         // Round 3 patches the stepped-back surface (2 patches) at its failure.
         CHECK(rounds == std::vector<std::string>{"1:1:free 2", "2:2:refused 10", "3:3:certified"});
     }
-    SECTION("a step back refused with no fewer failures than the surface patched ends them")
+    SECTION("a step back refused with no fewer failures than the surface patched is followed by the round halved")
     {
-        CHECK_FALSE(proof::runPatchRounds(from, 8, options, scripted({"free 2", "refused 50", "certified"})));
-        CHECK(rounds.size() == 2);
+        CHECK(proof::runPatchRounds(from, 8, options, scripted({"free 2", "refused 50", "certified"})));
+        // Round 3 patches the surface that round 1 patched (no patches) at half of round 1's change.
+        CHECK(rounds == std::vector<std::string>{"1:1:free 2", "2:2:refused 50", "3:1:certified"});
+        const double before = from.function.value(site);
+        CHECK(std::abs(traced[2].value(site) - (before + 0.0075)) < 1e-12);
+    }
+    SECTION("a halved round after a step back that leaves no fewer than the step back ends them")
+    {
+        CHECK_FALSE(proof::runPatchRounds(from, 8, options, scripted({"free 2", "refused 50", "refused 60", "certified"})));
+        CHECK(rounds.size() == 3);
     }
     SECTION("each step back is a round: the round limit ends them")
     {
