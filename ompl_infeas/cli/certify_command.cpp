@@ -7,6 +7,7 @@
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -173,24 +174,27 @@ namespace ompl_infeas::cli
                 stepStart = now;
                 return seconds;
             };
-            // With --refused, the refused surface that left the least to mend (proof::fewerFailures),
-            // written where nothing is certified: a later run starts from it instead of tracing
-            // and certifying its way there again (on the Schunk key, most of an hour of the CPU).
+            // With --refused, the refused surface that left the least to mend (proof::fewerFailures):
+            // a later run starts from it instead of tracing and certifying its way there again (on
+            // the Schunk key, hours of the CPU). Written each time a step does better, through a
+            // file beside it and a rename, so that a run cut short keeps its best so far whole.
             struct BestRefusal
             {
                 std::string what;
-                proof::InfeasibilityProof proof;
                 proof::FacetCertification certification;
             };
             std::optional<BestRefusal> best;
+            const auto keepRefused = [&](const proof::InfeasibilityProof &p) {
+                const std::string partial = refusedFile + ".partial";
+                proof::saveProof(p, partial);
+                if (std::rename(partial.c_str(), refusedFile.c_str()) != 0)
+                    throw std::runtime_error(refusedFile + ": cannot replace it with " + partial);
+            };
             const auto notCertified = [&]() {
                 std::printf("not certified\n");
                 if (!refusedFile.empty() && best)
-                {
-                    proof::saveProof(best->proof, refusedFile);
                     std::printf("refused surface (%s: %s) written to %s\n", best->what.c_str(),
                                 proof::describe(best->certification).c_str(), refusedFile.c_str());
-                }
                 return 1;
             };
             // The vertices first (and closure, parity, the start and goal): a level that meets
@@ -211,7 +215,10 @@ namespace ompl_infeas::cli
                 std::printf("; %s [%.1f s]\n", proof::describe(c).c_str(), stepSeconds());
                 std::fflush(stdout);
                 if (!refusedFile.empty() && !c.complete() && (!best || proof::fewerFailures(c, best->certification)))
-                    best = BestRefusal{what, p, c};
+                {
+                    keepRefused(p);
+                    best = BestRefusal{what, c};
+                }
                 return c;
             };
             auto save = [&](proof::InfeasibilityProof p) {

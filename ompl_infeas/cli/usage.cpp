@@ -40,8 +40,8 @@ namespace ompl_infeas::cli
         "and a half widths (default gaussian), so that it leaves the rest of the surface where it was;\n"
         "writes the first proof certified to OUT; --backend cuda (auto: where a device is usable) examines the\n"
         "facets on the GPU first, with the same verdicts; where a surface's only failures are at most T facets\n"
-        "without a witness (default 64), each is examined again in up to 65536 pieces; --refused FILE: where\n"
-        "nothing is certified, writes the refused surface that left the fewest failures to FILE (a proof at\n"
+        "without a witness (default 64), each is examined again in up to 65536 pieces; --refused FILE: writes the\n"
+        "refused surface that left the fewest failures so far to FILE each time a step leaves fewer (a proof at\n"
         "level vertices, its patches included), for a later certify to start from\n"
         "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
