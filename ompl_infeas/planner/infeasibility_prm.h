@@ -204,10 +204,10 @@ namespace ompl_infeas
         /// See docs/planner.md, "Local patches", "Step backs" and "Pull-back rounds".
         void setPatchRounds(int rounds);
         int getPatchRounds() const;
-        /// \brief proof_level certified: a certification whose only failures are at most this many
-        /// facets without a witness examines them again in up to 65,536 pieces each, not 4,096
-        /// (default 64, as certify's --retry-facets; 0: never). The verdicts are as sound either way; more
-        /// retries cost time only where that few are left.
+        /// \brief proof_level certified: a complete certification with at most this many facets
+        /// without a witness (free facets or not) examines them again in up to 65,536 pieces each,
+        /// not 4,096 (default 64, as certify's --retry-facets; 0: never). The verdicts are as sound
+        /// either way; more retries cost time only where that few are left.
         void setRetryFacets(int facets);
         int getRetryFacets() const;
         /// \brief The half-value width of a patch, in fine simplices (lambda): > 0.

@@ -136,7 +136,8 @@ namespace ompl_infeas::proof
         };
 
         // Every uncertified facet of a complete first pass (all of them are kept when there are
-        // at most retryFacets), examined again on the CPU with the larger budget, in order.
+        // at most retryFacets), examined again on the CPU with the larger budget, in order; the
+        // free facets are not (nothing can certify them).
         template <int N>
         void retryUncertified(const InfeasibilityProof &proof, const CertificationTables &tables,
                               const CertificationOptions &options,
@@ -166,7 +167,11 @@ namespace ompl_infeas::proof
             out.pieces += retry.pieces;
             out.piecesOutsideLimits += retry.outside;
             out.deepest = std::max(out.deepest, retry.deepest);
-            out.freeExamples = std::move(retry.freeExamples);
+            // The first pass's free points stay (they were not retried); every uncertified facet
+            // was, so its examples are the retry's.
+            for (Eigen::VectorXd &q : retry.freeExamples)
+                if (out.freeExamples.size() < options.examples)
+                    out.freeExamples.push_back(std::move(q));
             out.uncertifiedExamples = std::move(retry.uncertifiedExamples);
         }
 
@@ -473,7 +478,10 @@ namespace ompl_infeas::proof
                         out.uncertifiedExamples.push_back(std::move(q));
                 uncertified.push_back(std::move(run.uncertified));
             }
-            if (!out.stopped && out.freeFacets == 0 && out.uncertified > 0 && out.uncertified <= options.retryFacets)
+            // Free facets or not: the patch rounds place patches at the uncertified examples, and
+            // one at a facet a larger budget certifies moves the surface for nothing (the Schunk
+            // key's rounds left ~700 such facets round after round beside a few dozen free ones).
+            if (!out.stopped && out.uncertified > 0 && out.uncertified <= options.retryFacets)
                 retryUncertified(proof, tables, options, uncertified, out);
             return out;
         }

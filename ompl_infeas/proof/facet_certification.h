@@ -45,11 +45,12 @@ namespace ompl_infeas::proof
         /// With the first-order test almost every facet needs one piece; the few that need
         /// more get them (benchmarks/RESULTS.md, "Certification").
         std::size_t maxPiecesPerFacet{4096};
-        /// When a certification's only failures are at most this many facets without a witness
-        /// (none with a free point, none left unexamined), those facets are examined again with
-        /// retryPiecesPerFacet pieces each: a proof that close to certified is worth the time,
-        /// one with many such facets is not (0: never). The verdict does not depend on the thread
-        /// count: the facets retried are all the uncertified ones.
+        /// When a complete certification (none left unexamined) has at most this many facets
+        /// without a witness, those facets are examined again with retryPiecesPerFacet pieces
+        /// each, whether or not other facets have a free point: a surface that close to certified
+        /// is worth the time, and the patch rounds then place patches only at the facets that
+        /// still fail; one with many such facets is not worth it (0: never). The verdict does not
+        /// depend on the thread count: the facets retried are all the uncertified ones.
         std::size_t retryFacets{64};
         std::size_t retryPiecesPerFacet{65536};
         /// Examine only the facets owned by every edgeStride-th traced edge (each facet is owned

@@ -536,6 +536,43 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
             CHECK(third.certified == first.certified);
         }
     }
+    SECTION("facets with a free point do not keep the others from their retry, and stay free")
+    {
+        // Every fifth ball taken far away: where its neighbours do not reach, its point is free,
+        // and so are the facets that end there (found at once, whatever the budget).
+        auto moved = std::make_shared<scene::Scene>(*ballsAtPoints(saved, 1e-6, [&](std::size_t) { return 0.6 * longest; }));
+        for (std::size_t e = 0; e < moved->obstacles.size(); e += 5)
+            moved->obstacles[e].pose.t[0] += 100.0;
+        const std::shared_ptr<const scene::Scene> s = moved;
+        const scene::SceneChecker checker(s);
+        const proof::CertificationModel model = proof::certificationModel(*s);
+        proof::CertificationOptions tight;
+        tight.multiPair = false;
+        tight.maxPiecesPerFacet = 1;
+        tight.retryFacets = 0;
+        const proof::FacetCertification first = proof::certifyFacets(saved, model, tight);
+        REQUIRE(first.freeFacets > 0);
+        REQUIRE(first.uncertified > 1);
+        proof::CertificationOptions retried = tight;
+        retried.retryFacets = first.uncertified;
+        retried.retryPiecesPerFacet = 64;
+        const proof::FacetCertification second = proof::certifyFacets(saved, model, retried);
+        CHECK(second.facets == first.facets);
+        CHECK(second.uncertified < first.uncertified);
+        CHECK(second.certified > first.certified);
+        CHECK(second.freeFacets >= first.freeFacets);
+        CHECK(second.certified + second.freeFacets + second.uncertified == second.facets);
+        CHECK(second.uncertifiedExamples.size() == std::min(second.uncertified, retried.examples));
+        REQUIRE_FALSE(second.freeExamples.empty());
+        for (const Eigen::VectorXd &q : second.freeExamples)
+            CHECK_FALSE(checker.collides(q.data()));
+        // The retry's verdict is the thread count's no more than the first pass's.
+        retried.threads = 2;
+        const proof::FacetCertification twoThreads = proof::certifyFacets(saved, model, retried);
+        CHECK(twoThreads.certified == second.certified);
+        CHECK(twoThreads.freeFacets == second.freeFacets);
+        CHECK(twoThreads.uncertified == second.uncertified);
+    }
     SECTION("uneven balls, every size: certified only when no point of the surface is free")
     {
         int complete = 0, incomplete = 0;
