@@ -136,8 +136,10 @@ namespace ompl_infeas::proof
         };
 
         // Every uncertified facet of a complete first pass (all of them are kept when there are
-        // at most retryFacets), examined again on the CPU with the larger budget, in order; the
-        // free facets are not (nothing can certify them).
+        // at most retryFacets), examined again on the CPU with the larger budget; the free facets
+        // are not (nothing can certify them). The workers take the facets one at a time, since
+        // a few take the whole budget and most a few pieces, and each facet's tally is merged in
+        // the first pass's order, so the counts and examples are one worker's.
         template <int N>
         void retryUncertified(const InfeasibilityProof &proof, const CertificationTables &tables,
                               const CertificationOptions &options,
@@ -146,33 +148,53 @@ namespace ompl_infeas::proof
             CertificationTables patient = tables;
             patient.settings.maxPiecesPerFacet = std::max(options.retryPiecesPerFacet, options.maxPiecesPerFacet);
             const Certifier<N> certifier(patient, options, proof);
-            Tally retry;
+            std::vector<const SimplexValues<N> *> facets;
             for (const auto &slice : uncertified)
                 for (const SimplexValues<N> &simplex : slice)
+                    facets.push_back(&simplex);
+            std::vector<Tally> tallies(facets.size());
+            std::vector<char> certified(facets.size(), 0);
+            std::atomic<std::size_t> next{0};
+            const unsigned threads =
+                static_cast<unsigned>(std::min<std::size_t>(resolveThreadCount(options.threads), facets.size()));
+            parallelFor(
+                threads, threads,
+                [&](std::size_t, std::size_t, std::size_t) {
+                    for (std::size_t k = next++; k < facets.size(); k = next++)
+                    {
+                        certified[k] = certifier.facet(*facets[k], tallies[k]) ? 1 : 0;
+                        if (certified[k] != 0 && options.onFacet)
+                            options.onFacet(&facets[k]->x[0][0], facets[k]->f, N, true);
+                    }
+                },
+                1);
+            std::vector<Eigen::VectorXd> uncertifiedExamples;
+            for (std::size_t k = 0; k < facets.size(); ++k)
+            {
+                Tally &retry = tallies[k];
+                if (certified[k] != 0)
                 {
-                    const std::size_t freeBefore = retry.freeFacets;
-                    if (certifier.facet(simplex, retry))
-                    {
-                        --out.uncertified;
-                        ++out.certified;
-                        if (options.onFacet)
-                            options.onFacet(&simplex.x[0][0], simplex.f, N, true);
-                    }
-                    else if (retry.freeFacets > freeBefore)
-                    {
-                        --out.uncertified;
-                        ++out.freeFacets;
-                    }
+                    --out.uncertified;
+                    ++out.certified;
                 }
-            out.pieces += retry.pieces;
-            out.piecesOutsideLimits += retry.outside;
-            out.deepest = std::max(out.deepest, retry.deepest);
-            // The first pass's free points stay (they were not retried); every uncertified facet
-            // was, so its examples are the retry's.
-            for (Eigen::VectorXd &q : retry.freeExamples)
-                if (out.freeExamples.size() < options.examples)
-                    out.freeExamples.push_back(std::move(q));
-            out.uncertifiedExamples = std::move(retry.uncertifiedExamples);
+                else if (retry.freeFacets > 0)
+                {
+                    --out.uncertified;
+                    ++out.freeFacets;
+                }
+                out.pieces += retry.pieces;
+                out.piecesOutsideLimits += retry.outside;
+                out.deepest = std::max(out.deepest, retry.deepest);
+                // The first pass's free points stay (they were not retried); every uncertified
+                // facet was, so its examples are the retry's.
+                for (Eigen::VectorXd &q : retry.freeExamples)
+                    if (out.freeExamples.size() < options.examples)
+                        out.freeExamples.push_back(std::move(q));
+                for (Eigen::VectorXd &q : retry.uncertifiedExamples)
+                    if (uncertifiedExamples.size() < options.examples)
+                        uncertifiedExamples.push_back(std::move(q));
+            }
+            out.uncertifiedExamples = std::move(uncertifiedExamples);
         }
 
         /// An examiner from \e factory, or null where none is set or it cannot be made (the CPU

@@ -556,6 +556,7 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         proof::CertificationOptions retried = tight;
         retried.retryFacets = first.uncertified;
         retried.retryPiecesPerFacet = 64;
+        retried.threads = 1;
         const proof::FacetCertification second = proof::certifyFacets(saved, model, retried);
         CHECK(second.facets == first.facets);
         CHECK(second.uncertified < first.uncertified);
@@ -566,12 +567,23 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         REQUIRE_FALSE(second.freeExamples.empty());
         for (const Eigen::VectorXd &q : second.freeExamples)
             CHECK_FALSE(checker.collides(q.data()));
-        // The retry's verdict is the thread count's no more than the first pass's.
-        retried.threads = 2;
-        const proof::FacetCertification twoThreads = proof::certifyFacets(saved, model, retried);
-        CHECK(twoThreads.certified == second.certified);
-        CHECK(twoThreads.freeFacets == second.freeFacets);
-        CHECK(twoThreads.uncertified == second.uncertified);
+        // The retry's workers take facets as they come; its counts and examples are one
+        // worker's all the same.
+        for (unsigned threads : {2u, 3u})
+        {
+            retried.threads = threads;
+            const proof::FacetCertification shared = proof::certifyFacets(saved, model, retried);
+            CHECK(shared.certified == second.certified);
+            CHECK(shared.freeFacets == second.freeFacets);
+            CHECK(shared.uncertified == second.uncertified);
+            CHECK(shared.pieces == second.pieces);
+            REQUIRE(shared.freeExamples.size() == second.freeExamples.size());
+            for (std::size_t k = 0; k < shared.freeExamples.size(); ++k)
+                CHECK(shared.freeExamples[k] == second.freeExamples[k]);
+            REQUIRE(shared.uncertifiedExamples.size() == second.uncertifiedExamples.size());
+            for (std::size_t k = 0; k < shared.uncertifiedExamples.size(); ++k)
+                CHECK(shared.uncertifiedExamples[k] == second.uncertifiedExamples[k]);
+        }
     }
     SECTION("uneven balls, every size: certified only when no point of the surface is free")
     {
