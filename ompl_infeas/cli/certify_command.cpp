@@ -129,6 +129,16 @@ namespace ompl_infeas::cli
                 std::printf("%s: its start or goal is not the scene's\nnot certified\n", files[1].c_str());
                 return 1;
             }
+            // Patches of one function share a shape (manifold::RbfFunction::withPatches): say so
+            // now, not after the first certification (minutes on a 6-D proof).
+            if (patchRounds > 0 && in.proof.function().patchCount() > 0 &&
+                in.proof.function().patchShape() != patchShape)
+                return badInput("certify",
+                                files[1] + ": its function already has " +
+                                    std::to_string(in.proof.function().patchCount()) + " patches of shape " +
+                                    manifold::patchShapeName(in.proof.function().patchShape()) +
+                                    "; --patch-shape " + manifold::patchShapeName(patchShape) + " cannot add to them",
+                                kCertifyUsage);
             for (const std::string &reason : in.held.notInert)
                 std::printf("%s: %s\n", files[1].c_str(), reason.c_str());
             if (!in.held.notInert.empty())
@@ -154,8 +164,12 @@ namespace ompl_infeas::cli
                 std::printf("facets examined on CUDA device 0 first\n");
             }
             const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
-            // Enough failures to say which side they are on; more only cost time.
-            options.maxFailures = 256;
+            // Enough failures to say which side they are on; more only cost time. Without shifted
+            // levels to decide on, M = 0's failures are the first patch round's, all of which it
+            // wants, as each round does (below); and a complete examination gets the retry
+            // (retryFacets). So a surface kept by --refused goes on as it would have.
+            constexpr std::size_t sideFailures = 256, roundFailures = 2000;
+            options.maxFailures = levels == 0 && patchRounds > 0 ? roundFailures : sideFailures;
             options.examples = options.maxFailures;
             options.retryFacets = static_cast<std::size_t>(retryFacets);
             // A refused surface: its function, certification's failures (the function's value at
@@ -283,7 +297,7 @@ namespace ompl_infeas::cli
             patching.step = patchStep;
             patching.shape = patchShape;
             // A patch mends only the failures it is placed at: each round wants all of them.
-            options.maxFailures = 2000;
+            options.maxFailures = roundFailures;
             options.examples = options.maxFailures;
             // Patches that move the surface into free space at a few vertices went too far there:
             // the rounds step back halfway there (proof/patch_rounds.h); while a shifted level is

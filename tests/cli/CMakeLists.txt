@@ -148,6 +148,12 @@ ompl_infeas_add_certify_chain(stepped-back OPTIONS "--levels|1|--patches|3|--pat
   SCENE "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml"
   TWIN "${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room_open.yaml"
   OUTPUT "patching from level M = 0\npatch round 1 \\(1 patches\\): 116 edges, 1 free vertices. not valid at level vertices[^\n]*\npatch round 2 \\(2 patches\\): 116 edges, 0 free vertices. 116 of 116 facets certified.*certified: written to")
+# Patches of one function share a shape: the stepped-back proof's Gaussian patches take no
+# Wendland ones, said before any certification.
+ompl_infeas_add_cli_test(certify-patch-shape-mixed
+  ARGS "certify|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml|${CMAKE_CURRENT_BINARY_DIR}/stepped-back.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof|--levels|0|--patches|1|--patch-shape|wendland"
+  EXIT 2 OUTPUT "stepped-back\\.proof: its function already has 2 patches of shape gaussian. --patch-shape wendland cannot add to them")
+set_tests_properties("cli: certify-patch-shape-mixed" PROPERTIES DEPENDS "cli: certify-stepped-back")
 # Without patch rounds nothing is pulled back: the same scene is not certified.
 ompl_infeas_add_cli_test(certify-thin-room-no-patches
   ARGS "certify|${PROJECT_SOURCE_DIR}/tests/data/point2d_thin_room.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal_chord.proof|${CMAKE_CURRENT_BINARY_DIR}/never.proof|--levels|1"
