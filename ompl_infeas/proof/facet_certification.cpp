@@ -135,6 +135,15 @@ namespace ompl_infeas::proof
             const InfeasibilityProof &proof_;
         };
 
+        // Appends \p from to \p into while it holds fewer than \p most: the first examples in
+        // the order the tallies are merged.
+        void keepExamples(std::vector<Eigen::VectorXd> &from, std::vector<Eigen::VectorXd> &into, std::size_t most)
+        {
+            for (Eigen::VectorXd &q : from)
+                if (into.size() < most)
+                    into.push_back(std::move(q));
+        }
+
         // Every uncertified facet of a complete first pass (all of them are kept when there are
         // at most retryFacets), examined again on the CPU with the larger budget; the free facets
         // are not (nothing can certify them). The workers take the facets one at a time, since
@@ -187,12 +196,8 @@ namespace ompl_infeas::proof
                 out.deepest = std::max(out.deepest, retry.deepest);
                 // The first pass's free points stay (they were not retried); every uncertified
                 // facet was, so its examples are the retry's.
-                for (Eigen::VectorXd &q : retry.freeExamples)
-                    if (out.freeExamples.size() < options.examples)
-                        out.freeExamples.push_back(std::move(q));
-                for (Eigen::VectorXd &q : retry.uncertifiedExamples)
-                    if (uncertifiedExamples.size() < options.examples)
-                        uncertifiedExamples.push_back(std::move(q));
+                keepExamples(retry.freeExamples, out.freeExamples, options.examples);
+                keepExamples(retry.uncertifiedExamples, uncertifiedExamples, options.examples);
             }
             out.uncertifiedExamples = std::move(uncertifiedExamples);
         }
@@ -492,12 +497,8 @@ namespace ompl_infeas::proof
                 out.pieces += t.pieces;
                 out.piecesOutsideLimits += t.outside;
                 out.deepest = std::max(out.deepest, t.deepest);
-                for (Eigen::VectorXd &q : t.freeExamples)
-                    if (out.freeExamples.size() < options.examples)
-                        out.freeExamples.push_back(std::move(q));
-                for (Eigen::VectorXd &q : t.uncertifiedExamples)
-                    if (out.uncertifiedExamples.size() < options.examples)
-                        out.uncertifiedExamples.push_back(std::move(q));
+                keepExamples(t.freeExamples, out.freeExamples, options.examples);
+                keepExamples(t.uncertifiedExamples, out.uncertifiedExamples, options.examples);
                 uncertified.push_back(std::move(run.uncertified));
             }
             // Free facets or not: the patch rounds place patches at the uncertified examples, and

@@ -505,15 +505,20 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         CHECK(together.complete());
         CHECK(together.pieces == together.facets);
     }
-    SECTION("the last few facets without a witness are retried with a larger budget, only when few")
-    {
-        const auto s = world(0.6 * longest, false);
-        const proof::CertificationModel model = proof::certificationModel(*s);
-        // One ball alone covers half a segment: with one piece a facet, none is certified alone.
+    // One ball alone covers half a segment: with one piece a facet and no pairs, none is
+    // certified alone; the retries below are what certify them.
+    auto tightOptions = []() {
         proof::CertificationOptions tight;
         tight.multiPair = false;
         tight.maxPiecesPerFacet = 1;
         tight.retryFacets = 0;
+        return tight;
+    };
+    SECTION("the last few facets without a witness are retried with a larger budget, only when few")
+    {
+        const auto s = world(0.6 * longest, false);
+        const proof::CertificationModel model = proof::certificationModel(*s);
+        const proof::CertificationOptions tight = tightOptions();
         const proof::FacetCertification first = proof::certifyFacets(saved, model, tight);
         REQUIRE(first.freeFacets == 0);
         REQUIRE(first.uncertified > 1);
@@ -546,10 +551,7 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         const std::shared_ptr<const scene::Scene> s = moved;
         const scene::SceneChecker checker(s);
         const proof::CertificationModel model = proof::certificationModel(*s);
-        proof::CertificationOptions tight;
-        tight.multiPair = false;
-        tight.maxPiecesPerFacet = 1;
-        tight.retryFacets = 0;
+        const proof::CertificationOptions tight = tightOptions();
         const proof::FacetCertification first = proof::certifyFacets(saved, model, tight);
         REQUIRE(first.freeFacets > 0);
         REQUIRE(first.uncertified > 1);
@@ -572,17 +574,7 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
         for (unsigned threads : {2u, 3u})
         {
             retried.threads = threads;
-            const proof::FacetCertification shared = proof::certifyFacets(saved, model, retried);
-            CHECK(shared.certified == second.certified);
-            CHECK(shared.freeFacets == second.freeFacets);
-            CHECK(shared.uncertified == second.uncertified);
-            CHECK(shared.pieces == second.pieces);
-            REQUIRE(shared.freeExamples.size() == second.freeExamples.size());
-            for (std::size_t k = 0; k < shared.freeExamples.size(); ++k)
-                CHECK(shared.freeExamples[k] == second.freeExamples[k]);
-            REQUIRE(shared.uncertifiedExamples.size() == second.uncertifiedExamples.size());
-            for (std::size_t k = 0; k < shared.uncertifiedExamples.size(); ++k)
-                CHECK(shared.uncertifiedExamples[k] == second.uncertifiedExamples[k]);
+            test_support::requireSameCertification(proof::certifyFacets(saved, model, retried), second, true);
         }
     }
     SECTION("uneven balls, every size: certified only when no point of the surface is free")
