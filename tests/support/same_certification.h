@@ -9,8 +9,8 @@
 
 namespace test_support
 {
-    /// Every count of two certifications, and with examplesToo their examples (equal only where
-    /// one thread made both: with more the threads' race orders them).
+    /// Every count of two certifications, and with examplesToo their examples (the runs' and the
+    /// retry's tallies are merged in edge order, so they are equal whatever the threads).
     inline void requireSameCertification(const ompl_infeas::proof::FacetCertification &a,
                                          const ompl_infeas::proof::FacetCertification &b, bool examplesToo)
     {
