@@ -131,12 +131,11 @@ namespace ompl_infeas::cli
             }
             // Patches of one function share a shape (manifold::RbfFunction::withPatches): say so
             // now, not after the first certification (minutes on a 6-D proof).
-            if (patchRounds > 0 && in.proof.function().patchCount() > 0 &&
-                in.proof.function().patchShape() != patchShape)
+            const manifold::RbfFunction given = in.proof.function();
+            if (patchRounds > 0 && given.patchCount() > 0 && given.patchShape() != patchShape)
                 return badInput("certify",
-                                files[1] + ": its function already has " +
-                                    std::to_string(in.proof.function().patchCount()) + " patches of shape " +
-                                    manifold::patchShapeName(in.proof.function().patchShape()) +
+                                files[1] + ": its function already has " + std::to_string(given.patchCount()) +
+                                    " patches of shape " + manifold::patchShapeName(given.patchShape()) +
                                     "; --patch-shape " + manifold::patchShapeName(patchShape) + " cannot add to them",
                                 kCertifyUsage);
             for (const std::string &reason : in.held.notInert)

@@ -162,7 +162,6 @@ namespace ompl_infeas::proof
                 for (const SimplexValues<N> &simplex : slice)
                     facets.push_back(&simplex);
             std::vector<Tally> tallies(facets.size());
-            std::vector<char> certified(facets.size(), 0);
             std::atomic<std::size_t> next{0};
             const unsigned threads =
                 static_cast<unsigned>(std::min<std::size_t>(resolveThreadCount(options.threads), facets.size()));
@@ -171,8 +170,7 @@ namespace ompl_infeas::proof
                 [&](std::size_t, std::size_t, std::size_t) {
                     for (std::size_t k = next++; k < facets.size(); k = next++)
                     {
-                        certified[k] = certifier.facet(*facets[k], tallies[k]) ? 1 : 0;
-                        if (certified[k] != 0 && options.onFacet)
+                        if (certifier.facet(*facets[k], tallies[k]) && options.onFacet)
                             options.onFacet(&facets[k]->x[0][0], facets[k]->f, N, true);
                     }
                 },
@@ -181,7 +179,7 @@ namespace ompl_infeas::proof
             for (std::size_t k = 0; k < facets.size(); ++k)
             {
                 Tally &retry = tallies[k];
-                if (certified[k] != 0)
+                if (retry.certified > 0)
                 {
                     --out.uncertified;
                     ++out.certified;
