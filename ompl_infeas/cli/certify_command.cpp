@@ -102,8 +102,11 @@ namespace ompl_infeas::cli
                         return badInput("certify", "--refused needs a file name", kCertifyUsage);
                     refusedFile = value;
                 }
-                if (option == "--retry-facets" && !countOption(value, 100000, retryFacets))
-                    return badInput("certify", "--retry-facets must be an integer 0-100000, got '" + value + "'",
+                if (option == "--retry-facets" &&
+                    !countOption(value, static_cast<long>(proof::kMostRetryFacets), retryFacets))
+                    return badInput("certify",
+                                    "--retry-facets must be an integer 0-" + std::to_string(proof::kMostRetryFacets) +
+                                        " (verify retries no more), got '" + value + "'",
                                     kCertifyUsage);
                 if (option == "--finer" && (!parseWhole(value, finer) || !(finer >= 1.0) || !(finer <= 4.0)))
                     return badInput("certify", "--finer must be a number 1-4, got '" + value + "'", kCertifyUsage);

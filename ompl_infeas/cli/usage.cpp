@@ -38,10 +38,11 @@ namespace ompl_infeas::cli
         "there; --patch-shape wendland makes each patch a bump that is zero beyond about four and a half widths\n"
         "(default gaussian), so that it leaves the rest of the surface where it was; writes the first proof certified\n"
         "to OUT; --backend cuda (auto: where a device is usable) examines the facets on the GPU first, with the same\n"
-        "verdicts; where a surface examined whole has at most T facets without a witness (default 64), each is\n"
-        "examined again in up to 65536 pieces, so that patches go only where facets still fail; --refused FILE:\n"
-        "writes the refused surface that left the fewest failures so far to FILE each time a step leaves fewer (a\n"
-        "proof at level vertices, its patches included), for a later certify to start from\n"
+        "verdicts; where a surface examined whole has at most T facets without a witness (default 64, at most 1000:\n"
+        "what verify retries), each is examined again in up to 65536 pieces, so that patches go only where facets\n"
+        "still fail; --refused FILE: writes the refused surface that left the fewest failures so far to FILE each\n"
+        "time a step leaves fewer (a proof at level vertices, its patches included), for a later certify to start\n"
+        "from\n"
         "exit: 0 certified (OUT written), 1 not certified (OUT not written), 2 bad input\n";
 
     const char *const kInfoUsage =

@@ -180,7 +180,7 @@ namespace ompl_infeas
         declareParam<int>("patch_rounds", this, &InfeasibilityPRM::setPatchRounds, &InfeasibilityPRM::getPatchRounds,
                           "0:1:64");
         declareParam<int>("retry_facets", this, &InfeasibilityPRM::setRetryFacets,
-                          &InfeasibilityPRM::getRetryFacets, "0:64:100000");
+                          &InfeasibilityPRM::getRetryFacets, "0:64:1000");
         declareParam<double>("patch_width", this, &InfeasibilityPRM::setPatchWidth, &InfeasibilityPRM::getPatchWidth,
                              "0.5:0.5:100.");
         declareParam<std::string>("patch_target", this, &InfeasibilityPRM::setPatchTarget,
@@ -1265,7 +1265,8 @@ namespace ompl_infeas
 
     void InfeasibilityPRM::setRetryFacets(int facets)
     {
-        retryFacets_ = detail::checkedAtLeast(getName(), "retry_facets", facets, 0);
+        retryFacets_ = detail::checkedBetween(getName(), "retry_facets", facets, 0,
+                                              static_cast<int>(proof::kMostRetryFacets));
     }
 
     int InfeasibilityPRM::getRetryFacets() const

@@ -206,7 +206,8 @@ namespace ompl_infeas
         int getPatchRounds() const;
         /// \brief proof_level certified: a complete certification with at most this many facets
         /// without a witness (free facets or not) examines them again in up to 65,536 pieces each,
-        /// not 4,096 (default 64, as certify's --retry-facets; 0: never). The verdicts are as sound
+        /// not 4,096 (default 64, as certify's --retry-facets; 0: never; at most 1,000,
+        /// proof::kMostRetryFacets, which verify always retries). The verdicts are as sound
         /// either way; more retries cost time only where that few are left.
         void setRetryFacets(int facets);
         int getRetryFacets() const;

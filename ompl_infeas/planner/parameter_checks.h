@@ -23,6 +23,16 @@ namespace ompl_infeas::detail
         return value;
     }
 
+    /// \brief The integer \p value of parameter \p name, or ompl::Exception("NAME must be
+    /// MIN-MAX, got VALUE").
+    inline int checkedBetween(const std::string &planner, const char *name, int value, int min, int max)
+    {
+        if (value < min || value > max)
+            throw ompl::Exception(planner, std::string(name) + " must be " + std::to_string(min) + "-" +
+                                               std::to_string(max) + ", got " + std::to_string(value));
+        return value;
+    }
+
     /// \brief The real \p value of parameter \p name: finite and at least \p min (above it when
     /// \p strict), or ompl::Exception("NAME must be a finite number >= MIN, got VALUE").
     inline double checkedFinite(const std::string &planner, const char *name, double value, double min,

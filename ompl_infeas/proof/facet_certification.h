@@ -34,6 +34,12 @@ namespace ompl_infeas::proof
     /// \brief The model of a loaded scene (a view of it: keep the scene alive and unchanged).
     CertificationModel certificationModel(const scene::Scene &scene);
 
+    /// \brief The most facets without a witness that certify's --retry-facets and the planner's
+    /// retry_facets may retry, and that verifyProof always retries: so every proof certified with
+    /// a budget those allow is certified by verify too (the retry only adds pieces, so it never
+    /// certifies what the first pass found free, and a larger budget is as sound).
+    constexpr std::size_t kMostRetryFacets = 1000;
+
     /// \brief Settings of certifyFacets.
     struct CertificationOptions
     {

@@ -109,6 +109,10 @@ namespace ompl_infeas::proof
     /// \brief verifyProof, then, when the proof holds at level vertices, certifyFacets with the
     /// scene's sphere model: level "certified" when every facet is certified. A proof that claims
     /// certified and is not is invalid; one that claims vertices reaches whichever it reaches.
+    /// Whatever \e options says, the facets without a witness are retried when there are at most
+    /// kMostRetryFacets of them (and a bounded examination goes on past that many failures), so
+    /// that what certify or the planner certified with any retry budget they allow is certified
+    /// here too.
     ProofVerdict verifyProof(const InfeasibilityProof &proof, const ValidityFunction &isValid,
                              const CertificationModel &model, const CertificationOptions &options);
 }  // namespace ompl_infeas::proof

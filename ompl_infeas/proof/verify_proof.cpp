@@ -254,7 +254,15 @@ namespace ompl_infeas::proof
             return verdict;
         try
         {
-            const FacetCertification c = certifyFacets(proof, model, options);
+            // certify may have retried up to kMostRetryFacets facets to certify this proof; a
+            // smaller retry here would refuse what it rightly certified (the Schunk key's seed-4
+            // proof, certified with --retry-facets 1024 and 70 facets retried, was refused by a
+            // verify that retried at most 64).
+            CertificationOptions checked = options;
+            checked.retryFacets = std::max(checked.retryFacets, kMostRetryFacets);
+            if (checked.maxFailures != 0)
+                checked.maxFailures = std::max(checked.maxFailures, kMostRetryFacets + 1);
+            const FacetCertification c = certifyFacets(proof, model, checked);
             verdict.facets = c.facets;
             verdict.facetsCertified = c.certified;
             verdict.notes.push_back(describe(c));

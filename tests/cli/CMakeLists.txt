@@ -173,7 +173,11 @@ ompl_infeas_add_cli_test(certify-bad-backend
   EXIT 2 OUTPUT "--backend must be auto, cpu or cuda, got 'gpu'")
 ompl_infeas_add_cli_test(certify-bad-retry-facets
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--retry-facets|-1"
-  EXIT 2 OUTPUT "--retry-facets must be an integer 0-100000, got '-1'")
+  EXIT 2 OUTPUT "--retry-facets must be an integer 0-1000 \\(verify retries no more\\), got '-1'")
+# More than verify retries would certify proofs that verify refuses.
+ompl_infeas_add_cli_test(certify-retry-facets-beyond-verify
+  ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--retry-facets|1001"
+  EXIT 2 OUTPUT "--retry-facets must be an integer 0-1000 \\(verify retries no more\\), got '1001'")
 ompl_infeas_add_cli_test(certify-bad-levels
   ARGS "certify|${scenes}/point2d_enclosed_goal.yaml|${PROJECT_SOURCE_DIR}/tests/data/point2d_enclosed_goal.proof|x|--levels|many"
   EXIT 2 OUTPUT "--levels must be an integer 0-16, got 'many'")

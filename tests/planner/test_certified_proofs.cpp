@@ -541,6 +541,30 @@ TEST_CASE("seams: several pairs together certify a facet no single pair covers, 
             CHECK(third.certified == first.certified);
         }
     }
+    SECTION("verify retries as many facets as certify may, whatever its options ask")
+    {
+        // certify --retry-facets T certifies a proof whose first pass leaves T facets without a
+        // witness; a verify that retried fewer would refuse it (as one refused the Schunk key's).
+        const auto s = world(0.6 * longest, false);
+        const scene::SceneChecker checker(s);
+        const proof::CertificationModel model = proof::certificationModel(*s);
+        proof::CertificationOptions tight = tightOptions();  // no retry asked for
+        tight.retryPiecesPerFacet = 64;
+        const proof::FacetCertification first = proof::certifyFacets(saved, model, tight);
+        REQUIRE(first.freeFacets == 0);
+        REQUIRE(first.uncertified > 1);
+        REQUIRE(first.uncertified <= proof::kMostRetryFacets);
+        proof::CertificationOptions asCertify = tight;
+        asCertify.retryFacets = first.uncertified;
+        REQUIRE(proof::certifyFacets(saved, model, asCertify).complete());
+        proof::InfeasibilityProof claim = saved;
+        claim.level = "certified";
+        tight.maxFailures = 1;  // and an examination that would stop at the first failure
+        const proof::ProofVerdict v = proof::verifyProof(claim, validityOf(checker), model, tight);
+        CHECK(v.valid);
+        CHECK(v.level == "certified");
+        CHECK(v.facetsCertified == first.facets);
+    }
     SECTION("facets with a free point do not keep the others from their retry, and stay free")
     {
         // Every fifth ball taken far away: where its neighbours do not reach, its point is free,

@@ -857,10 +857,11 @@ TEST_CASE("patch_rounds, retry_facets, patch_width, patch_target and patch_shape
     CHECK(planner->params().setParam("patch_rounds", "5"));
     CHECK(planner->getPatchRounds() == 5);
     CHECK(planner->getRetryFacets() == 64);
-    CHECK(planner->params().setParam("retry_facets", "1024"));
-    CHECK(planner->getRetryFacets() == 1024);
+    CHECK(planner->params().setParam("retry_facets", "1000"));
+    CHECK(planner->getRetryFacets() == 1000);
     CHECK_THROWS_AS(planner->setRetryFacets(-1), ompl::Exception);
-    CHECK(planner->getRetryFacets() == 1024);
+    CHECK_THROWS_AS(planner->setRetryFacets(1001), ompl::Exception);  // more than verify retries
+    CHECK(planner->getRetryFacets() == 1000);
     CHECK(planner->params().setParam("patch_width", "2.5"));
     CHECK(planner->getPatchWidth() == 2.5);
     CHECK_THROWS_AS(planner->setPatchRounds(-1), ompl::Exception);
