@@ -28,10 +28,11 @@ namespace ompl_infeas::cli
                             "the others\n",
                             args[1].c_str(), p.heldJoints.size(), args[0].c_str(), scene->dimension());
             const scene::SceneChecker checker(scene);
-            // The scene's sphere model also certifies the facets between the points; after 1,000
-            // failed facets the answer (level vertices at most) is clear.
+            // The scene's sphere model also certifies the facets between the points; once more
+            // facets have failed than certify may retry, the answer (level vertices at most) is
+            // clear. (verifyProof stops no sooner than that whatever it is asked.)
             proof::CertificationOptions certification;
-            certification.maxFailures = 1000;
+            certification.maxFailures = proof::kMostRetryFacets + 1;
             const proof::CertificationModel model = proof::certificationModel(*in.held.scene);
             const proof::ProofVerdict verdict =
                 proof::verifyProof(p, [&checker](const double *q) { return !checker.collides(q); }, model,
